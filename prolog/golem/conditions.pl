@@ -1,0 +1,107 @@
+/*  golem_conditions: holds/3, the truth of a condition in a situation.
+
+    Footnote 2 of the paper: a condition is a formula with its situation
+    argument suppressed, and phi[s] restores it.  Conditions use Reiter's
+    connectives &, v, neg, =>, <=>, some(V, C) and all(V, C).  An atom is
+    a fluent (primitive or defined, asked of the evaluator with the
+    situation added) or a situation-independent predicate of the domain
+    (such as the letter predicates m(B)), called as it stands.  Negation
+    is Prolog's negation as failure, so the closed-world assumption of
+    the paper's implementation (end of Section 3) holds here too.
+*/
+:- module(golem_conditions,
+          [ holds/3,                  % +Condition, +S, +Ctx
+            substitute/4,             % +Name, +Value, +Term, -Term1
+            is_fluent/2               % +Domain, +Atom
+          ]).
+
+:- use_module(syntax).
+:- use_module(context).
+:- use_module(evaluator).
+:- use_module(library(error)).
+
+%!  holds(+Condition, +S, +Ctx) is nondet.
+%
+%   Condition holds in S.  Free variables of Condition are bound to each
+%   witness in turn, in the order the domain's clauses produce them.
+holds(Cond, S, Ctx) :-
+    must_be(nonvar, Cond),
+    holds_condition(Cond, S, Ctx).
+
+holds_condition(P & Q, S, Ctx) :-
+    holds(P, S, Ctx),
+    holds(Q, S, Ctx).
+holds_condition(P v Q, S, Ctx) :-
+    (   holds(P, S, Ctx)
+    ;   holds(Q, S, Ctx)
+    ).
+holds_condition(P => Q, S, Ctx) :-
+    holds(neg(P) v Q, S, Ctx).
+holds_condition(P <=> Q, S, Ctx) :-
+    holds((P => Q) & (Q => P), S, Ctx).
+holds_condition(neg(P), S, Ctx) :-
+    \+ holds(P, S, Ctx).
+holds_condition(some(V, P), S, Ctx) :-
+    substitute(V, _, P, P1),
+    holds(P1, S, Ctx).
+holds_condition(all(V, P), S, Ctx) :-
+    \+ holds(some(V, neg(P)), S, Ctx).
+holds_condition(Atom, S, Ctx) :-
+    \+ connective(Atom),
+    holds_atom(Atom, S, Ctx).
+
+%!  connective(?Condition) is nondet.
+%
+%   Condition is built by a connective rather than being an atom.
+connective(_ & _).
+connective(_ v _).
+connective(_ => _).
+connective(_ <=> _).
+connective(neg(_)).
+connective(some(_, _)).
+connective(all(_, _)).
+
+%!  holds_atom(+Atom, +S, +Ctx) is nondet.
+holds_atom(Atom, S, Ctx) :-
+    ctx_domain(Ctx, D),
+    (   is_fluent(D, Atom)
+    ->  fluent_holds(Atom, S, Ctx)
+    ;   call(D:Atom)
+    ).
+
+%!  is_fluent(+Domain, +Atom) is semidet.
+%
+%   Atom has the name and arity of a declared fluent or defined fluent
+%   of Domain (and so takes a situation argument).
+is_fluent(D, Atom) :-
+    functor(Atom, Name, Arity),
+    functor(Pattern, Name, Arity),
+    (   D:fluent(Pattern)
+    ->  true
+    ;   D:defined_fluent(Pattern)
+    ).
+
+%!  substitute(+Name, +Value, +Term, -Term1) is det.
+%
+%   Term1 is Term with every occurrence of Name replaced by Value: the
+%   paper's delta^v_x (footnote 3), used by pi, some and all.  Name is
+%   an atom (pi(b1, ...)) or a Prolog variable; an inner pi, some or all
+%   that binds the same Name shadows it.
+substitute(Name, Value, Term, Term1) :-
+    (   Term == Name
+    ->  Term1 = Value
+    ;   ( var(Term) ; atomic(Term) )
+    ->  Term1 = Term
+    ;   binds(Term, Inner), Inner == Name
+    ->  Term1 = Term
+    ;   compound_name_arguments(Term, F, Args),
+        maplist(substitute(Name, Value), Args, Args1),
+        compound_name_arguments(Term1, F, Args1)
+    ).
+
+%!  binds(+Term, -Name) is semidet.
+%
+%   Term introduces a variable named Name for its body.
+binds(pi(Name, _), Name).
+binds(some(Name, _), Name).
+binds(all(Name, _), Name).

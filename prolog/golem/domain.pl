@@ -1,0 +1,185 @@
+/*  golem_domain: loading a domain file (Sections 2 and 5.1).
+
+    A domain is a plain Prolog file in the paper's style: primitive
+    actions, Poss, successor-state axioms with the situation as last
+    argument, the initial situation, procedures (see DESIGN.md, "A
+    domain file").  It is loaded into a module of its own, so that
+    several domains live in one process without seeing each other.
+    SWI-Prolog only prints the errors it meets while loading and carries
+    on; here they are collected, and the first one, with its file and
+    line, becomes an exception.  Loading then checks what golem relies
+    on: at least one primitive action, poss/2, clauses for every
+    declared fluent, and procedure bodies that use only the domain's
+    own actions and procedures.
+*/
+:- module(golem_domain,
+          [ load_domain/3,            % +File, +Module, -Warnings
+            prepare_domain/1          % +Module
+          ]).
+
+:- use_module(syntax).
+:- use_module(programs).
+:- use_module(library(lists)).
+:- use_module(library(error)).
+
+:- thread_local
+    collecting/1,                     % collecting(Module) while loading
+    collected/4.                      % collected(Kind, File, Line, Text)
+
+%!  load_domain(+File, +Module, -Warnings) is det.
+%
+%   Loads domain File into Module and checks it.  Warnings is a list of
+%   warning(File, Line, Text) the loader printed nothing of.  Throws
+%   error(golem_error(load(File, Line), Message), _) for the first error.
+load_domain(File, Module, Warnings) :-
+    must_be(atom, Module),
+    readable_domain_file(File, Path),
+    declare_golem_operators(Module),
+    setup_call_cleanup(
+        asserta(collecting(Module), Ref),
+        catch(load_files(Module:Path, [if(true)]), E, record_exception(Path, E)),
+        erase(Ref)),
+    findall(error(F, L, T), retract(collected(error, F, L, T)), Errors),
+    findall(warning(F, L, T), retract(collected(warning, F, L, T)), Warnings),
+    (   Errors = [error(F, L, T)|More]
+    ->  length(More, N),
+        (   N =:= 0
+        ->  Message = T
+        ;   format(string(Message), "~w (and ~d more error~a)", [T, N, plural(N)])
+        ),
+        throw(error(golem_error(load(F, L), Message), _))
+    ;   true
+    ),
+    prepare_domain(Module),
+    check_domain(Path, Module).
+
+plural(1, '') :- !.
+plural(_, s).
+
+readable_domain_file(File, Path) :-
+    (   absolute_file_name(File, Path0, [access(read), file_errors(fail)]),
+        exists_file(Path0)
+    ->  Path = Path0
+    ;   exists_file(File)
+    ->  load_error(File, 0, "cannot read the domain file (permission denied)")
+    ;   load_error(File, 0, "no such domain file")
+    ).
+
+load_error(File, Line, Message) :-
+    throw(error(golem_error(load(File, Line), Message), _)).
+
+record_exception(Path, E) :-
+    message_text(E, Text),
+    assertz(collected(error, Path, 0, Text)).
+
+:- multifile user:message_hook/3.
+
+%   While a domain loads, its errors and warnings are collected rather
+%   than printed.  Location: the syntax error's own, or the clause being
+%   loaded.
+user:message_hook(Message, Kind, Lines) :-
+    memberchk(Kind, [error, warning]),
+    collecting(_),
+    message_location(Message, File, Line),
+    lines_text(Lines, Text),
+    assertz(collected(Kind, File, Line, Text)).
+
+message_location(error(_, file(File, Line, _, _)), File, Line) :- !.
+message_location(_, File, Line) :-
+    source_location(File, Line),
+    !.
+message_location(_, File, 0) :-
+    (   prolog_load_context(source, File)
+    ->  true
+    ;   File = unknown
+    ).
+
+lines_text(Lines, Text) :-
+    with_output_to(string(Text0), print_message_lines(current_output, '', Lines)),
+    split_string(Text0, "\n", " \t", Parts0),
+    exclude(==(""), Parts0, Parts),
+    atomic_list_concat(Parts, ' ', Atom),
+    atom_string(Atom, Text).
+
+message_text(E, Text) :-
+    (   catch(phrase('$messages':translate_message(E), Lines), _, fail)
+    ->  lines_text(Lines, Text)
+    ;   format(string(Text), "~q", [E])
+    ).
+
+%!  prepare_domain(+Module) is det.
+%
+%   Declares the optional parts of a domain that Module leaves out
+%   (exogenous actions, fluents, defined fluents, procedures, default
+%   program) as empty, so that asking for them fails instead of raising.
+prepare_domain(Module) :-
+    forall(optional_declaration(Name, Arity),
+           (   current_predicate(Module:Name/Arity)
+           ->  true
+           ;   dynamic(Module:Name/Arity)
+           )).
+
+optional_declaration(exogenous_action, 1).
+optional_declaration(fluent, 1).
+optional_declaration(defined_fluent, 1).
+optional_declaration(proc, 2).
+optional_declaration(default_program, 1).
+
+%!  check_domain(+File, +Module) is det.
+check_domain(File, Module) :-
+    (   current_predicate(Module:primitive_action/1),
+        \+ \+ catch(Module:primitive_action(_), _, fail)
+    ->  true
+    ;   load_error(File, 0, "the domain declares no primitive actions (primitive_action/1)")
+    ),
+    (   current_predicate(Module:poss/2)
+    ->  true
+    ;   load_error(File, 0, "the domain has no precondition axioms (poss/2)")
+    ),
+    forall(declared_fluent(Module, Kind, Pattern),
+           check_fluent_defined(File, Module, Kind, Pattern)),
+    forall(clause(Module:proc(Head, Body), true, Ref),
+           check_procedure(Module, Head, Body, Ref)),
+    forall(clause(Module:default_program(Prog), true, Ref),
+           check_default_program(Module, Prog, Ref)).
+
+declared_fluent(Module, fluent, Pattern) :-
+    clause(Module:fluent(Pattern), true).
+declared_fluent(Module, defined_fluent, Pattern) :-
+    clause(Module:defined_fluent(Pattern), true).
+
+check_fluent_defined(File, Module, Kind, Pattern) :-
+    (   callable(Pattern)
+    ->  functor(Pattern, Name, Arity),
+        Arity1 is Arity + 1,
+        (   current_predicate(Module:Name/Arity1)
+        ->  true
+        ;   format(string(Msg), "~w ~w/~d is declared, but there are no clauses for ~w/~d (with the situation as last argument)",
+                   [Kind, Name, Arity, Name, Arity1]),
+            load_error(File, 0, Msg)
+        )
+    ;   format(string(Msg), "~w(~q): not a fluent name", [Kind, Pattern]),
+        load_error(File, 0, Msg)
+    ).
+
+check_procedure(Module, Head, Body, Ref) :-
+    catch(check_program(Body, Module, robot), error(golem_error(program, Why), _),
+          (   clause_location(Ref, File, Line),
+              functor(Head, Name, Arity),
+              format(string(Msg), "procedure ~w/~d: ~w", [Name, Arity, Why]),
+              load_error(File, Line, Msg)
+          )).
+
+check_default_program(Module, Prog, Ref) :-
+    catch(check_program(Prog, Module, robot), error(golem_error(program, Why), _),
+          (   clause_location(Ref, File, Line),
+              format(string(Msg), "default_program: ~w", [Why]),
+              load_error(File, Line, Msg)
+          )).
+
+clause_location(Ref, File, Line) :-
+    (   clause_property(Ref, file(File)),
+        clause_property(Ref, line_count(Line))
+    ->  true
+    ;   File = unknown, Line = 0
+    ).

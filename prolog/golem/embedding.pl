@@ -1,0 +1,121 @@
+/*  golem_embedding: what the C++ runtime calls (DESIGN.md, "One
+    monitored step").
+
+    The C++ side drives a monitored execution one TransEM step at a
+    time, because between the Trans step and the monitor it performs the
+    action in the world and asks its exogenous source what happened.
+    golem_step/4 is the committed Trans step of the on-line interpreter
+    (brave or cautious), golem_monitor/5 the monitor for a given
+    exogenous program; together they are transEM/5 of golem_monitor.
+    Results are tagged terms that the C++ side maps to enums.
+*/
+:- module(golem_embedding,
+          [ golem_load_domain/3,      % +File, +Module, -Warnings
+            golem_read_program/4,     % +Text, +Module, +Role, -Prog
+            golem_check_program/3,    % +Prog, +Module, +Role
+            golem_default_program/2,  % +Module, -Prog
+            golem_make_context/2,     % +Options, -Ctx
+            golem_initial_situation/2,% +Ctx, -S0
+            golem_step/4,             % +Prog, +S, -Result, +Ctx
+            golem_monitor/5,          % +Exo, +Prog, +S, -Result, +Ctx
+            golem_situation_actions/3,% +S, -Actions, +Ctx
+            golem_situation_term/3,   % +S, -Term, +Ctx
+            golem_program_text/2,     % +Prog, -String
+            golem_holds/3,            % +Cond, +S, +Ctx
+            golem_error_message/2     % +Exception, -String
+          ]).
+
+:- use_module(syntax).
+:- use_module(context).
+:- use_module(domain).
+:- use_module(programs).
+:- use_module(evaluator).
+:- use_module(conditions).
+:- use_module(transitions).
+:- use_module(interpreters).
+:- use_module(monitor).
+
+golem_load_domain(File, Module, Warnings) :-
+    load_domain(File, Module, Warnings).
+
+golem_read_program(Text, Module, Role, Prog) :-
+    read_program_text(Text, Module, Role, Prog).
+
+golem_check_program(Prog, Module, Role) :-
+    check_program(Prog, Module, Role).
+
+%!  golem_default_program(+Module, -Prog) is semidet.
+golem_default_program(Module, Prog) :-
+    once(Module:default_program(Prog)).
+
+golem_make_context(Options, Ctx) :-
+    golem_context(Options, Ctx).
+
+golem_initial_situation(Ctx, S0) :-
+    initial_situation(S0, Ctx).
+
+%!  golem_step(+Prog, +S, -Result, +Ctx) is det.
+%
+%   Result is final (Prog may terminate in S: the on-line run is over),
+%   stuck (no step the interpreter may commit to), or
+%   step(Kind, Prog1, S1) with Kind action(A) or test.
+golem_step(Prog, S, Result, Ctx) :-
+    (   final(Prog, S, Ctx)
+    ->  Result = final
+    ;   once(online_trans(Prog, S, Prog1, S1, Ctx))
+    ->  step_kind(S1, S, Kind, Ctx),
+        Result = step(Kind, Prog1, S1)
+    ;   Result = stuck
+    ).
+
+step_kind(S1, S, Kind, Ctx) :-
+    (   last_action(S1, S, A, Ctx)
+    ->  Kind = action(A)
+    ;   Kind = test
+    ).
+
+%!  golem_monitor(+Exo, +Prog, +S, -Result, +Ctx) is det.
+%
+%   Result is monitored(Outcome, Prog1, S1, ExoActions): the outcome of
+%   monitor_exogenous/5, the configuration to resume in (Prog1 and S1
+%   unbound when there is none), and the actions Exo performed.
+golem_monitor(Exo, Prog, S, monitored(Outcome, Prog1, S1, ExoActions), Ctx) :-
+    monitor_exogenous(Exo, Prog, S, Outcome, Ctx),
+    exogenous_actions(Outcome, S, ExoActions, Ctx),
+    ignore(outcome_configuration(Outcome, Prog, S, Prog1, S1)).
+
+exogenous_actions(Outcome, S, Actions, Ctx) :-
+    (   outcome_situation(Outcome, S1)
+    ->  situation_actions(S, Before, Ctx),
+        situation_actions(S1, After, Ctx),
+        append(Before, Actions, After)
+    ;   Actions = []
+    ).
+
+outcome_situation(irrelevant(S1), S1).
+outcome_situation(recovered(S1, _, _), S1).
+outcome_situation(unrecoverable(S1), S1).
+
+golem_situation_actions(S, Actions, Ctx) :-
+    situation_actions(S, Actions, Ctx).
+
+golem_situation_term(S, Term, Ctx) :-
+    situation_term(S, Term, Ctx).
+
+golem_program_text(Prog, String) :-
+    program_text(Prog, String).
+
+golem_holds(Cond, S, Ctx) :-
+    holds(Cond, S, Ctx).
+
+%!  golem_error_message(+Exception, -String) is det.
+%
+%   The message a user reads for Exception.
+golem_error_message(error(golem_error(_, Message), _), String) :- !,
+    format(string(String), "~w", [Message]).
+golem_error_message(E, String) :-
+    (   catch(phrase('$messages':translate_message(E), Lines), _, fail)
+    ->  with_output_to(string(String0), print_message_lines(current_output, '', Lines)),
+        split_string(String0, "", "\n ", [String])
+    ;   format(string(String), "~q", [E])
+    ).

@@ -1,0 +1,115 @@
+/*  golem_monitor: execution monitoring, Sections 4.1 and 4.2.
+
+    transEM/5 is one closed-loop step: a Trans step of the on-line
+    interpreter (brave or cautious by the context's mode) followed by
+    Monitor.  onlineEM/4 repeats it until the program is final, exactly
+    as the paper's listings of the brave and cautious on-line execution
+    monitors.  monitor/5 is the specific monitor of Section 4.2: perform
+    the exogenous program (Do), and if it is Relevant (the rest of the
+    program no longer terminates off-line) Recover by prefixing the
+    shortest straight-line plan.
+
+    The exogenous program comes from the context's source, and each step
+    is told to the context's observer; this module itself never reads or
+    prints.  monitor_exogenous/5 is the monitor for a given exogenous
+    program, reporting what it did as a term, for callers (the C++
+    runtime) that fetch exogenous input themselves.
+*/
+:- module(golem_monitor,
+          [ transEM/5,                % +Prog, +S, -Prog1, -S1, +Ctx
+            onlineEM/4,               % +Prog, +S0, -Sf, +Ctx
+            monitor/5,                % +Prog, +S, -Prog1, -S1, +Ctx
+            monitor_exogenous/5,      % +Exo, +Prog, +S, -Outcome, +Ctx
+            relevant/4,               % +Prog, +S, +S1, +Ctx
+            outcome_configuration/5   % +Outcome, +Prog, +S, -Prog1, -S1
+          ]).
+
+:- use_module(context).
+:- use_module(transitions).
+:- use_module(interpreters).
+:- use_module(recovery).
+
+%!  transEM(+Prog, +S, -Prog1, -S1, +Ctx) is nondet.
+%
+%   TransEM(Prog, S, Prog1, S1): a step of the on-line interpreter, then
+%   the monitor (brave or cautious TransEM of Section 4.1).
+transEM(Prog, S, Prog2, S2, Ctx) :-
+    online_trans(Prog, S, Prog1, S1, Ctx),
+    monitor(Prog1, S1, Prog2, S2, Ctx).
+
+%!  onlineEM(+Prog, +S0, -Sf, +Ctx) is semidet.
+%
+%   The on-line execution monitor: Sf is where the monitored execution
+%   of Prog from S0 ends.  Fails when the program gets stuck or a
+%   relevant disturbance cannot be repaired within the recovery bound.
+onlineEM(Prog, S0, Sf, Ctx) :-
+    final(Prog, S0, Ctx), S0 = Sf
+    ;   online_trans(Prog, S0, Prog1, S1, Ctx),
+        !,
+        notify(step(Prog1, S0, S1), Ctx),
+        monitor(Prog1, S1, Prog2, S2, Ctx), !,
+        onlineEM(Prog2, S2, Sf, Ctx).
+
+%!  monitor(+Prog, +S, -Prog1, -S1, +Ctx) is semidet.
+%
+%   Monitor(Prog, S, Prog1, S1), the monitor (1) of Section 4.1 with the
+%   Relevant and Recover of Section 4.2; the exogenous program is asked
+%   of the context's source.
+monitor(Prog, S, Prog1, S1, Ctx) :-
+    ctx_exogenous(Ctx, Source),
+    call(Source, S, Exo),
+    monitor_exogenous(Exo, Prog, S, Outcome, Ctx),
+    notify(exogenous(Exo, Outcome), Ctx),
+    outcome_configuration(Outcome, Prog, S, Prog1, S1).
+
+%!  monitor_exogenous(+Exo, +Prog, +S, -Outcome, +Ctx) is det.
+%
+%   What the monitor does when exogenous program Exo (noOp: nothing)
+%   happens in S while Prog remains to be done.  Outcome is one of
+%     - no_exogenous                   nothing happened
+%     - irrelevant(S1)                 Prog still terminates from S1
+%     - recovered(S1, Plan, Prog1)     Prog1 = plan : Prog terminates
+%     - unrecoverable(S1)              no plan within the bound
+%     - impossible                     Exo cannot happen in S
+%   where S1 is the situation Exo leads to.
+monitor_exogenous(noOp, _, _, no_exogenous, _).
+monitor_exogenous(Exo, Prog, S, Outcome, Ctx) :-
+    Exo \== noOp,
+    (   once(offline(Exo, S, S1, Ctx))
+    ->  discrepancy_outcome(Prog, S, S1, Outcome, Ctx)
+    ;   Outcome = impossible
+    ).
+
+discrepancy_outcome(Prog, S, S1, Outcome, Ctx) :-
+    (   relevant(Prog, S, S1, Ctx)
+    ->  recovery_outcome(Prog, S, S1, Outcome, Ctx)
+    ;   Outcome = irrelevant(S1)
+    ).
+
+recovery_outcome(Prog, S, S1, Outcome, Ctx) :-
+    (   recover(Prog, S, S1, Prog1, Plan, Ctx)
+    ->  Outcome = recovered(S1, Plan, Prog1)
+    ;   Outcome = unrecoverable(S1)
+    ).
+
+%!  relevant(+Prog, +S, +S1, +Ctx) is semidet.
+%
+%   Relevant(Prog, S, S1) of Section 4.2: Prog has no terminating
+%   off-line execution from S1.
+relevant(Prog, _S, S1, Ctx) :-
+    \+ offline(Prog, S1, _, Ctx).
+
+%!  outcome_configuration(+Outcome, +Prog, +S, -Prog1, -S1) is semidet.
+%
+%   The configuration execution resumes in; fails when there is none.
+%   An exogenous program that cannot happen is ignored: the robot's
+%   model stays as it was.
+outcome_configuration(no_exogenous, Prog, S, Prog, S).
+outcome_configuration(impossible, Prog, S, Prog, S).
+outcome_configuration(irrelevant(S1), Prog, _, Prog, S1).
+outcome_configuration(recovered(S1, _, Prog1), _, _, Prog1, S1).
+
+%!  notify(+Event, +Ctx) is det.
+notify(Event, Ctx) :-
+    ctx_observer(Ctx, Observer),
+    ignore(call(Observer, Event)).

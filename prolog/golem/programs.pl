@@ -1,0 +1,351 @@
+/*  golem_programs: Golog programs as data: reading, checking, printing.
+
+    The program constructs are those of Section 2.1 (nil, actions, ?(C),
+    P1 : P2, P1 | P2, pi(V, P), star(P), procedure calls) and Golog's
+    if/while; conditions are those of golem_conditions.  A program from
+    outside (command line, exogenous input, a procedure body) is checked
+    against its domain before anything runs: every action is an action
+    of the domain, every call a procedure of it, and every condition
+    atom a fluent, a predicate the domain file defines, or a side-effect
+    free comparison.  So programs cannot run arbitrary Prolog code.
+    Programs are printed in the paper's layout by program_text/2.
+*/
+:- module(golem_programs,
+          [ read_program_text/4,      % +Text, +Domain, +Role, -Prog
+            check_program/3,          % +Prog, +Domain, +Role
+            check_condition/2,        % +Cond, +Domain
+            program_text/2,           % +Prog, -String
+            domain_action/3           % +Domain, +Role, ?Action
+          ]).
+
+:- use_module(syntax).
+:- use_module(conditions).
+:- use_module(transitions, [program_construct/1]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+
+%!  read_program_text(+Text, +Domain, +Role, -Prog) is det.
+%
+%   Prog is the program written in Text (one term, with or without a
+%   final full stop), read with the domain's operators and checked by
+%   check_program/3 for Role (robot or exogenous).  An exogenous Text
+%   may also be noOp.  Throws error(golem_error(syntax, Msg), _) or
+%   error(golem_error(program, Msg), _).
+read_program_text(Text, Domain, Role, Prog) :-
+    text_to_string(Text, String0),
+    normalize_space(string(String), String0),
+    (   String == ""
+    ->  golem_throw(syntax, "empty program")
+    ;   true
+    ),
+    with_full_stop(String, Clause),
+    read_single_term(Clause, Domain, Prog),
+    (   Role == exogenous, Prog == noOp
+    ->  true
+    ;   check_program(Prog, Domain, Role)
+    ).
+
+with_full_stop(String, Clause) :-
+    (   sub_string(String, _, 1, 0, "."),
+        \+ sub_string(String, _, 2, 0, "..")
+    ->  Clause = String
+    ;   string_concat(String, " .", Clause)
+    ).
+
+read_single_term(Clause, Domain, Term) :-
+    setup_call_cleanup(
+        open_string(Clause, Stream),
+        catch(( read_term(Stream, Term, [module(Domain), syntax_errors(error)]),
+                read_term(Stream, Next, [module(Domain), syntax_errors(error)])
+              ),
+              error(syntax_error(What), Where),
+              syntax_failure(What, Where)),
+        close(Stream)),
+    (   Next == end_of_file
+    ->  true
+    ;   golem_throw(syntax, "more than one term (a program is one term)")
+    ).
+
+syntax_failure(What, Where) :-
+    phrase('$messages':translate_message(error(syntax_error(What), _)), Lines),
+    lines_text(Lines, Detail),
+    (   Where = stream(_, _, LinePos, _)
+    ->  Column is LinePos + 1,
+        format(string(Msg), "~w (column ~d)", [Detail, Column])
+    ;   Msg = Detail
+    ),
+    golem_throw(syntax, Msg).
+
+lines_text(Lines, Text) :-
+    with_output_to(string(Text0), print_message_lines(current_output, '', Lines)),
+    normalize_space(string(Text), Text0).
+
+%!  check_program(+Prog, +Domain, +Role) is det.
+%
+%   Prog uses only program constructs, conditions as check_condition/2
+%   accepts, and, for Role robot, the domain's primitive actions and
+%   procedures; for Role exogenous, its exogenous actions.  Throws
+%   error(golem_error(program, Msg), _) naming the first offence.
+check_program(Prog, Domain, Role) :-
+    must_be(oneof([robot, exogenous]), Role),
+    check_program(Prog, Domain, Role, []).
+
+check_program(Prog, _, _, _) :-
+    var(Prog),
+    !,
+    golem_throw(program, "a program is an unbound variable").
+check_program(Prog, _, _, Names) :-
+    member(Name, Names), Name == Prog,
+    !,
+    format(string(Msg), "the pi variable ~q is used as a program", [Prog]),
+    golem_throw(program, Msg).
+check_program(Prog, Domain, Role, Names) :-
+    program_construct(Prog),
+    !,
+    check_construct(Prog, Domain, Role, Names).
+check_program(Prog, Domain, Role, _) :-
+    check_call_or_action(Prog, Domain, Role).
+
+check_construct(nil, _, _, _).
+check_construct(?(C), Domain, _, Names) :-
+    check_condition(C, Domain, Names).
+check_construct(P1 : P2, Domain, Role, Names) :-
+    check_program(P1, Domain, Role, Names),
+    check_program(P2, Domain, Role, Names).
+check_construct(P1 | P2, Domain, Role, Names) :-
+    check_program(P1, Domain, Role, Names),
+    check_program(P2, Domain, Role, Names).
+check_construct(pi(V, P), Domain, Role, Names) :-
+    check_binder(pi, V),
+    check_program(P, Domain, Role, [V|Names]).
+check_construct(star(P), Domain, Role, Names) :-
+    check_program(P, Domain, Role, Names).
+check_construct(if(C, P1, P2), Domain, Role, Names) :-
+    check_condition(C, Domain, Names),
+    check_program(P1, Domain, Role, Names),
+    check_program(P2, Domain, Role, Names).
+check_construct(while(C, P), Domain, Role, Names) :-
+    check_condition(C, Domain, Names),
+    check_program(P, Domain, Role, Names).
+
+check_binder(Construct, V) :-
+    (   ( var(V) ; atom(V) )
+    ->  true
+    ;   format(string(Msg), "~w needs a variable name (an atom or variable), not ~q",
+               [Construct, V]),
+        golem_throw(program, Msg)
+    ).
+
+check_call_or_action(Prog, Domain, Role) :-
+    (   \+ callable(Prog)
+    ->  format(string(Msg), "~q is not a program", [Prog]),
+        golem_throw(program, Msg)
+    ;   Role == robot, is_procedure(Domain, Prog)
+    ->  true
+    ;   domain_action(Domain, Role, Prog)
+    ->  true
+    ;   unknown_action_message(Prog, Domain, Role, Msg),
+        golem_throw(program, Msg)
+    ).
+
+unknown_action_message(Prog, Domain, Role, Msg) :-
+    functor(Prog, Name, Arity),
+    role_noun(Role, Noun),
+    (   similar_arity(Domain, Role, Name, Arity, Known)
+    ->  format(string(Msg), "~w ~q has the wrong number of arguments (~d); the domain declares ~w",
+               [Noun, Name, Arity, Known])
+    ;   Role == robot
+    ->  format(string(Msg), "unknown action or procedure: ~q (the domain declares no primitive action or procedure ~w/~d)",
+               [Prog, Name, Arity])
+    ;   format(string(Msg), "unknown exogenous action: ~q (the domain declares no exogenous action ~w/~d)",
+               [Prog, Name, Arity])
+    ).
+
+role_noun(robot, "action or procedure").
+role_noun(exogenous, "exogenous action").
+
+similar_arity(Domain, Role, Name, Arity, Known) :-
+    findall(Name/A,
+            ( between(0, 8, A), A =\= Arity,
+              functor(P, Name, A),
+              ( domain_action(Domain, Role, P)
+              ; Role == robot, is_procedure(Domain, P)
+              )
+            ),
+            Found),
+    Found \== [],
+    atomic_list_concat(Found, ', ', Known).
+
+%!  is_procedure(+Domain, +Call) is semidet.
+%
+%   Domain defines a procedure with the name and arity of Call.
+is_procedure(Domain, Call) :-
+    functor(Call, Name, Arity),
+    functor(Head, Name, Arity),
+    \+ \+ Domain:proc(Head, _).
+
+%!  domain_action(+Domain, +Role, ?Action) is nondet.
+%
+%   Action is a primitive action (Role robot) or an exogenous action
+%   (Role exogenous) of Domain.  A ground Action is accepted when the
+%   domain declares an action of its name and arity.  Exogenous actions
+%   default to the primitive actions when the domain declares none.
+domain_action(Domain, Role, Action) :-
+    role_actions(Role, Domain, Generator),
+    (   ground(Action)
+    ->  functor(Action, Name, Arity),
+        functor(Pattern, Name, Arity),
+        \+ \+ call(Generator, Pattern)
+    ;   call(Generator, Action)
+    ).
+
+role_actions(robot, Domain, Domain:primitive_action).
+role_actions(exogenous, Domain, Generator) :-
+    (   predicate_property(Domain:exogenous_action(_), number_of_clauses(N)),
+        N > 0
+    ->  Generator = Domain:exogenous_action
+    ;   Generator = Domain:primitive_action
+    ).
+
+%!  check_condition(+Cond, +Domain) is det.
+%
+%   Cond is built from the connectives over atoms that are fluents,
+%   defined fluents, predicates the domain defines, or comparisons.
+check_condition(Cond, Domain) :-
+    check_condition(Cond, Domain, []).
+
+check_condition(C, _, _) :-
+    var(C),
+    !,
+    golem_throw(program, "a condition is an unbound variable").
+check_condition(C, _, Names) :-
+    member(Name, Names), Name == C,
+    !,
+    format(string(Msg), "the variable ~q is used as a condition", [C]),
+    golem_throw(program, Msg).
+check_condition(P & Q, Domain, Names) :- !,
+    check_condition(P, Domain, Names), check_condition(Q, Domain, Names).
+check_condition(P v Q, Domain, Names) :- !,
+    check_condition(P, Domain, Names), check_condition(Q, Domain, Names).
+check_condition(P => Q, Domain, Names) :- !,
+    check_condition(P, Domain, Names), check_condition(Q, Domain, Names).
+check_condition(P <=> Q, Domain, Names) :- !,
+    check_condition(P, Domain, Names), check_condition(Q, Domain, Names).
+check_condition(neg(P), Domain, Names) :- !,
+    check_condition(P, Domain, Names).
+check_condition(some(V, P), Domain, Names) :- !,
+    check_binder(some, V),
+    check_condition(P, Domain, [V|Names]).
+check_condition(all(V, P), Domain, Names) :- !,
+    check_binder(all, V),
+    check_condition(P, Domain, [V|Names]).
+check_condition(Atom, Domain, _) :-
+    check_condition_atom(Atom, Domain).
+
+check_condition_atom(Atom, Domain) :-
+    (   \+ callable(Atom)
+    ->  format(string(Msg), "~q is not a condition", [Atom]),
+        golem_throw(program, Msg)
+    ;   is_fluent(Domain, Atom)
+    ->  true
+    ;   comparison(Atom)
+    ->  true
+    ;   domain_predicate(Domain, Atom)
+    ->  true
+    ;   functor(Atom, Name, Arity),
+        format(string(Msg), "unknown condition ~q: ~w/~d is not a fluent or a predicate of the domain",
+               [Atom, Name, Arity]),
+        golem_throw(program, Msg)
+    ).
+
+%!  comparison(+Atom) is semidet.
+%
+%   Atom is a side-effect free built-in test allowed in conditions.
+comparison(Atom) :-
+    functor(Atom, Name, Arity),
+    comparison(Name, Arity).
+
+comparison(true, 0).
+comparison(false, 0).
+comparison(fail, 0).
+comparison((=), 2).
+comparison((\=), 2).
+comparison((==), 2).
+comparison((\==), 2).
+comparison((@<), 2).
+comparison((@>), 2).
+comparison((@=<), 2).
+comparison((@>=), 2).
+comparison((<), 2).
+comparison((>), 2).
+comparison((=<), 2).
+comparison((>=), 2).
+comparison((=:=), 2).
+comparison((=\=), 2).
+
+%!  domain_predicate(+Domain, +Atom) is semidet.
+%
+%   The domain file itself defines Atom's predicate (not a library or
+%   built-in predicate, and not one of golem's declarations).
+domain_predicate(Domain, Atom) :-
+    functor(Atom, Name, Arity),
+    functor(Head, Name, Arity),
+    \+ declaration(Name, Arity),
+    predicate_property(Domain:Head, defined),
+    \+ predicate_property(Domain:Head, imported_from(_)),
+    \+ predicate_property(Domain:Head, built_in),
+    predicate_property(Domain:Head, implementation_module(Domain)).
+
+%!  declaration(?Name, ?Arity) is nondet.
+%
+%   The predicates by which a domain file declares itself to golem.
+declaration(primitive_action, 1).
+declaration(exogenous_action, 1).
+declaration(poss, 2).
+declaration(fluent, 1).
+declaration(defined_fluent, 1).
+declaration(proc, 2).
+declaration(default_program, 1).
+
+%!  program_text(+Prog, -String) is det.
+%
+%   Prog written as the paper's trace writes it: sequence and choice
+%   with spaces around ':' and '|', everything else as writeq writes it.
+program_text(Prog, String) :-
+    with_output_to(string(String), write_program(Prog, 1200)).
+
+write_program(P, _) :-
+    var(P),
+    !,
+    writeq(P).
+write_program(P1 : P2, Max) :- !,
+    write_infix(P1, ' : ', P2, 600, Max).
+write_program(P1 | P2, Max) :- !,
+    write_infix(P1, ' | ', P2, 1105, Max).
+write_program(pi(V, P), _) :- !,
+    format("pi(~q,", [V]), write_program(P, 999), write(')').
+write_program(star(P), _) :- !,
+    write('star('), write_program(P, 999), write(')').
+write_program(if(C, P1, P2), _) :- !,
+    write('if('), write_term(C, [quoted(true), priority(999)]), write(','),
+    write_program(P1, 999), write(','), write_program(P2, 999), write(')').
+write_program(while(C, P), _) :- !,
+    write('while('), write_term(C, [quoted(true), priority(999)]), write(','),
+    write_program(P, 999), write(')').
+write_program(P, Max) :-
+    write_term(P, [quoted(true), priority(Max)]).
+
+% Both operators are xfy: the left operand binds tighter than the
+% operator, the right one may be the same operator.
+write_infix(Left, Op, Right, Priority, Max) :-
+    (   Priority > Max
+    ->  write('('), write_infix(Left, Op, Right, Priority, Priority), write(')')
+    ;   LeftMax is Priority - 1,
+        write_program(Left, LeftMax),
+        write(Op),
+        write_program(Right, Priority)
+    ).
+
+%!  golem_throw(+Kind, +Message) is det.
+golem_throw(Kind, Message) :-
+    throw(error(golem_error(Kind, Message), _)).

@@ -1,0 +1,55 @@
+/*  golem_recovery: Recover and straightLineProg of Section 4.2.
+
+    Recover(Prog, S, S1, Prog1): Prog1 = p : Prog where p is a shortest
+    straight-line program (a sequence of primitive actions) such that
+    p : Prog terminates off-line from S1.  As the paper suggests, all
+    plans of length 1 are tried, then of length 2, and so on up to the
+    context's bound; within a length, actions are enumerated in the
+    domain's declaration order, so the plan found is the first shortest
+    one in that order.  Plans are generated action by action, each
+    possible where it is done, and Do(p : Prog, S1, S2) is checked as
+    Do(Prog, do(p, S1), S2): the same test, without generating
+    sequences that could never be executed.
+*/
+:- module(golem_recovery,
+          [ recover/6,                % +Prog, +S, +S1, -Prog1, -Plan, +Ctx
+            plan_program/2            % +Actions, -Prog
+          ]).
+
+:- use_module(context).
+:- use_module(evaluator).
+:- use_module(interpreters).
+
+%!  recover(+Prog, +S, +S1, -Prog1, -Plan, +Ctx) is semidet.
+%
+%   Plan is the first shortest list of primitive actions after which
+%   Prog terminates off-line from S1, and Prog1 is Plan : Prog.  Fails
+%   when no plan of at most the context's bound exists.
+recover(Prog, _S, S1, PlanProg : Prog, Plan, Ctx) :-
+    ctx_max_recovery(Ctx, Bound),
+    once(( between(1, Bound, Length),
+           length(Plan, Length),
+           possible_actions(Plan, S1, S2, Ctx),
+           offline(Prog, S2, _, Ctx)
+         )),
+    plan_program(Plan, PlanProg).
+
+%!  possible_actions(?Actions, +S, -Sn, +Ctx) is nondet.
+%
+%   Actions is a list (of given length) of primitive actions, each
+%   possible in the situation its predecessors lead to; Sn is where they
+%   end.  Enumerated in declaration order, earliest action slowest.
+possible_actions([], S, S, _).
+possible_actions([A|As], S, Sn, Ctx) :-
+    ctx_domain(Ctx, D),
+    D:primitive_action(A),
+    possible(A, S, Ctx),
+    successor(A, S, S1, Ctx),
+    possible_actions(As, S1, Sn, Ctx).
+
+%!  plan_program(+Actions, -Prog) is det.
+%
+%   The straight-line program a1 : a2 : ... : an.
+plan_program([A], A).
+plan_program([A, B|As], A : P) :-
+    plan_program([B|As], P).

@@ -1,0 +1,35 @@
+/*  golem_regression: the paper's fluent evaluator (Sections 2 and 5).
+
+    A situation is the term do(A, S) itself, and a fluent query runs the
+    domain's successor-state axioms as written, regressing down the
+    history to the initial-situation clauses.  This is what the paper's
+    Prolog implementation does; it is the reference every other
+    evaluator is tested against.
+*/
+:- module(golem_regression, []).
+
+:- use_module(context).
+
+initial_situation(s0, _).
+
+successor(A, S, do(A, S), _).
+
+possible(A, S, Ctx) :-
+    ctx_domain(Ctx, D),
+    D:poss(A, S).
+
+fluent_holds(F, S, Ctx) :-
+    ctx_domain(Ctx, D),
+    call(D:F, S).
+
+last_action(do(A, S0), S, A, _) :-
+    S0 == S.
+
+situation_actions(S, Actions, _) :-
+    history_actions(S, [], Actions).
+
+history_actions(s0, Actions, Actions).
+history_actions(do(A, S), Later, Actions) :-
+    history_actions(S, [A|Later], Actions).
+
+situation_term(S, S, _).

@@ -1,0 +1,145 @@
+/*  golem_transitions: Trans and Final, the single-step semantics of
+    Section 2.1 of the paper.
+
+    trans(Prog, S, Prog1, S1, Ctx): configuration (Prog, S) can evolve in
+    one step to (Prog1, S1).  final(Prog, S, Ctx): (Prog, S) may legally
+    terminate.  The axioms are the paper's, one clause each, for nil,
+    primitive actions, ?(C), P1 : P2, P1 | P2, pi(V, P) and star(P), plus
+    procedure calls (the extended version of the paper's reference [8]:
+    a call steps as its body does) and Golog's if(C, P1, P2) and
+    while(C, P) with their ConGolog transition axioms (the condition is
+    evaluated as part of the first step of the chosen branch, not as a
+    step of its own).
+
+    Programs are data.  A term that is none of the constructs is a
+    procedure call when the domain has proc(Term, Body), and a primitive
+    action otherwise.
+*/
+:- module(golem_transitions,
+          [ trans/5,                  % +Prog, +S, -Prog1, -S1, +Ctx
+            final/3,                  % +Prog, +S, +Ctx
+            program_construct/1       % ?Prog
+          ]).
+
+:- use_module(context).
+:- use_module(evaluator).
+:- use_module(conditions).
+
+%!  trans(+Prog, +S, -Prog1, -S1, +Ctx) is nondet.
+%
+%   One step of Prog in S, in the order the paper's clauses try them.
+trans(P1 : P2, S, P1r : P2, S1, Ctx) :-
+    trans(P1, S, P1r, S1, Ctx).
+trans(P1 : P2, S, P, S1, Ctx) :-
+    final(P1, S, Ctx),
+    trans(P2, S, P, S1, Ctx).
+trans(?(C), S, nil, S, Ctx) :-
+    test_holds(C, S, Ctx).
+trans(P1 | P2, S, P, S1, Ctx) :-
+    (   trans(P1, S, P, S1, Ctx)
+    ;   trans(P2, S, P, S1, Ctx)
+    ).
+trans(pi(V, P), S, P1, S1, Ctx) :-
+    substitute(V, _, P, P2),
+    trans(P2, S, P1, S1, Ctx).
+trans(star(P), S, P1 : star(P), S1, Ctx) :-
+    trans(P, S, P1, S1, Ctx).
+trans(if(C, P1, P2), S, P, S1, Ctx) :-
+    (   condition_holds(C, S, Ctx)
+    ->  trans(P1, S, P, S1, Ctx)
+    ;   trans(P2, S, P, S1, Ctx)
+    ).
+trans(while(C, P), S, P1 : while(C, P), S1, Ctx) :-
+    condition_holds(C, S, Ctx),
+    trans(P, S, P1, S1, Ctx).
+trans(Call, S, P1, S1, Ctx) :-
+    procedure_body(Call, Body, Ctx),
+    trans(Body, S, P1, S1, Ctx).
+trans(A, S, nil, S1, Ctx) :-
+    primitive_action(A, Ctx),
+    possible(A, S, Ctx),
+    successor(A, S, S1, Ctx).
+
+%!  final(+Prog, +S, +Ctx) is nondet.
+%
+%   (Prog, S) may terminate.  Primitive actions and tests are never
+%   final, so they have no clause.
+final(nil, _, _).
+final(P1 : P2, S, Ctx) :-
+    final(P1, S, Ctx),
+    final(P2, S, Ctx).
+final(P1 | P2, S, Ctx) :-
+    (   final(P1, S, Ctx)
+    ;   final(P2, S, Ctx)
+    ).
+final(pi(V, P), S, Ctx) :-
+    substitute(V, _, P, P1),
+    final(P1, S, Ctx).
+final(star(_), _, _).
+final(if(C, P1, P2), S, Ctx) :-
+    (   condition_holds(C, S, Ctx)
+    ->  final(P1, S, Ctx)
+    ;   final(P2, S, Ctx)
+    ).
+final(while(C, P), S, Ctx) :-
+    (   \+ condition_holds(C, S, Ctx)
+    ;   final(P, S, Ctx)
+    ).
+final(Call, S, Ctx) :-
+    procedure_body(Call, Body, Ctx),
+    final(Body, S, Ctx).
+
+%!  test_holds(+Condition, +S, +Ctx) is nondet.
+%
+%   The test ?(C) succeeds once for each distinct way C holds.  A ground
+%   condition has only one way, so it is asked once: repeating an
+%   identical transition cannot change which one an interpreter commits
+%   to, only how long it searches.
+test_holds(C, S, Ctx) :-
+    (   ground(C)
+    ->  once(holds(C, S, Ctx))
+    ;   holds(C, S, Ctx)
+    ).
+
+%!  condition_holds(+Condition, +S, +Ctx) is semidet.
+%
+%   The condition of if and while: true or false in S, not a generator.
+condition_holds(C, S, Ctx) :-
+    once(holds(C, S, Ctx)).
+
+%!  program_construct(?Prog) is nondet.
+%
+%   Prog is built by a program construct (not a call or an action).
+program_construct(nil).
+program_construct(?(_)).
+program_construct(_ : _).
+program_construct(_ | _).
+program_construct(pi(_, _)).
+program_construct(star(_)).
+program_construct(if(_, _, _)).
+program_construct(while(_, _)).
+
+%!  procedure_body(+Call, -Body, +Ctx) is semidet.
+%
+%   Call is a call of a procedure of the domain, with body Body (the
+%   actual parameters unified with the formal ones).
+procedure_body(Call, Body, Ctx) :-
+    \+ program_construct(Call),
+    ctx_domain(Ctx, D),
+    D:proc(Call, Body).
+
+%!  primitive_action(?A, +Ctx) is nondet.
+%
+%   A is a primitive action of the domain.  A ground action is accepted
+%   when the domain declares an action of its name and arity (its
+%   precondition decides the rest); the free arguments of a non-ground
+%   action are enumerated in the domain's declaration order.
+primitive_action(A, Ctx) :-
+    \+ program_construct(A),
+    ctx_domain(Ctx, D),
+    (   ground(A)
+    ->  functor(A, Name, Arity),
+        functor(Pattern, Name, Arity),
+        \+ \+ D:primitive_action(Pattern)
+    ;   D:primitive_action(A)
+    ).
