@@ -22,7 +22,9 @@
             golem_situation_term/3,   % +S, -Term, +Ctx
             golem_program_text/2,     % +Prog, -String
             golem_holds/3,            % +Cond, +S, +Ctx
-            golem_error_message/2     % +Exception, -String
+            golem_holds_text/3,       % +Text, +S, +Ctx
+            golem_error_message/2,    % +Exception, -String
+            golem_error_info/5        % +Exception, -Kind, -File, -Line, -Msg
           ]).
 
 :- use_module(syntax).
@@ -119,3 +121,24 @@ golem_error_message(E, String) :-
         split_string(String0, "", "\n ", [String])
     ;   format(string(String), "~q", [E])
     ).
+
+%!  golem_error_info(+Exception, -Kind, -File, -Line, -Message) is det.
+%
+%   Kind is load (File and Line say where), program (a program that does
+%   not fit its domain, or cannot be read), or prolog (anything else).
+golem_error_info(E, Kind, File, Line, Message) :-
+    error_kind(E, Kind, File, Line),
+    golem_error_message(E, Message).
+
+error_kind(error(golem_error(load(File, Line), _), _), load, File, Line) :- !.
+error_kind(error(golem_error(program, _), _), program, '', 0) :- !.
+error_kind(error(golem_error(syntax, _), _), program, '', 0) :- !.
+error_kind(_, prolog, '', 0).
+
+%!  golem_holds_text(+Text, +S, +Ctx) is semidet.
+%
+%   The condition written in Text holds in S.
+golem_holds_text(Text, S, Ctx) :-
+    ctx_domain(Ctx, Domain),
+    read_condition_text(Text, Domain, Cond),
+    once(holds(Cond, S, Ctx)).

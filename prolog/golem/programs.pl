@@ -12,6 +12,7 @@
 */
 :- module(golem_programs,
           [ read_program_text/4,      % +Text, +Domain, +Role, -Prog
+            read_condition_text/3,    % +Text, +Domain, -Cond
             check_program/3,          % +Prog, +Domain, +Role
             check_condition/2,        % +Cond, +Domain
             program_text/2,           % +Prog, -String
@@ -44,6 +45,16 @@ read_program_text(Text, Domain, Role, Prog) :-
     ->  true
     ;   check_program(Prog, Domain, Role)
     ).
+
+%!  read_condition_text(+Text, +Domain, -Cond) is det.
+%
+%   Cond is the condition written in Text, checked by check_condition/2.
+read_condition_text(Text, Domain, Cond) :-
+    text_to_string(Text, String0),
+    normalize_space(string(String), String0),
+    with_full_stop(String, Clause),
+    read_single_term(Clause, Domain, Cond),
+    check_condition(Cond, Domain).
 
 with_full_stop(String, Clause) :-
     (   sub_string(String, _, 1, 0, "."),

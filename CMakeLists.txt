@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(golem
+        VERSION 0.1.0
+        DESCRIPTION "Golog programs on-line under an execution monitor (De Giacomo, Reiter & Soutchanski, KR'98)"
+        LANGUAGES CXX)
+
+# SWI-Prolog 9.0.4's SWI-cpp2.h does not compile as C++20.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+
+# Binaries in bin/, libraries in lib/, Prolog sources in share/golem/prolog:
+# the same layout as an installation, so the runtime finds its sources the
+# same way in both.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/golem)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/prolog ${PROJECT_BINARY_DIR}/share/golem/prolog SYMBOLIC)
+
+option(GOLEM_BUILD_TESTS "Build golem's tests" ON)
+set(GOLEM_SANITIZE "" CACHE STRING "Build with sanitizers: address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE GOLEM_SANITIZE PROPERTY STRINGS "" address thread)
+
+find_package(SWIPL 9 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+if(GOLEM_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(GOLEM_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT GOLEM_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "GOLEM_SANITIZE must be empty, address or thread, not '${GOLEM_SANITIZE}'")
+endif()
+
+# Our own code builds without warnings.
+function(golem_strict_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
+add_subdirectory(cpp)
+
+if(GOLEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,29 @@
+# The golem library (runtime, facade, traces) and the golem CLI.
+add_library(golem
+  src/domain.cpp
+  src/error.cpp
+  src/exogenous.cpp
+  src/monitor.cpp
+  src/program.cpp
+  src/prolog.cpp
+  src/runtime.cpp
+  src/situation.cpp
+  src/step.cpp
+  src/term.cpp
+  src/trace.cpp)
+add_library(golem::golem ALIAS golem)
+target_include_directories(golem PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(golem
+  PRIVATE swipl::libswipl nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_compile_definitions(golem PRIVATE
+  GOLEM_SWIPL_ARGV0="${SWIPL_EXECUTABLE}"
+  GOLEM_INSTALL_PROLOG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/golem/prolog")
+set_target_properties(golem PROPERTIES POSITION_INDEPENDENT_CODE ON)
+golem_strict_warnings(golem)
+
+add_executable(golem-cli cli/main.cpp)
+set_target_properties(golem-cli PROPERTIES OUTPUT_NAME golem)
+target_link_libraries(golem-cli PRIVATE golem::golem CLI11::CLI11)
+golem_strict_warnings(golem-cli)

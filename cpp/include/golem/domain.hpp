@@ -1,0 +1,44 @@
+// A loaded domain file: the world's actions, preconditions, fluents,
+// procedures and initial situation, in a Prolog module of its own.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace golem {
+
+class Program;
+
+/// A domain loaded from a plain Prolog file (see DESIGN.md, "A domain
+/// file").  Each file is loaded once per process into its own module, so
+/// two domains never see each other's predicates; loading the same file
+/// again returns the same domain.  Cheap to copy.
+class Domain {
+public:
+    /// Loads and checks the domain in `file`.  Throws LoadError naming
+    /// the file and line of the first problem.
+    static Domain load(const std::filesystem::path& file);
+
+    /// The file it was loaded from (absolute).
+    const std::filesystem::path& file() const noexcept;
+    /// The Prolog module holding its clauses.
+    const std::string& module() const noexcept;
+    /// Warnings SWI-Prolog gave while loading (file:line: text).
+    const std::vector<std::string>& warnings() const noexcept;
+    /// The domain's default_program/1, if it declares one.
+    std::optional<Program> default_program() const;
+
+    friend bool operator==(const Domain& a, const Domain& b) { return a.data_ == b.data_; }
+    friend bool operator!=(const Domain& a, const Domain& b) { return !(a == b); }
+
+    struct Data;
+
+private:
+    explicit Domain(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
+    std::shared_ptr<const Data> data_;
+};
+
+}  // namespace golem

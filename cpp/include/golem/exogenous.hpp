@@ -1,0 +1,71 @@
+// Where exogenous programs come from: the interface the monitor asks
+// after every step, and the sources golem provides.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <iosfwd>
+#include <vector>
+
+#include "golem/domain.hpp"
+#include "golem/program.hpp"
+#include "golem/situation.hpp"
+
+namespace golem {
+
+/// Tells the monitor, after each step, what happened in the world since
+/// the last step, as one exogenous program (noOp for nothing).
+class ExogenousSource {
+public:
+    virtual ~ExogenousSource() = default;
+    /// Called once per monitor call, after step `step_number`, with the
+    /// situation the robot believes it is in.
+    virtual Program next(const Domain& domain, const Situation& situation, std::size_t step_number) = 0;
+    /// True when the source shows the paper's prompt and the input
+    /// itself (so a text trace need not echo it).
+    virtual bool shows_input() const noexcept { return false; }
+};
+
+/// Nothing ever happens: the default source.
+class NoExogenous : public ExogenousSource {
+public:
+    Program next(const Domain& domain, const Situation&, std::size_t) override { return Program::no_op(domain); }
+};
+
+/// A fixed list of exogenous programs, one per monitor call; noOp once
+/// the list is used up.
+class ScriptedExogenous : public ExogenousSource {
+public:
+    explicit ScriptedExogenous(std::vector<Program> programs) : programs_(std::move(programs)) {}
+
+    /// Reads an exogenous file: one program per line in program syntax;
+    /// blank lines and lines starting with % or # are skipped; noOp is
+    /// nothing.  Every line is read and checked now; throws
+    /// ExogenousError naming the file and line of the first bad one.
+    static ScriptedExogenous from_file(const Domain& domain, const std::filesystem::path& file);
+
+    Program next(const Domain& domain, const Situation& situation, std::size_t step_number) override;
+    const std::vector<Program>& programs() const noexcept { return programs_; }
+
+private:
+    std::vector<Program> programs_;
+    std::size_t next_ = 0;
+};
+
+/// The paper's interactive prompt on any stream pair: prints
+/// ">Enter: an exogenous program or noOp if none occurs." and reads one
+/// line (with or without a final full stop).  A line that is not an
+/// exogenous program of the domain is refused with the reason and asked
+/// for again; end of input means noOp.
+class InteractiveExogenous : public ExogenousSource {
+public:
+    InteractiveExogenous(std::istream& in, std::ostream& out) : in_(in), out_(out) {}
+    Program next(const Domain& domain, const Situation& situation, std::size_t step_number) override;
+    bool shows_input() const noexcept override { return true; }
+
+private:
+    std::istream& in_;
+    std::ostream& out_;
+};
+
+}  // namespace golem

@@ -1,0 +1,15 @@
+// Everything a golem application includes.
+#pragma once
+
+#include "golem/domain.hpp"
+#include "golem/error.hpp"
+#include "golem/executor.hpp"
+#include "golem/exogenous.hpp"
+#include "golem/monitor.hpp"
+#include "golem/observer.hpp"
+#include "golem/program.hpp"
+#include "golem/runtime.hpp"
+#include "golem/situation.hpp"
+#include "golem/step.hpp"
+#include "golem/term.hpp"
+#include "golem/trace.hpp"

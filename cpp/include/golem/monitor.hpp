@@ -1,0 +1,89 @@
+// One monitored execution of a Golog program: the paper's onlineEM,
+// stepped from C++ (Sections 4.1 and 4.2).
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "golem/domain.hpp"
+#include "golem/executor.hpp"
+#include "golem/exogenous.hpp"
+#include "golem/observer.hpp"
+#include "golem/program.hpp"
+#include "golem/situation.hpp"
+#include "golem/step.hpp"
+
+namespace golem {
+
+/// How a monitor interprets and repairs its program.
+struct MonitorOptions {
+    Mode mode = Mode::Cautious;                ///< the paper's Section 5 uses cautious
+    Evaluator evaluator = Evaluator::Regression;
+    std::size_t max_recovery = 3;              ///< longest recovery plan tried
+};
+
+/// One monitored execution of a program from s0.
+///
+/// Each step() is one TransEM step: a Trans step of the on-line
+/// interpreter (cautious: only a step after which the rest still
+/// terminates off-line), the executor performing it, the exogenous
+/// source saying what happened meanwhile, and the monitor checking
+/// whether it matters and recovering if it does.  Use a monitor from one
+/// thread at a time; several monitors may run on different threads.
+class Monitor {
+public:
+    Monitor(Program program, MonitorOptions options = {});
+    ~Monitor();
+    Monitor(const Monitor&) = delete;
+    Monitor& operator=(const Monitor&) = delete;
+
+    void set_exogenous_source(std::shared_ptr<ExogenousSource> source);
+    void set_executor(std::shared_ptr<ActionExecutor> executor);
+    void add_observer(std::shared_ptr<Observer> observer);
+
+    /// One TransEM step.  When the run has already ended, returns its
+    /// final status without doing anything.
+    StepResult step();
+    /// Steps until the program is final, stuck, unrecoverable, failed or
+    /// stopped.
+    Outcome run();
+    /// Asks the run to stop; honoured before the next step begins.  Safe
+    /// to call from any thread.
+    void request_stop() noexcept { stop_requested_.store(true); }
+
+    const Domain& domain() const noexcept { return program_.domain(); }
+    const MonitorOptions& options() const noexcept { return options_; }
+    /// The program given to the constructor.
+    const Program& initial_program() const noexcept { return initial_program_; }
+    /// The program that remains.
+    const Program& program() const noexcept { return program_; }
+    /// The situation the robot believes it is in.
+    const Situation& situation() const noexcept { return situation_; }
+    Status status() const noexcept { return status_; }
+    std::size_t steps() const noexcept { return steps_; }
+    /// The outcome so far (status Running while the run goes on).
+    Outcome outcome() const;
+
+private:
+    StepResult finish(Status status, std::string message, StepResult result);
+    StepResult take_step();
+
+    Program initial_program_;
+    Program program_;
+    MonitorOptions options_;
+    Term context_;
+    Situation situation_;
+    std::shared_ptr<ExogenousSource> source_;
+    std::shared_ptr<ActionExecutor> executor_;
+    std::vector<std::shared_ptr<Observer>> observers_;
+    Status status_ = Status::Running;
+    std::string message_;
+    std::size_t steps_ = 0;
+    bool started_ = false;
+    std::atomic<bool> stop_requested_{false};
+};
+
+}  // namespace golem

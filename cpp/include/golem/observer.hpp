@@ -1,0 +1,28 @@
+// The events of a monitored run, for traces and applications.
+#pragma once
+
+#include "golem/step.hpp"
+
+namespace golem {
+
+class Monitor;
+
+/// Hears about a monitored run as it happens.  Every method has an empty
+/// default, so an observer overrides only what it needs.
+class Observer {
+public:
+    virtual ~Observer() = default;
+    /// Before the first step.
+    virtual void on_start(const Monitor&) {}
+    /// After each Trans step the robot committed to (and the executor
+    /// performed it).
+    virtual void on_step(const Step&) {}
+    /// After the monitor looked at what happened after a step.
+    virtual void on_exogenous(const Step&, const ExogenousReport&) {}
+    /// After a recovery plan was prefixed (outcome Recovered).
+    virtual void on_recovery(const Step&, const ExogenousReport&) {}
+    /// Once, when the run has ended.
+    virtual void on_end(const Outcome&) {}
+};
+
+}  // namespace golem

@@ -1,0 +1,39 @@
+// A situation of a monitored run: the history of actions from s0, as
+// the fluent evaluator holds it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "golem/term.hpp"
+
+namespace golem {
+
+/// A situation (a history of actions from s0).  Cheap to copy.
+class Situation {
+public:
+    /// The actions from s0 on, oldest first, as writeq writes them.
+    std::vector<std::string> actions() const;
+    /// As the paper prints it: "do(move(i2,o3),do(move(f,n),s0))".
+    std::string to_string() const;
+    /// The situation as a do(A, S) term.
+    Term do_term() const;
+    /// Whether Condition (in program syntax, e.g. "on(r1, o2)") holds
+    /// here.  Throws ProgramError when it is not a condition of the
+    /// domain.
+    bool holds(const std::string& condition) const;
+
+    /// Internal: the evaluator's representation and its context.
+    Situation(Term situation, Term context) : situation_(std::move(situation)), context_(std::move(context)) {}
+    const Term& term() const noexcept { return situation_; }
+    const Term& context() const noexcept { return context_; }
+
+    friend bool operator==(const Situation& a, const Situation& b) { return a.situation_ == b.situation_; }
+    friend bool operator!=(const Situation& a, const Situation& b) { return !(a == b); }
+
+private:
+    Term situation_;
+    Term context_;
+};
+
+}  // namespace golem

@@ -1,0 +1,90 @@
+// What one monitored step did, and how a monitored run ended: the
+// explicit result types of golem::Monitor.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "golem/program.hpp"
+#include "golem/situation.hpp"
+#include "golem/term.hpp"
+
+namespace golem {
+
+/// Brave or cautious on-line interpretation (Section 3 of the paper).
+enum class Mode { Brave, Cautious };
+
+/// How fluents are evaluated.
+enum class Evaluator { Regression };
+
+/// What kind of program step Trans took.
+enum class StepKind { Action, Test };
+
+/// Where a monitored run stands.
+enum class Status {
+    Running,        ///< more steps to take
+    Completed,      ///< the program is final: it terminated
+    Stuck,          ///< no step the interpreter may commit to
+    Unrecoverable,  ///< a relevant disturbance no plan within the bound repairs
+    Stopped,        ///< request_stop() ended the run
+    Failed          ///< an executor reported failure or an error was raised
+};
+
+/// What the monitor made of the exogenous program after a step.
+enum class ExogenousOutcome {
+    None,           ///< nothing happened (noOp)
+    Irrelevant,     ///< the rest of the program still terminates
+    Recovered,      ///< relevant; a recovery plan was prefixed
+    Unrecoverable,  ///< relevant; no plan within the bound
+    Impossible      ///< the exogenous program cannot happen here; ignored
+};
+
+/// One Trans step the robot committed to.
+struct Step {
+    std::size_t number = 0;           ///< 1 for the first step of a run
+    StepKind kind = StepKind::Test;
+    std::optional<Term> action;       ///< the primitive action, for Action steps
+    Program program;                  ///< the program that remains after the step
+    Situation situation;              ///< the situation after the step
+};
+
+/// The exogenous program seen after a step and what the monitor did.
+struct ExogenousReport {
+    Program program;                  ///< as reported (noOp when nothing)
+    ExogenousOutcome outcome = ExogenousOutcome::None;
+    std::vector<Term> actions;        ///< the actions it performed, in order
+    std::vector<Term> plan;           ///< the recovery plan, when Recovered
+    Program next_program;             ///< what execution resumes with
+    Situation next_situation;         ///< where execution resumes
+    /// True when the disturbance mattered (Relevant of Section 4.2).
+    bool relevant() const noexcept {
+        return outcome == ExogenousOutcome::Recovered || outcome == ExogenousOutcome::Unrecoverable;
+    }
+};
+
+/// Everything one call of Monitor::step() did.
+struct StepResult {
+    Status status = Status::Running;          ///< Running, or how the run ended
+    std::optional<Step> step;                 ///< empty when no step was taken
+    std::optional<ExogenousReport> exogenous; ///< empty when no step was taken
+    std::string message;                      ///< why the run ended, if it did
+};
+
+/// How a whole monitored run ended.
+struct Outcome {
+    Status status = Status::Running;
+    std::size_t steps = 0;            ///< Trans steps taken
+    Program program;                  ///< the program left
+    Situation situation;              ///< the final situation
+    std::string message;              ///< a sentence for the user
+};
+
+/// "completed", "stuck", ... as in the JSONL trace.
+const char* to_string(Status status) noexcept;
+const char* to_string(Mode mode) noexcept;
+const char* to_string(Evaluator evaluator) noexcept;
+const char* to_string(ExogenousOutcome outcome) noexcept;
+
+}  // namespace golem

@@ -1,0 +1,65 @@
+#include "golem/exogenous.hpp"
+
+#include <fstream>
+#include <istream>
+#include <ostream>
+#include <string>
+
+#include "golem/error.hpp"
+
+namespace golem {
+
+namespace {
+
+std::string trimmed(const std::string& line) {
+    const auto first = line.find_first_not_of(" \t\r\n");
+    if (first == std::string::npos) return {};
+    const auto last = line.find_last_not_of(" \t\r\n");
+    return line.substr(first, last - first + 1);
+}
+
+bool is_comment_or_blank(const std::string& text) { return text.empty() || text[0] == '%' || text[0] == '#'; }
+
+}  // namespace
+
+ScriptedExogenous ScriptedExogenous::from_file(const Domain& domain, const std::filesystem::path& file) {
+    std::ifstream in(file);
+    if (!in) throw ExogenousError(file.string(), 0, "cannot read the exogenous file");
+    std::vector<Program> programs;
+    std::string line;
+    std::size_t number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        const std::string text = trimmed(line);
+        if (is_comment_or_blank(text)) continue;
+        try {
+            programs.push_back(Program::parse_exogenous(domain, text));
+        } catch (const ExogenousError& e) {
+            throw ExogenousError(file.string(), number, e.what());
+        }
+    }
+    if (in.bad()) throw ExogenousError(file.string(), number, "error while reading the exogenous file");
+    return ScriptedExogenous(std::move(programs));
+}
+
+Program ScriptedExogenous::next(const Domain& domain, const Situation&, std::size_t) {
+    if (next_ >= programs_.size()) return Program::no_op(domain);
+    return programs_[next_++];
+}
+
+Program InteractiveExogenous::next(const Domain& domain, const Situation&, std::size_t) {
+    for (;;) {
+        out_ << ">Enter: an exogenous program or noOp if none occurs." << std::endl;
+        std::string line;
+        if (!std::getline(in_, line)) return Program::no_op(domain);
+        const std::string text = trimmed(line);
+        if (text.empty()) continue;
+        try {
+            return Program::parse_exogenous(domain, text);
+        } catch (const ExogenousError& e) {
+            out_ << "Refused: " << e.what() << std::endl;
+        }
+    }
+}
+
+}  // namespace golem

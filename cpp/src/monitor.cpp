@@ -1,0 +1,218 @@
+#include "golem/monitor.hpp"
+
+#include "golem/error.hpp"
+#include "golem/runtime.hpp"
+#include "prolog.hpp"
+
+namespace golem {
+
+namespace {
+
+Term make_context(const Domain& domain, const MonitorOptions& options) {
+    Runtime::instance();
+    detail::Frame frame;
+    detail::Args a(2);
+    // [domain(M), mode(Mode), evaluator(E), max_recovery(N)]
+    term_t list = a[0];
+    PL_put_nil(list);
+    auto cons_option = [&](const char* name, term_t value) {
+        term_t option = PL_new_term_ref();
+        if (!PL_cons_functor(option, PL_new_functor(PL_new_atom(name), 1), value) || !PL_cons_list(list, option, list))
+            throw PrologError("cannot build monitor options");
+    };
+    term_t value = PL_new_term_ref();
+    if (!PL_put_int64(value, static_cast<int64_t>(options.max_recovery)))
+        throw PrologError("cannot build monitor options");
+    cons_option("max_recovery", value);
+    value = PL_new_term_ref();
+    detail::put_atom(value, to_string(options.evaluator));
+    cons_option("evaluator", value);
+    value = PL_new_term_ref();
+    detail::put_atom(value, to_string(options.mode));
+    cons_option("mode", value);
+    value = PL_new_term_ref();
+    detail::put_atom(value, domain.module());
+    cons_option("domain", value);
+    static predicate_t make = detail::predicate("golem_embedding", "golem_make_context", 2);
+    detail::call_det(make, a.base(), "making a monitor context");
+    return detail::record(a[1]);
+}
+
+Situation initial_situation(const Term& context) {
+    detail::Frame frame;
+    detail::Args a(2);
+    detail::put_term(a[0], context);
+    static predicate_t s0 = detail::predicate("golem_embedding", "golem_initial_situation", 2);
+    detail::call_det(s0, a.base(), "finding the initial situation");
+    return Situation(detail::record(a[1]), context);
+}
+
+bool functor_is(term_t t, const char* name, int arity) {
+    atom_t a = 0;
+    size_t n = 0;
+    return PL_get_name_arity(t, &a, &n) && n == static_cast<size_t>(arity) && std::string(PL_atom_chars(a)) == name;
+}
+
+term_t arg(int index, term_t t) {
+    term_t a = PL_new_term_ref();
+    _PL_get_arg(static_cast<size_t>(index), t, a);
+    return a;
+}
+
+std::vector<Term> record_list(term_t list) {
+    std::vector<Term> terms;
+    detail::for_each_element(list, [&](term_t element) { terms.push_back(detail::record(element)); });
+    return terms;
+}
+
+ExogenousOutcome outcome_of(term_t outcome) {
+    if (functor_is(outcome, "no_exogenous", 0)) return ExogenousOutcome::None;
+    if (functor_is(outcome, "irrelevant", 1)) return ExogenousOutcome::Irrelevant;
+    if (functor_is(outcome, "recovered", 3)) return ExogenousOutcome::Recovered;
+    if (functor_is(outcome, "unrecoverable", 1)) return ExogenousOutcome::Unrecoverable;
+    if (functor_is(outcome, "impossible", 0)) return ExogenousOutcome::Impossible;
+    throw PrologError("internal error: unknown monitor outcome " + detail::writeq(outcome));
+}
+
+}  // namespace
+
+Monitor::Monitor(Program program, MonitorOptions options)
+    : initial_program_(program),
+      program_(std::move(program)),
+      options_(options),
+      context_(make_context(program_.domain(), options_)),
+      situation_(initial_situation(context_)),
+      source_(std::make_shared<NoExogenous>()),
+      executor_(std::make_shared<SimulatedExecutor>()) {
+    if (program_.role() != ProgramRole::Robot) throw UsageError("a monitor runs a robot program, not an exogenous one");
+}
+
+Monitor::~Monitor() = default;
+
+void Monitor::set_exogenous_source(std::shared_ptr<ExogenousSource> source) {
+    source_ = source ? std::move(source) : std::make_shared<NoExogenous>();
+}
+
+void Monitor::set_executor(std::shared_ptr<ActionExecutor> executor) {
+    executor_ = executor ? std::move(executor) : std::make_shared<SimulatedExecutor>();
+}
+
+void Monitor::add_observer(std::shared_ptr<Observer> observer) {
+    if (observer) observers_.push_back(std::move(observer));
+}
+
+Outcome Monitor::outcome() const { return Outcome{status_, steps_, program_, situation_, message_}; }
+
+StepResult Monitor::finish(Status status, std::string message, StepResult result) {
+    status_ = status;
+    message_ = std::move(message);
+    result.status = status;
+    result.message = message_;
+    const Outcome end = outcome();
+    for (const auto& observer : observers_) observer->on_end(end);
+    return result;
+}
+
+StepResult Monitor::step() {
+    if (status_ != Status::Running) return StepResult{status_, std::nullopt, std::nullopt, message_};
+    if (stop_requested_.load()) return finish(Status::Stopped, "stopped on request", {});
+    Runtime::instance();
+    if (!started_) {
+        started_ = true;
+        for (const auto& observer : observers_) observer->on_start(*this);
+    }
+    try {
+        return take_step();
+    } catch (const Error& e) {
+        finish(Status::Failed, e.what(), {});
+        throw;
+    }
+}
+
+StepResult Monitor::take_step() {
+    const Domain& domain = program_.domain();
+    detail::Frame frame;
+    detail::Args step_args(4);
+    detail::put_term(step_args[0], program_.term());
+    detail::put_term(step_args[1], situation_.term());
+    detail::put_term(step_args[3], context_);
+    static predicate_t trans = detail::predicate("golem_embedding", "golem_step", 4);
+    detail::call_det(trans, step_args.base(), "a program step");
+    const term_t result = step_args[2];
+
+    if (functor_is(result, "final", 0)) return finish(Status::Completed, "the program terminated", {});
+    if (functor_is(result, "stuck", 0)) {
+        return finish(Status::Stuck,
+                      options_.mode == Mode::Cautious
+                          ? "no step of the program leads to a terminating execution"
+                          : "no step of the program is possible (the brave interpreter reached a dead end)",
+                      {});
+    }
+
+    // step(Kind, Prog1, S1)
+    const term_t kind = arg(1, result);
+    Step step{++steps_,
+              functor_is(kind, "test", 0) ? StepKind::Test : StepKind::Action,
+              std::nullopt,
+              Program(domain, detail::record(arg(2, result)), ProgramRole::Robot),
+              Situation(detail::record(arg(3, result)), context_)};
+    if (step.kind == StepKind::Action) step.action = detail::record(arg(1, kind));
+
+    StepResult out{Status::Running, step, std::nullopt, {}};
+    if (step.action) {
+        const ExecutionResult done = executor_->execute(*step.action, situation_, step.situation);
+        if (!done.ok) {
+            program_ = step.program;
+            situation_ = step.situation;
+            for (const auto& observer : observers_) observer->on_step(step);
+            return finish(Status::Failed, "the executor could not perform " + step.action->to_string() +
+                                              (done.message.empty() ? "" : ": " + done.message), out);
+        }
+    }
+    for (const auto& observer : observers_) observer->on_step(step);
+
+    const Program exogenous = source_->next(domain, step.situation, step.number);
+    detail::Args monitor_args(5);
+    detail::put_term(monitor_args[0], exogenous.term());
+    detail::put_term(monitor_args[1], step.program.term());
+    detail::put_term(monitor_args[2], step.situation.term());
+    detail::put_term(monitor_args[4], context_);
+    static predicate_t monitor = detail::predicate("golem_embedding", "golem_monitor", 5);
+    detail::call_det(monitor, monitor_args.base(), "the monitor");
+    // monitored(Outcome, Prog1, S1, ExoActions)
+    const term_t monitored = monitor_args[3];
+    const term_t outcome_term = arg(1, monitored);
+    const ExogenousOutcome outcome = outcome_of(outcome_term);
+
+    ExogenousReport report{exogenous, outcome, record_list(arg(4, monitored)), {}, step.program, step.situation};
+    if (outcome == ExogenousOutcome::Recovered) report.plan = record_list(arg(2, outcome_term));
+    if (outcome == ExogenousOutcome::Unrecoverable) {
+        report.next_situation = Situation(detail::record(arg(1, outcome_term)), context_);
+    } else {
+        report.next_program = Program(domain, detail::record(arg(2, monitored)), ProgramRole::Robot);
+        report.next_situation = Situation(detail::record(arg(3, monitored)), context_);
+    }
+    program_ = report.next_program;
+    situation_ = report.next_situation;
+    out.exogenous = report;
+
+    for (const auto& observer : observers_) observer->on_exogenous(step, report);
+    if (outcome == ExogenousOutcome::Recovered)
+        for (const auto& observer : observers_) observer->on_recovery(step, report);
+    if (outcome == ExogenousOutcome::Unrecoverable) {
+        return finish(Status::Unrecoverable,
+                      "after the exogenous program " + exogenous.to_string() +
+                          " the program can no longer terminate, and no recovery plan of at most " +
+                          std::to_string(options_.max_recovery) + " actions repairs it",
+                      out);
+    }
+    return out;
+}
+
+Outcome Monitor::run() {
+    while (step().status == Status::Running) {
+    }
+    return outcome();
+}
+
+}  // namespace golem

@@ -1,0 +1,116 @@
+#include "golem/trace.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+
+#include "golem/monitor.hpp"
+
+namespace golem {
+
+namespace {
+
+using nlohmann::json;
+
+json strings(const std::vector<Term>& terms) {
+    json list = json::array();
+    for (const auto& t : terms) list.push_back(t.to_string());
+    return list;
+}
+
+json strings(const std::vector<std::string>& texts) { return json(texts); }
+
+void emit(std::ostream& out, const json& event) {
+    out << event.dump(-1, ' ', false, json::error_handler_t::replace) << '\n';
+    out.flush();
+}
+
+}  // namespace
+
+void TextTrace::on_step(const Step& step) {
+    out_ << "Program state = " << step.program.paper_text() << '\n'
+         << "Current situation: " << step.situation.to_string() << '\n';
+    out_.flush();
+}
+
+void TextTrace::on_exogenous(const Step&, const ExogenousReport& report) {
+    if (echo_) {
+        out_ << ">Enter: an exogenous program or noOp if none occurs.\n"
+             << "    " << report.program.paper_text() << ".\n";
+    }
+    switch (report.outcome) {
+        case ExogenousOutcome::None: break;
+        case ExogenousOutcome::Irrelevant:
+            out_ << "No recovery necessary. Proceeding with the next step of program.\n";
+            break;
+        case ExogenousOutcome::Recovered:
+            out_ << "Start recovering...\n"
+                 << "New program = " << report.next_program.paper_text() << '\n';
+            break;
+        case ExogenousOutcome::Unrecoverable: out_ << "Start recovering...\n"; break;
+        case ExogenousOutcome::Impossible:
+            out_ << "The exogenous program " << report.program.paper_text()
+                 << " cannot happen in the current situation; ignored.\n";
+            break;
+    }
+    out_.flush();
+}
+
+void TextTrace::on_end(const Outcome& outcome) {
+    switch (outcome.status) {
+        case Status::Completed:
+            out_ << "Program completed after " << outcome.steps << " steps.\n";
+            break;
+        case Status::Stuck: out_ << "Stuck: " << outcome.message << ".\n"; break;
+        case Status::Unrecoverable: out_ << "Unrecoverable: " << outcome.message << ".\n"; break;
+        case Status::Stopped: out_ << "Stopped: " << outcome.message << ".\n"; break;
+        case Status::Failed: out_ << "Error: " << outcome.message << '\n'; break;
+        case Status::Running: break;
+    }
+    out_ << "Final situation: " << outcome.situation.to_string() << '\n';
+    out_.flush();
+}
+
+void JsonlTrace::on_start(const Monitor& monitor) {
+    emit(out_, {{"event", "start"},
+                {"domain", domain_name_},
+                {"mode", to_string(monitor.options().mode)},
+                {"evaluator", to_string(monitor.options().evaluator)},
+                {"max_recovery", monitor.options().max_recovery},
+                {"program", monitor.initial_program().to_string()}});
+}
+
+void JsonlTrace::on_step(const Step& step) {
+    emit(out_, {{"event", "step"},
+                {"n", step.number},
+                {"kind", step.kind == StepKind::Action ? "action" : "test"},
+                {"action", step.action ? json(step.action->to_string()) : json(nullptr)},
+                {"program", step.program.to_string()},
+                {"situation", strings(step.situation.actions())}});
+}
+
+void JsonlTrace::on_exogenous(const Step& step, const ExogenousReport& report) {
+    emit(out_, {{"event", "exogenous"},
+                {"n", step.number},
+                {"program", report.program.to_string()},
+                {"actions", strings(report.actions)},
+                {"relevant", report.relevant()},
+                {"outcome", to_string(report.outcome)}});
+}
+
+void JsonlTrace::on_recovery(const Step& step, const ExogenousReport& report) {
+    emit(out_, {{"event", "recovery"},
+                {"n", step.number},
+                {"plan", strings(report.plan)},
+                {"program", report.next_program.to_string()}});
+}
+
+void JsonlTrace::on_end(const Outcome& outcome) {
+    emit(out_, {{"event", "end"},
+                {"status", to_string(outcome.status)},
+                {"situation", strings(outcome.situation.actions())},
+                {"steps", outcome.steps},
+                {"message", outcome.message}});
+}
+
+}  // namespace golem

@@ -1,0 +1,15 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_executable(golem_tests
+  main.cpp
+  support/prolog_test.cpp)
+target_include_directories(golem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(golem_tests PRIVATE golem::golem Catch2::Catch2 swipl::libswipl nlohmann_json::nlohmann_json)
+target_compile_definitions(golem_tests PRIVATE
+  GOLEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GOLEM_CLI="$<TARGET_FILE:golem-cli>"
+  GOLEM_SWIPL="${SWIPL_EXECUTABLE}")
+golem_strict_warnings(golem_tests)
+add_dependencies(golem_tests golem-cli)
+catch_discover_tests(golem_tests)
