@@ -10,7 +10,8 @@ namespace golem {
 
 namespace {
 
-using nlohmann::json;
+// Keys stay in the order written, so every line starts with its event.
+using json = nlohmann::ordered_json;
 
 json strings(const std::vector<Term>& terms) {
     json list = json::array();

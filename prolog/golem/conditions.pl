@@ -6,8 +6,9 @@
     a fluent (primitive or defined, asked of the evaluator with the
     situation added) or a situation-independent predicate of the domain
     (such as the letter predicates m(B)), called as it stands.  Negation
-    is Prolog's negation as failure, so the closed-world assumption of
-    the paper's implementation (end of Section 3) holds here too.
+    is Prolog's negation as failure, applied after pushing neg inwards
+    as Reiter's Golog does, so the closed-world assumption of the paper's
+    implementation (end of Section 3) holds here too.
 */
 :- module(golem_conditions,
           [ holds/3,                  % +Condition, +S, +Ctx
@@ -40,15 +41,40 @@ holds_condition(P => Q, S, Ctx) :-
 holds_condition(P <=> Q, S, Ctx) :-
     holds((P => Q) & (Q => P), S, Ctx).
 holds_condition(neg(P), S, Ctx) :-
-    \+ holds(P, S, Ctx).
+    holds_negation(P, S, Ctx).
 holds_condition(some(V, P), S, Ctx) :-
     substitute(V, _, P, P1),
     holds(P1, S, Ctx).
 holds_condition(all(V, P), S, Ctx) :-
-    \+ holds(some(V, neg(P)), S, Ctx).
+    holds(neg(some(V, neg(P))), S, Ctx).
 holds_condition(Atom, S, Ctx) :-
     \+ connective(Atom),
     holds_atom(Atom, S, Ctx).
+
+%!  holds_negation(+Condition, +S, +Ctx) is nondet.
+%
+%   neg(Condition) holds in S.  As in Reiter's Golog, negation is pushed
+%   through the connectives (the Lloyd-Topor transformations) so that
+%   negation as failure is applied only to atoms and to some(V, P), where
+%   the variables it must not bind are already bound: all(x, item(x) =>
+%   has(x)) becomes neg(some(x, item(x) & neg(has(x)))).
+holds_negation(P & Q, S, Ctx) :-
+    holds(neg(P) v neg(Q), S, Ctx).
+holds_negation(P v Q, S, Ctx) :-
+    holds(neg(P) & neg(Q), S, Ctx).
+holds_negation(P => Q, S, Ctx) :-
+    holds(P & neg(Q), S, Ctx).
+holds_negation(P <=> Q, S, Ctx) :-
+    holds(neg((P => Q) & (Q => P)), S, Ctx).
+holds_negation(neg(P), S, Ctx) :-
+    holds(P, S, Ctx).
+holds_negation(all(V, P), S, Ctx) :-
+    holds(some(V, neg(P)), S, Ctx).
+holds_negation(some(V, P), S, Ctx) :-
+    \+ holds(some(V, P), S, Ctx).
+holds_negation(Atom, S, Ctx) :-
+    \+ connective(Atom),
+    \+ holds_atom(Atom, S, Ctx).
 
 %!  connective(?Condition) is nondet.
 %

@@ -53,8 +53,11 @@ load_domain(File, Module, Warnings) :-
     prepare_domain(Module),
     check_domain(Path, Module).
 
-plural(1, '') :- !.
-plural(_, s).
+plural(N, Suffix) :-
+    (   N =:= 1
+    ->  Suffix = ''
+    ;   Suffix = s
+    ).
 
 readable_domain_file(File, Path) :-
     (   absolute_file_name(File, Path0, [access(read), file_errors(fail)]),
@@ -81,8 +84,18 @@ user:message_hook(Message, Kind, Lines) :-
     memberchk(Kind, [error, warning]),
     collecting(_),
     message_location(Message, File, Line),
-    lines_text(Lines, Text),
+    located_message_text(Message, Lines, Text),
     assertz(collected(Kind, File, Line, Text)).
+
+%   The text of a message without the location it starts with (the
+%   location is reported on its own).
+located_message_text(error(syntax_error(What), file(_, _, LinePos, _)), _, Text) :-
+    !,
+    message_text(error(syntax_error(What), _), Detail),
+    Column is LinePos + 1,
+    format(string(Text), "~w (column ~d)", [Detail, Column]).
+located_message_text(_, Lines, Text) :-
+    lines_text(Lines, Text).
 
 message_location(error(_, file(File, Line, _, _)), File, Line) :- !.
 message_location(_, File, Line) :-

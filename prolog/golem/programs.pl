@@ -176,12 +176,13 @@ role_noun(robot, "action or procedure").
 role_noun(exogenous, "exogenous action").
 
 similar_arity(Domain, Role, Name, Arity, Known) :-
-    findall(Name/A,
+    findall(Spec,
             ( between(0, 8, A), A =\= Arity,
               functor(P, Name, A),
-              ( domain_action(Domain, Role, P)
-              ; Role == robot, is_procedure(Domain, P)
-              )
+              once(( domain_action(Domain, Role, P)
+                   ; Role == robot, is_procedure(Domain, P)
+                   )),
+              format(atom(Spec), "~w/~d", [Name, A])
             ),
             Found),
     Found \== [],

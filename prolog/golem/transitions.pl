@@ -103,9 +103,10 @@ test_holds(C, S, Ctx) :-
 
 %!  condition_holds(+Condition, +S, +Ctx) is semidet.
 %
-%   The condition of if and while: true or false in S, not a generator.
+%   The condition of if and while: true or false in S, not a generator,
+%   so it binds nothing (the loop's condition is asked afresh each time).
 condition_holds(C, S, Ctx) :-
-    once(holds(C, S, Ctx)).
+    \+ \+ holds(C, S, Ctx).
 
 %!  program_construct(?Prog) is nondet.
 %

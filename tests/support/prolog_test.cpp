@@ -1,1 +1,138 @@
+#include "support/prolog_test.hpp"
 
+#include <SWI-Prolog.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include "golem/runtime.hpp"
+
+namespace golem_test {
+
+namespace {
+
+std::string text(term_t t) {
+    char* s = nullptr;
+    size_t len = 0;
+    if (!PL_get_nchars(t, &len, &s, CVT_ATOM | CVT_STRING | BUF_STACK | REP_UTF8)) return {};
+    return std::string(s, len);
+}
+
+void put_text(term_t t, const std::string& s) {
+    if (!PL_put_chars(t, PL_STRING | REP_UTF8, s.size(), s.data())) throw std::runtime_error("put_text");
+}
+
+void put_atom(term_t t, const std::string& s) {
+    if (!PL_put_chars(t, PL_ATOM | REP_UTF8, s.size(), s.data())) throw std::runtime_error("put_atom");
+}
+
+/// Discards everything a test query made when it goes out of scope.
+struct Frame {
+    fid_t fid = PL_open_foreign_frame();
+    Frame() = default;
+    Frame(const Frame&) = delete;
+    Frame& operator=(const Frame&) = delete;
+    ~Frame() { PL_discard_foreign_frame(fid); }
+};
+
+/// Runs Module:Name(args) once; throws with Prolog's message on error.
+bool call(const char* name, int arity, term_t args) {
+    predicate_t pred = PL_predicate(name, arity, "golem_testing");
+    qid_t q = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_NODEBUG, pred, args);
+    const int ok = PL_next_solution(q);
+    std::string error;
+    if (!ok) {
+        if (term_t ex = PL_exception(q)) {
+            char* s = nullptr;
+            error = PL_get_chars(ex, &s, CVT_WRITEQ | BUF_STACK) ? s : "unprintable Prolog exception";
+        }
+    }
+    PL_cut_query(q);
+    if (!error.empty()) throw std::runtime_error("Prolog error in test query: " + error);
+    return ok != 0;
+}
+
+void load_helpers() {
+    static const bool loaded = [] {
+        golem::Runtime::instance();
+        Frame frame;
+        term_t a = PL_new_term_refs(1);
+        put_atom(a, source_path("tests/support/testing.pl"));
+        predicate_t use_module = PL_predicate("use_module", 1, "user");
+        qid_t q = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_NODEBUG, use_module, a);
+        const int ok = PL_next_solution(q);
+        PL_close_query(q);
+        if (!ok) throw std::runtime_error("cannot load tests/support/testing.pl");
+        return true;
+    }();
+    (void)loaded;
+}
+
+}  // namespace
+
+std::string source_path(const std::string& relative) { return std::string(GOLEM_SOURCE_DIR) + "/" + relative; }
+
+golem::Domain blocks() { return golem::Domain::load(source_path("domains/blocks/blocks.pl")); }
+golem::Domain toy() { return golem::Domain::load(source_path("tests/domains/toy.pl")); }
+
+std::vector<std::string> solutions(const golem::Domain& domain, const std::string& templ, const std::string& goal,
+                                   const std::string& options) {
+    load_helpers();
+    golem::Runtime::instance();
+    Frame frame;
+    term_t a = PL_new_term_refs(5);
+    put_atom(a, domain.module());
+    put_text(a + 1, templ + ", " + goal);
+    put_text(a + 2, options);
+    std::vector<std::string> result;
+    if (call("test_solutions", 5, a)) {
+        term_t tail = PL_copy_term_ref(a + 4);
+        term_t head = PL_new_term_ref();
+        while (PL_get_list(tail, head, tail)) result.push_back(text(head));
+    }
+    return result;
+}
+
+bool same_term(const golem::Domain& domain, const std::string& actual, const std::string& expected) {
+    load_helpers();
+    golem::Runtime::instance();
+    Frame frame;
+    term_t a = PL_new_term_refs(3);
+    put_atom(a, domain.module());
+    put_text(a + 1, actual);
+    put_text(a + 2, expected);
+    return call("test_variant", 3, a);
+}
+
+bool same_terms(const golem::Domain& domain, const std::vector<std::string>& actual,
+                const std::vector<std::string>& expected) {
+    if (actual.size() != expected.size()) return false;
+    for (std::size_t i = 0; i < actual.size(); ++i)
+        if (!same_term(domain, actual[i], expected[i])) return false;
+    return true;
+}
+
+CommandResult run_command(const std::string& command) {
+    CommandResult result;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) return result;
+    std::array<char, 4096> buffer{};
+    size_t n = 0;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
+    const int status = pclose(pipe);
+    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+}  // namespace golem_test
+
+namespace golem_test {
+std::string joined(const std::vector<std::string>& texts) {
+    std::string out;
+    for (const auto& t : texts) out += "  " + t + "\n";
+    return out;
+}
+}  // namespace golem_test

@@ -1,0 +1,64 @@
+// Test support: paths into the source tree, and Prolog queries on the
+// semantics with results compared as terms.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "golem/domain.hpp"
+
+namespace golem_test {
+
+/// A path under the source tree (e.g. "domains/blocks/blocks.pl").
+std::string source_path(const std::string& relative);
+
+/// The blocks world of the paper and the toy domain of the tests.
+golem::Domain blocks();
+golem::Domain toy();
+
+/// The instances of `templ` for every solution of `goal`, in order, as
+/// writeq writes them.  `goal` may use the variable Ctx, bound to a
+/// context for `domain` with the given options (a Prolog list).
+std::vector<std::string> solutions(const golem::Domain& domain, const std::string& templ, const std::string& goal,
+                                   const std::string& options = "[]");
+
+/// Whether `actual` and `expected` are texts of the same term (up to
+/// variable names), read with the domain's operators.
+bool same_term(const golem::Domain& domain, const std::string& actual, const std::string& expected);
+
+/// Whether two lists of term texts are element by element the same terms.
+bool same_terms(const golem::Domain& domain, const std::vector<std::string>& actual,
+                const std::vector<std::string>& expected);
+
+/// Runs a shell command, returning its stdout and exit status.
+struct CommandResult {
+    int status = -1;
+    std::string out;
+};
+CommandResult run_command(const std::string& command);
+
+}  // namespace golem_test
+
+namespace golem_test {
+/// The texts, one per line, for failure messages.
+std::string joined(const std::vector<std::string>& texts);
+}  // namespace golem_test
+
+/// Checks that a list of term texts is, in order, the expected terms.
+#define CHECK_TERMS(domain, actual, ...)                                   \
+    do {                                                                   \
+        const std::vector<std::string> actual_terms_ = (actual);           \
+        const std::vector<std::string> expected_terms_ = __VA_ARGS__;      \
+        INFO("actual:\n" << golem_test::joined(actual_terms_));            \
+        CHECK(golem_test::same_terms(domain, actual_terms_, expected_terms_)); \
+    } while (0)
+
+/// Checks that one term text is the expected term.
+#define CHECK_TERM(domain, actual, expected)                               \
+    do {                                                                   \
+        const std::string actual_term_ = (actual);                         \
+        INFO("actual: " << actual_term_);                                  \
+        CHECK(golem_test::same_term(domain, actual_term_, expected));      \
+    } while (0)

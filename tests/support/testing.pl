@@ -1,0 +1,38 @@
+/*  golem_testing: Prolog-side helpers of the C++ test suite.
+
+    Goals in tests are written with the semantics' predicates (trans/5,
+    final/3, holds/3, offline/4, ...) and may mention the variable Ctx,
+    which is bound to a context for the domain under test.
+*/
+:- module(golem_testing, [test_solutions/5, test_variant/3]).
+
+:- initialization(see_semantics).
+
+see_semantics :-
+    forall(member(M, [golem_syntax, golem_context, golem_evaluator, golem_conditions,
+                      golem_transitions, golem_interpreters, golem_monitor,
+                      golem_recovery, golem_programs]),
+           add_import_module(golem_testing, M, end)).
+
+%!  test_solutions(+Domain, +Text, +OptionsText, -Count, -Solutions) is det.
+%
+%   Text is "Template, Goal"; Solutions are the instances of Template
+%   for each solution of Goal, as writeq strings, in order.
+test_solutions(Domain, Text, OptionsText, Count, Solutions) :-
+    format(string(Wrapped), "t(~w)", [Text]),
+    term_string(t(Template, Goal), Wrapped, [module(Domain), variable_names(Names)]),
+    term_string(Options, OptionsText, [module(Domain)]),
+    (   memberchk('Ctx'=Ctx, Names)
+    ->  golem_context([domain(Domain)|Options], Ctx)
+    ;   true
+    ),
+    findall(String, (call(Goal), format(string(String), "~q", [Template])), Solutions),
+    length(Solutions, Count).
+
+%!  test_variant(+Domain, +ActualText, +ExpectedText) is semidet.
+%
+%   The two texts denote variant terms (equal up to variable names).
+test_variant(Domain, ActualText, ExpectedText) :-
+    term_string(Actual, ActualText, [module(Domain)]),
+    term_string(Expected, ExpectedText, [module(Domain)]),
+    Actual =@= Expected.
