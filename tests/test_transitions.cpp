@@ -20,7 +20,7 @@ TEST_CASE("nil has no transition and is final", "[trans]") {
     CHECK(is_final("nil"));
 }
 
-TEST_CASE("a primitive action steps to nil in do(a, s) when possible", "[trans]") {
+TEST_CASE("a primitive action steps to nil in do(a S) when possible", "[trans]") {
     const auto toy = golem_test::toy();
     CHECK_TERMS(toy, transitions("a"), {"nil-do(a,s0)"});
     CHECK_FALSE(is_final("a"));
@@ -37,7 +37,7 @@ TEST_CASE("a test steps to nil without changing the situation when it holds", "[
     CHECK_FALSE(is_final("?(count(0))"));
 }
 
-TEST_CASE("a sequence steps in its first part, or in its second once the first is final", "[trans]") {
+TEST_CASE("a sequence steps in its first part or in its second once the first is final", "[trans]") {
     const auto toy = golem_test::toy();
     CHECK_TERMS(toy, transitions("a : b"), {"(nil : b)-do(a,s0)"});
     CHECK_TERMS(toy, transitions("nil : a"), {"nil-do(a,s0)"});
@@ -48,7 +48,7 @@ TEST_CASE("a sequence steps in its first part, or in its second once the first i
     CHECK_FALSE(is_final("nil : a"));
 }
 
-TEST_CASE("a choice steps as either branch, first branch first", "[trans]") {
+TEST_CASE("a choice steps as either branch with the first branch first", "[trans]") {
     const auto toy = golem_test::toy();
     CHECK_TERMS(toy, transitions("(put(x2) | a)"), {"nil-do(put(x2),s0)", "nil-do(a,s0)"});
     CHECK(is_final("(a | nil)"));
@@ -80,7 +80,7 @@ TEST_CASE("star repeats its body zero or more times", "[trans]") {
     CHECK_TERMS(toy, transitions("star(b)"), {});
 }
 
-TEST_CASE("if steps in the branch its condition selects, without a step of its own", "[trans]") {
+TEST_CASE("if steps in the branch its condition selects without a step of its own", "[trans]") {
     const auto toy = golem_test::toy();
     CHECK_TERMS(toy, transitions("if(count(0), a, put(x1))"), {"nil-do(a,s0)"});
     CHECK_TERMS(toy, transitions("if(count(0), a, put(x1))", "do(a,s0)"), {"nil-do(put(x1),do(a,s0))"});
@@ -88,7 +88,7 @@ TEST_CASE("if steps in the branch its condition selects, without a step of its o
     CHECK_FALSE(is_final("if(count(1), nil, a)"));
 }
 
-TEST_CASE("while steps in its body while its condition holds, and is final when it does not", "[trans]") {
+TEST_CASE("while steps in its body while its condition holds and is final when it does not", "[trans]") {
     const auto toy = golem_test::toy();
     CHECK_TERMS(toy, transitions("while(count(0), a)"), {"(nil : while(count(0), a))-do(a,s0)"});
     CHECK(transitions("while(count(0), a)", "do(a,s0)").empty());
