@@ -258,6 +258,9 @@ check_condition_atom(Atom, Domain) :-
     (   \+ callable(Atom)
     ->  format(string(Msg), "~q is not a condition", [Atom]),
         golem_throw(program, Msg)
+    ;   Atom = _:_
+    ->  format(string(Msg), "~q calls into another module: conditions may use only the domain's fluents and predicates", [Atom]),
+        golem_throw(program, Msg)
     ;   is_fluent(Domain, Atom)
     ->  true
     ;   comparison(Atom)

@@ -1,0 +1,2 @@
+% No primitive actions.
+poss(a, _).

@@ -1,0 +1,3 @@
+primitive_action(a).
+poss(a, _).
+:- no_such_predicate(1).

@@ -1,0 +1,4 @@
+primitive_action(a).
+poss(a, _).
+
+proc(p, a : b).
