@@ -27,3 +27,6 @@ add_executable(golem-cli cli/main.cpp)
 set_target_properties(golem-cli PROPERTIES OUTPUT_NAME golem)
 target_link_libraries(golem-cli PRIVATE golem::golem CLI11::CLI11)
 golem_strict_warnings(golem-cli)
+
+install(TARGETS golem-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/prolog/ DESTINATION ${CMAKE_INSTALL_DATADIR}/golem/prolog)

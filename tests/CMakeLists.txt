@@ -21,3 +21,9 @@ target_compile_definitions(golem_tests PRIVATE
 golem_strict_warnings(golem_tests)
 add_dependencies(golem_tests golem-cli)
 catch_discover_tests(golem_tests)
+
+# The installed CLI, moved away from the build tree, still finds its
+# Prolog sources.
+add_test(NAME installed_cli_finds_its_prolog_sources
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_cli.cmake)

@@ -1,0 +1,25 @@
+# Installs golem into a fresh prefix, moves it elsewhere, and runs the
+# Section 5.2 trace with the installed binary: the Prolog sources must be
+# found beside it, not in the build or source tree.
+#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P installed_cli.cmake
+file(REMOVE_RECURSE ${WORK_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/staging
+                RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed: ${rc}")
+endif()
+file(RENAME ${WORK_DIR}/staging ${WORK_DIR}/moved)
+file(COPY ${SOURCE_DIR}/domains/blocks/blocks.pl ${SOURCE_DIR}/domains/blocks/paper-5.2.exo
+     DESTINATION ${WORK_DIR}/data)
+execute_process(COMMAND ${WORK_DIR}/moved/bin/golem run blocks.pl --exo paper-5.2.exo --trace jsonl
+                WORKING_DIRECTORY ${WORK_DIR}/data
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the installed golem failed (${rc}): ${err}")
+endif()
+if(NOT out MATCHES "\"plan\":\\[\"moveToTable\\(r2\\)\",\"moveToTable\\(r1\\)\",\"moveToTable\\(a1\\)\"\\]")
+  message(FATAL_ERROR "the installed golem did not produce the paper's second recovery:\n${out}")
+endif()
+if(NOT out MATCHES "\"status\":\"completed\"")
+  message(FATAL_ERROR "the installed golem's run did not complete:\n${out}")
+endif()
