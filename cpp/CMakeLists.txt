@@ -1,9 +1,12 @@
 # The golem library (runtime, facade, traces) and the golem CLI.
 add_library(golem
+  src/adversary.cpp
+  src/build.cpp
   src/domain.cpp
   src/error.cpp
   src/exogenous.cpp
   src/monitor.cpp
+  src/observed_fluents.cpp
   src/program.cpp
   src/prolog.cpp
   src/runtime.cpp

@@ -4,13 +4,20 @@ include(Catch)
 add_executable(golem_tests
   main.cpp
   support/prolog_test.cpp
+  test_build.cpp
   test_cli.cpp
   test_conditions.cpp
   test_domain_loading.cpp
+  test_errors.cpp
   test_interpreters.cpp
   test_monitor.cpp
+  test_observed_fluents.cpp
   test_paper_trace.cpp
   test_programs.cpp
+  test_queue_exogenous.cpp
+  test_random_adversary.cpp
+  test_stepping.cpp
+  test_threads.cpp
   test_transitions.cpp)
 target_include_directories(golem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(golem_tests PRIVATE golem::golem Catch2::Catch2 swipl::libswipl nlohmann_json::nlohmann_json)

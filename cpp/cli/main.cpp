@@ -2,9 +2,11 @@
 // Giacomo, Reiter & Soutchanski (KR'98).  See DESIGN.md, "The run contract".
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "golem/golem.hpp"
@@ -23,6 +25,9 @@ struct RunOptions {
     std::string evaluator = "regression";
     std::string trace = "text";
     std::size_t max_recovery = golem::MonitorOptions{}.max_recovery;
+    std::optional<std::uint64_t> adversary_seed;
+    double adversary_rate = 0.25;
+    std::size_t adversary_length = 3;
 };
 
 void print_warnings(const golem::Domain& domain) {
@@ -66,16 +71,26 @@ int run(const RunOptions& o) {
 
     golem::Monitor monitor(program, options);
     const bool jsonl = o.trace == "jsonl";
-    if (!o.exo_file.empty()) {
+    std::string source = "none";
+    if (o.adversary_seed) {
+        monitor.set_exogenous_source(
+            std::make_shared<golem::RandomAdversary>(*o.adversary_seed, o.adversary_rate, o.adversary_length));
+        std::ostringstream description;
+        description << "adversary(seed=" << *o.adversary_seed << ",rate=" << o.adversary_rate
+                    << ",length=" << o.adversary_length << ")";
+        source = description.str();
+    } else if (!o.exo_file.empty()) {
+        source = "exo(" + o.exo_file + ")";
         monitor.set_exogenous_source(
             std::make_shared<golem::ScriptedExogenous>(golem::ScriptedExogenous::from_file(domain, o.exo_file)));
     } else if (o.interactive) {
         // With a JSONL trace on stdout, the prompt goes to stderr.
         monitor.set_exogenous_source(
             std::make_shared<golem::InteractiveExogenous>(std::cin, jsonl ? std::cerr : std::cout));
+        source = "interactive";
     }
     if (jsonl)
-        monitor.add_observer(std::make_shared<golem::JsonlTrace>(std::cout, o.domain));
+        monitor.add_observer(std::make_shared<golem::JsonlTrace>(std::cout, o.domain, source));
     else
         monitor.add_observer(std::make_shared<golem::TextTrace>(std::cout, !o.interactive));
     return exit_status(monitor.run().status);
@@ -114,6 +129,19 @@ int main(int argc, char** argv) {
     auto* interactive = run_command->add_flag("--interactive", o.interactive,
                                               "Ask for each exogenous program at the paper's prompt on stdin");
     exo->excludes(interactive);
+    auto* adversary = run_command->add_option("--adversary", o.adversary_seed,
+                                              "Run against a seeded random adversary instead of --exo/--interactive");
+    adversary->excludes(exo)->excludes(interactive);
+    run_command->add_option("--adversary-rate", o.adversary_rate,
+                            "Probability that the adversary acts after a step")
+        ->check(CLI::Range(0.0, 1.0))
+        ->needs(adversary)
+        ->capture_default_str();
+    run_command->add_option("--adversary-length", o.adversary_length,
+                            "Most actions in one adversary program")
+        ->check(CLI::PositiveNumber)
+        ->needs(adversary)
+        ->capture_default_str();
     run_command->add_option("--evaluator", o.evaluator, "Fluent evaluator: regression (the paper's)")
         ->check(CLI::IsMember({"regression"}))
         ->capture_default_str();

@@ -47,6 +47,29 @@ Program ScriptedExogenous::next(const Domain& domain, const Situation&, std::siz
     return programs_[next_++];
 }
 
+void QueueExogenous::push(Program program) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.push_back(std::move(program));
+}
+
+void QueueExogenous::push(const Domain& domain, std::string_view text) {
+    push(Program::parse_exogenous(domain, text));  // parsed before the lock: a bad entry adds nothing
+}
+
+std::size_t QueueExogenous::pending() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pending_.size();
+}
+
+Program QueueExogenous::next(const Domain& domain, const Situation&, std::size_t) {
+    std::vector<Program> taken;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        taken.swap(pending_);
+    }
+    return Program::sequence(domain, taken);
+}
+
 Program InteractiveExogenous::next(const Domain& domain, const Situation&, std::size_t) {
     for (;;) {
         out_ << ">Enter: an exogenous program or noOp if none occurs." << std::endl;

@@ -44,6 +44,23 @@ Program Program::no_op(const Domain& domain) {
     return Program(domain, detail::record(t), ProgramRole::Exogenous);
 }
 
+Program Program::sequence(const Domain& domain, const std::vector<Program>& programs) {
+    Runtime::instance();
+    detail::Frame frame;
+    detail::Args a(2);
+    term_t list = a[0];
+    PL_put_nil(list);
+    term_t element = PL_new_term_ref();
+    for (auto p = programs.rbegin(); p != programs.rend(); ++p) {
+        if (p->role() != ProgramRole::Exogenous) throw UsageError("Program::sequence takes exogenous programs");
+        detail::put_term(element, p->term());
+        if (!PL_cons_list(list, element, list)) throw PrologError("cannot build a list of programs");
+    }
+    static predicate_t sequence = detail::predicate("golem_embedding", "golem_sequence_programs", 2);
+    detail::call_det(sequence, a.base(), "sequencing programs");
+    return Program(domain, detail::record(a[1]), ProgramRole::Exogenous);
+}
+
 Program Program::from_term(const Domain& domain, const Term& term, ProgramRole role) {
     Runtime::instance();
     detail::Frame frame;

@@ -73,12 +73,14 @@ void TextTrace::on_end(const Outcome& outcome) {
 }
 
 void JsonlTrace::on_start(const Monitor& monitor) {
-    emit(out_, {{"event", "start"},
-                {"domain", domain_name_},
-                {"mode", to_string(monitor.options().mode)},
-                {"evaluator", to_string(monitor.options().evaluator)},
-                {"max_recovery", monitor.options().max_recovery},
-                {"program", monitor.initial_program().to_string()}});
+    json event{{"event", "start"},
+               {"domain", domain_name_},
+               {"mode", to_string(monitor.options().mode)},
+               {"evaluator", to_string(monitor.options().evaluator)},
+               {"program", monitor.initial_program().to_string()},
+               {"max_recovery", monitor.options().max_recovery}};
+    if (!source_.empty()) event["exogenous_source"] = source_;
+    emit(out_, event);
 }
 
 void JsonlTrace::on_step(const Step& step) {

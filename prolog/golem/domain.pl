@@ -19,12 +19,15 @@
 
 :- use_module(syntax).
 :- use_module(programs).
+:- use_module(observation).
 :- use_module(library(lists)).
 :- use_module(library(error)).
 
 :- thread_local
     collecting/1,                     % collecting(Module) while loading
-    collected/4.                      % collected(Kind, File, Line, Text)
+    collected/4,                      % collected(Kind, File, Line, Text)
+    scanned_fluent/3,                 % scanned_fluent(Module, Name, Arity)
+    sensing_added/3.                  % sensing_added(Module, Name, Arity)
 
 %!  load_domain(+File, +Module, -Warnings) is det.
 %
@@ -35,29 +38,83 @@ load_domain(File, Module, Warnings) :-
     must_be(atom, Module),
     readable_domain_file(File, Path),
     declare_golem_operators(Module),
+    scan_fluent_declarations(Path, Module),
     setup_call_cleanup(
         asserta(collecting(Module), Ref),
         catch(load_files(Module:Path, [if(true)]), E, record_exception(Path, E)),
         erase(Ref)),
+    retractall(sensing_added(Module, _, _)),
     findall(error(F, L, T), retract(collected(error, F, L, T)), Errors),
     findall(warning(F, L, T), retract(collected(warning, F, L, T)), Warnings),
     (   Errors = [error(F, L, T)|More]
-    ->  length(More, N),
-        (   N =:= 0
-        ->  Message = T
-        ;   format(string(Message), "~w (and ~d more error~a)", [T, N, plural(N)])
-        ),
+    ->  unload_file(Path),
+        retractall(scanned_fluent(Module, _, _)),
+        length(More, N),
+        errors_message(T, N, Message),
         throw(error(golem_error(load(F, L), Message), _))
     ;   true
     ),
     prepare_domain(Module),
-    check_domain(Path, Module).
+    catch(check_domain(Path, Module), E2, (unload_file(Path), throw(E2))),
+    retractall(scanned_fluent(Module, _, _)).
 
-plural(N, Suffix) :-
-    (   N =:= 1
-    ->  Suffix = ''
-    ;   Suffix = s
+errors_message(First, 0, First) :- !.
+errors_message(First, 1, Message) :- !,
+    format(string(Message), "~w (and 1 more error)", [First]).
+errors_message(First, N, Message) :-
+    format(string(Message), "~w (and ~d more errors)", [First, N]).
+
+%!  scan_fluent_declarations(+Path, +Module) is det.
+%
+%   Notes the fluent/1 facts of the domain file before it is loaded, so
+%   that the clauses of each fluent can be prepared for sensed/2 as they
+%   are read (see golem_observation).  Syntax errors are skipped here;
+%   the load proper reports them.
+scan_fluent_declarations(Path, Module) :-
+    retractall(scanned_fluent(Module, _, _)),
+    setup_call_cleanup(
+        open(Path, read, In),
+        scan_terms(In, Module),
+        close(In)).
+
+scan_terms(In, Module) :-
+    catch(read_term(In, Term, [module(Module), syntax_errors(error)]), _, Term = '$skip'),
+    (   Term == end_of_file
+    ->  true
+    ;   note_fluent_declaration(Term, Module),
+        scan_terms(In, Module)
     ).
+
+note_fluent_declaration(Term, Module) :-
+    (   Term = fluent(Pattern), callable(Pattern)
+    ->  functor(Pattern, Name, Arity0),
+        Arity is Arity0 + 1,
+        assertz(scanned_fluent(Module, Name, Arity))
+    ;   true
+    ).
+
+:- multifile user:term_expansion/2.
+
+%   While a domain loads, each clause of a declared fluent is guarded
+%   against sensed/2, and the first brings the effect clauses of sensed/2
+%   for that fluent along.
+user:term_expansion(Term, Expanded) :-
+    collecting(Module),
+    prolog_load_context(module, Module),
+    \+ Term = (:- _),
+    fluent_clause_head(Term, Head),
+    functor(Head, Name, Arity),
+    scanned_fluent(Module, Name, Arity),
+    fluent_clause_expansion(Term, Arity, Guarded),
+    (   sensing_added(Module, Name, Arity)
+    ->  Expanded = Guarded
+    ;   assertz(sensing_added(Module, Name, Arity)),
+        sensing_clauses(Name, Arity, Sensing),
+        append(Sensing, [Guarded], Expanded)
+    ).
+
+fluent_clause_head((Head :- _), Head) :- !, callable(Head).
+fluent_clause_head(Head, Head) :- callable(Head).
 
 readable_domain_file(File, Path) :-
     (   absolute_file_name(File, Path0, [access(read), file_errors(fail)]),
@@ -149,8 +206,16 @@ check_domain(File, Module) :-
     ->  true
     ;   load_error(File, 0, "the domain has no precondition axioms (poss/2)")
     ),
+    (   ( catch(Module:primitive_action(sensed(_, _)), _, fail)
+        ; catch(Module:exogenous_action(sensed(_, _)), _, fail)
+        )
+    ->  load_error(File, 0, "sensed/2 is golem's fictitious action for observed fluents (footnote 7); name the domain's action otherwise")
+    ;   true
+    ),
     forall(declared_fluent(Module, Kind, Pattern),
            check_fluent_defined(File, Module, Kind, Pattern)),
+    forall(declared_fluent(Module, fluent, Pattern),
+           check_fluent_scanned(File, Module, Pattern)),
     forall(clause(Module:proc(Head, Body), true, Ref),
            check_procedure(Module, Head, Body, Ref)),
     forall(clause(Module:default_program(Prog), true, Ref),
@@ -172,6 +237,16 @@ check_fluent_defined(File, Module, Kind, Pattern) :-
             load_error(File, 0, Msg)
         )
     ;   format(string(Msg), "~w(~q): not a fluent name", [Kind, Pattern]),
+        load_error(File, 0, Msg)
+    ).
+
+check_fluent_scanned(File, Module, Pattern) :-
+    functor(Pattern, Name, Arity0),
+    Arity is Arity0 + 1,
+    (   scanned_fluent(Module, Name, Arity)
+    ->  true
+    ;   format(string(Msg), "fluent ~w/~d must be declared by a fluent/1 fact in the domain file itself, not in an included file or by a rule",
+               [Name, Arity0]),
         load_error(File, 0, Msg)
     ).
 

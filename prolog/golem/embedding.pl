@@ -24,7 +24,14 @@
             golem_holds/3,            % +Cond, +S, +Ctx
             golem_holds_text/3,       % +Text, +S, +Ctx
             golem_error_message/2,    % +Exception, -String
-            golem_error_info/5        % +Exception, -Kind, -File, -Line, -Msg
+            golem_error_info/5,       % +Exception, -Kind, -File, -Line, -Msg
+            golem_sequence_programs/2,% +Programs, -Prog
+            golem_possible_actions/4, % +S, +Role, -Actions, +Ctx
+            golem_successor/4,        % +S, +Action, -S1, +Ctx
+            golem_primitive_fluents/2,% +Module, -Fluents
+            golem_read_atoms/3,       % +Texts, +Module, -Atoms
+            golem_discrepancies/5,    % +S, +Sensed, +Observed, -Prog, +Ctx
+            golem_fluent_atoms/5      % +Name, +Arity, +S, -Atoms, +Ctx
           ]).
 
 :- use_module(syntax).
@@ -36,6 +43,9 @@
 :- use_module(transitions).
 :- use_module(interpreters).
 :- use_module(monitor).
+:- use_module(observation).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
 
 golem_load_domain(File, Module, Warnings) :-
     load_domain(File, Module, Warnings).
@@ -142,3 +152,60 @@ golem_holds_text(Text, S, Ctx) :-
     ctx_domain(Ctx, Domain),
     read_condition_text(Text, Domain, Cond),
     once(holds(Cond, S, Ctx)).
+
+%!  golem_sequence_programs(+Programs, -Prog) is det.
+golem_sequence_programs(Programs, Prog) :-
+    sequence_program(Programs, Prog).
+
+%!  golem_possible_actions(+S, +Role, -Actions, +Ctx) is det.
+%
+%   The ground actions of Role (robot or exogenous) possible in S, in
+%   the domain's order, each once.
+golem_possible_actions(S, Role, Actions, Ctx) :-
+    ctx_domain(Ctx, Domain),
+    findall(A, ( domain_action(Domain, Role, A), ground(A), possible(A, S, Ctx) ), Actions0),
+    list_to_set(Actions0, Actions).
+
+%!  golem_successor(+S, +Action, -S1, +Ctx) is semidet.
+%
+%   S1 = do(Action, S), when Action is possible in S.
+golem_successor(S, A, S1, Ctx) :-
+    once(possible(A, S, Ctx)),
+    successor(A, S, S1, Ctx).
+
+%!  golem_primitive_fluents(+Module, -Fluents) is det.
+%
+%   The domain's primitive fluents as Name/Arity (without the situation).
+golem_primitive_fluents(Module, Fluents) :-
+    findall(Name/Arity, ( Module:fluent(P), functor(P, Name, Arity) ), Fluents0),
+    list_to_set(Fluents0, Fluents).
+
+%!  golem_read_atoms(+Texts, +Module, -Atoms) is det.
+%
+%   Reads ground fluent atoms (sensed values) written as text.
+golem_read_atoms(Texts, Module, Atoms) :-
+    maplist(read_fluent_atom(Module), Texts, Atoms).
+
+read_fluent_atom(Module, Text, Atom) :-
+    read_condition_text(Text, Module, Atom),
+    (   ground(Atom), is_fluent(Module, Atom)
+    ->  true
+    ;   format(string(Msg), "~w is not a ground atom of a fluent", [Text]),
+        throw(error(golem_error(program, Msg), _))
+    ).
+
+%!  golem_discrepancies(+S, +Sensed, +Observed, -Prog, +Ctx) is det.
+%
+%   Prog is the exogenous program of fictitious actions that explains the
+%   difference between the model in S and the Sensed atoms on the
+%   Observed fluents (noOp when they agree).
+golem_discrepancies(S, Sensed, Observed, Prog, Ctx) :-
+    discrepancy_actions(S, Sensed, Observed, Actions, Ctx),
+    sequence_program(Actions, Prog).
+
+%!  golem_fluent_atoms(+Name, +Arity, +S, -Atoms, +Ctx) is det.
+%
+%   The atoms of fluent Name/Arity true in S, in the axioms' order.
+golem_fluent_atoms(Name, Arity, S, Atoms, Ctx) :-
+    functor(Pattern, Name, Arity),
+    findall(Pattern, holds(Pattern, S, Ctx), Atoms).

@@ -19,6 +19,7 @@
           ]).
 
 :- use_module(context).
+:- use_module(observation, [sensed_action/1]).
 :- use_module(regression, []).
 
 %!  initial_situation(-S0, +Ctx) is det.
@@ -35,9 +36,13 @@ successor(A, S, S1, Ctx) :-
 
 %!  possible(+Action, +S, +Ctx) is nondet.
 %
-%   Poss(Action, S) by the domain's precondition axioms.
+%   Poss(Action, S) by the domain's precondition axioms.  The fictitious
+%   actions of footnote 7 (golem_observation) are always possible.
 possible(A, S, Ctx) :-
-    ctx_evaluator(Ctx, E), E:possible(A, S, Ctx).
+    (   sensed_action(A)
+    ->  true
+    ;   ctx_evaluator(Ctx, E), E:possible(A, S, Ctx)
+    ).
 
 %!  fluent_holds(+Fluent, +S, +Ctx) is nondet.
 %

@@ -16,14 +16,17 @@
             check_program/3,          % +Prog, +Domain, +Role
             check_condition/2,        % +Cond, +Domain
             program_text/2,           % +Prog, -String
-            domain_action/3           % +Domain, +Role, ?Action
+            domain_action/3,          % +Domain, +Role, ?Action
+            sequence_program/2        % +Programs, -Prog
           ]).
 
 :- use_module(syntax).
 :- use_module(conditions).
 :- use_module(transitions, [program_construct/1]).
+:- use_module(observation, [sensed_action/1]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
+:- use_module(library(apply)).
 
 %!  read_program_text(+Text, +Domain, +Role, -Prog) is det.
 %
@@ -151,12 +154,30 @@ check_call_or_action(Prog, Domain, Role) :-
     (   \+ callable(Prog)
     ->  format(string(Msg), "~q is not a program", [Prog]),
         golem_throw(program, Msg)
+    ;   Role == exogenous, sensed_action(Prog)
+    ->  check_sensed_action(Prog, Domain)
     ;   Role == robot, is_procedure(Domain, Prog)
     ->  true
     ;   domain_action(Domain, Role, Prog)
     ->  true
     ;   unknown_action_message(Prog, Domain, Role, Msg),
         golem_throw(program, Msg)
+    ).
+
+%   sensed(Atom, Value) (footnote 7): Atom a ground atom of a primitive
+%   fluent, Value true or false.
+check_sensed_action(sensed(Atom, Value), Domain) :-
+    (   ground(Atom), callable(Atom),
+        functor(Atom, Name, Arity), functor(Pattern, Name, Arity),
+        Domain:fluent(Pattern)
+    ->  true
+    ;   format(string(Msg), "sensed/2 needs a ground atom of a primitive fluent, not ~q", [Atom]),
+        golem_throw(program, Msg)
+    ),
+    (   memberchk(Value, [true, false])
+    ->  true
+    ;   format(string(Msg2), "sensed/2 needs the value true or false, not ~q", [Value]),
+        golem_throw(program, Msg2)
     ).
 
 unknown_action_message(Prog, Domain, Role, Msg) :-
@@ -218,6 +239,21 @@ role_actions(exogenous, Domain, Generator) :-
     ->  Generator = Domain:exogenous_action
     ;   Generator = Domain:primitive_action
     ).
+
+%!  sequence_program(+Programs, -Prog) is det.
+%
+%   Prog does Programs one after the other (noOp for none; noOps in
+%   Programs are left out).
+sequence_program(Programs, Prog) :-
+    exclude(==(noOp), Programs, Real),
+    (   Real == []
+    ->  Prog = noOp
+    ;   foldl_sequence(Real, Prog)
+    ).
+
+foldl_sequence([P], P) :- !.
+foldl_sequence([P|Ps], P : Rest) :-
+    foldl_sequence(Ps, Rest).
 
 %!  check_condition(+Cond, +Domain) is det.
 %

@@ -12,8 +12,8 @@
     step of its own).
 
     Programs are data.  A term that is none of the constructs is a
-    procedure call when the domain has proc(Term, Body), and a primitive
-    action otherwise.
+    procedure call when the domain has proc(Term, Body), and an action
+    otherwise.
 */
 :- module(golem_transitions,
           [ trans/5,                  % +Prog, +S, -Prog1, -S1, +Ctx
@@ -24,6 +24,7 @@
 :- use_module(context).
 :- use_module(evaluator).
 :- use_module(conditions).
+:- use_module(observation, [sensed_action/1]).
 
 %!  trans(+Prog, +S, -Prog1, -S1, +Ctx) is nondet.
 %
@@ -56,7 +57,7 @@ trans(Call, S, P1, S1, Ctx) :-
     procedure_body(Call, Body, Ctx),
     trans(Body, S, P1, S1, Ctx).
 trans(A, S, nil, S1, Ctx) :-
-    primitive_action(A, Ctx),
+    action(A, Ctx),
     possible(A, S, Ctx),
     successor(A, S, S1, Ctx).
 
@@ -129,18 +130,33 @@ procedure_body(Call, Body, Ctx) :-
     ctx_domain(Ctx, D),
     D:proc(Call, Body).
 
-%!  primitive_action(?A, +Ctx) is nondet.
+%!  action(?A, +Ctx) is nondet.
 %
-%   A is a primitive action of the domain.  A ground action is accepted
-%   when the domain declares an action of its name and arity (its
-%   precondition decides the rest); the free arguments of a non-ground
-%   action are enumerated in the domain's declaration order.
-primitive_action(A, Ctx) :-
+%   A is an action of the domain: a primitive action of the robot, an
+%   exogenous action of the world (exogenous programs are run by Trans
+%   too), or a fictitious sensed/2 action (footnote 7).  A ground action
+%   is accepted when the domain declares an action of its name and arity
+%   (its precondition decides the rest); the free arguments of a
+%   non-ground action are enumerated in the domain's declaration order.
+%   Which actions a program may use is checked when it is read
+%   (golem_programs), not here.
+action(A, Ctx) :-
     \+ program_construct(A),
-    ctx_domain(Ctx, D),
-    (   ground(A)
-    ->  functor(A, Name, Arity),
-        functor(Pattern, Name, Arity),
-        \+ \+ D:primitive_action(Pattern)
-    ;   D:primitive_action(A)
+    (   sensed_action(A)
+    ->  ground(A)
+    ;   ctx_domain(Ctx, D),
+        action_declaration(A, D, Declaration),
+        (   ground(A)
+        ->  true
+        ;   call(Declaration, A)
+        )
+    ).
+
+action_declaration(A, D, Declaration) :-
+    functor(A, Name, Arity),
+    functor(Pattern, Name, Arity),
+    (   \+ \+ D:primitive_action(Pattern)
+    ->  Declaration = D:primitive_action
+    ;   \+ \+ D:exogenous_action(Pattern)
+    ->  Declaration = D:exogenous_action
     ).

@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <filesystem>
 #include <iosfwd>
+#include <mutex>
+#include <string_view>
 #include <vector>
 
 #include "golem/domain.hpp"
@@ -50,6 +52,26 @@ public:
 private:
     std::vector<Program> programs_;
     std::size_t next_ = 0;
+};
+
+/// A thread-safe queue: any thread may push() what it saw happen at any
+/// time; at each monitor call the monitor takes everything pushed since
+/// the last call, in order, as one exogenous program.
+class QueueExogenous : public ExogenousSource {
+public:
+    /// Adds an exogenous program (of the monitor's domain).
+    void push(Program program);
+    /// Reads and adds an exogenous program.  A bad one is refused with an
+    /// ExogenousError saying why, and nothing is added.
+    void push(const Domain& domain, std::string_view text);
+    /// How many programs wait for the next monitor call.
+    std::size_t pending() const;
+
+    Program next(const Domain& domain, const Situation& situation, std::size_t step_number) override;
+
+private:
+    mutable std::mutex mutex_;
+    std::vector<Program> pending_;
 };
 
 /// The paper's interactive prompt on any stream pair: prints

@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "golem/domain.hpp"
 #include "golem/term.hpp"
@@ -29,6 +30,10 @@ public:
 
     /// The exogenous program that says nothing happened.
     static Program no_op(const Domain& domain);
+
+    /// The exogenous programs one after the other, as one exogenous
+    /// program (noOp when there are none; noOps are left out).
+    static Program sequence(const Domain& domain, const std::vector<Program>& programs);
 
     /// Checks a term (for example one built in Prolog) as a program.
     static Program from_term(const Domain& domain, const Term& term, ProgramRole role);

@@ -2,6 +2,7 @@
 // the fluent evaluator holds it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,18 @@ public:
     /// here.  Throws ProgramError when it is not a condition of the
     /// domain.
     bool holds(const std::string& condition) const;
+    /// The ground atoms of the primitive fluent `name`/`arity` (arity
+    /// without the situation) true here, in the order the domain's
+    /// axioms give them, as writeq writes them.
+    std::vector<std::string> fluent_atoms(const std::string& name, std::size_t arity) const;
+
+    /// Which actions the robot (primitive actions) or the world
+    /// (exogenous actions) could do here, each once, in the domain's order.
+    enum class Actor { Robot, World };
+    std::vector<Term> possible_actions(Actor actor) const;
+    /// do(action, this situation), or nothing when the action is not
+    /// possible here.
+    std::optional<Situation> after(const Term& action) const;
 
     /// Internal: the evaluator's representation and its context.
     Situation(Term situation, Term context) : situation_(std::move(situation)), context_(std::move(context)) {}

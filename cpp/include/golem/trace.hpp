@@ -29,8 +29,10 @@ private:
 /// contract"): start, step, exogenous, recovery and end events.
 class JsonlTrace : public Observer {
 public:
-    /// `domain_name` is what the start event reports as the domain.
-    JsonlTrace(std::ostream& out, std::string domain_name) : out_(out), domain_name_(std::move(domain_name)) {}
+    /// `domain_name` is what the start event reports as the domain, and
+    /// `source` what it reports as the exogenous source.
+    JsonlTrace(std::ostream& out, std::string domain_name, std::string source = "")
+        : out_(out), domain_name_(std::move(domain_name)), source_(std::move(source)) {}
     void on_start(const Monitor& monitor) override;
     void on_step(const Step& step) override;
     void on_exogenous(const Step& step, const ExogenousReport& report) override;
@@ -40,6 +42,7 @@ public:
 private:
     std::ostream& out_;
     std::string domain_name_;
+    std::string source_;
 };
 
 }  // namespace golem

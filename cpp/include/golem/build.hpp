@@ -1,0 +1,77 @@
+// Golog programs and conditions built in C++ instead of written as text.
+#pragma once
+
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace golem {
+
+class Domain;
+class Program;
+
+namespace build {
+
+/// An argument of an action, procedure call or condition atom: an atom
+/// (quoted as Prolog needs) or an integer.
+class Arg {
+public:
+    Arg(const char* atom);
+    Arg(const std::string& atom);
+    Arg(long long number);
+    Arg(int number) : Arg(static_cast<long long>(number)) {}
+    const std::string& text() const noexcept { return text_; }
+
+private:
+    std::string text_;
+};
+
+/// A condition under construction (Reiter's connectives over atoms).
+class Condition {
+public:
+    explicit Condition(std::string text) : text_(std::move(text)) {}
+    const std::string& text() const noexcept { return text_; }
+
+private:
+    std::string text_;
+};
+
+/// A program under construction.
+class Expr {
+public:
+    explicit Expr(std::string text) : text_(std::move(text)) {}
+    const std::string& text() const noexcept { return text_; }
+
+private:
+    std::string text_;
+};
+
+/// A fluent, defined fluent or domain predicate: atom("on", {"r1", "o2"}).
+Condition atom(const std::string& name, const std::vector<Arg>& args = {});
+Condition neg(const Condition& c);
+Condition all_of(std::initializer_list<Condition> cs);  ///< &
+Condition any_of(std::initializer_list<Condition> cs);  ///< v
+Condition implies(const Condition& a, const Condition& b);
+Condition iff(const Condition& a, const Condition& b);
+Condition some(const std::string& variable, const Condition& c);
+Condition all(const std::string& variable, const Condition& c);
+
+Expr nil();
+/// A primitive action: action("move", {"r1", "o2"}).
+Expr action(const std::string& name, const std::vector<Arg>& args = {});
+/// A procedure call: call("tower"), call("clear_all", {"b"}).
+Expr call(const std::string& name, const std::vector<Arg>& args = {});
+Expr test(const Condition& c);                          ///< ?(C)
+Expr seq(std::initializer_list<Expr> steps);            ///< P1 : P2 : ...
+Expr choice(std::initializer_list<Expr> branches);      ///< (P1 | P2 | ...)
+Expr pi(const std::string& variable, const Expr& body);
+Expr star(const Expr& body);
+Expr if_then_else(const Condition& c, const Expr& then_part, const Expr& else_part);
+Expr while_loop(const Condition& c, const Expr& body);
+
+/// The program, read and checked against its domain as Program::parse
+/// does (throws ProgramError for unknown actions or procedures).
+Program program(const Domain& domain, const Expr& expr);
+
+}  // namespace build
+}  // namespace golem

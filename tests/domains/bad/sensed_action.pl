@@ -1,0 +1,2 @@
+primitive_action(sensed(a, b)).
+poss(_, _).
