@@ -24,6 +24,8 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/golem)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/prolog ${PROJECT_BINARY_DIR}/share/golem/prolog SYMBOLIC)
 
 option(GOLEM_BUILD_TESTS "Build golem's tests" ON)
+option(GOLEM_BUILD_EXAMPLES "Build the numbered examples" ON)
+option(GOLEM_SHARED "Build libgolem as a shared library (it finds its Prolog sources relative to itself)" ON)
 set(GOLEM_SANITIZE "" CACHE STRING "Build with sanitizers: address (ASan + UBSan) or thread (TSan)")
 set_property(CACHE GOLEM_SANITIZE PROPERTY STRINGS "" address thread)
 
@@ -46,9 +48,24 @@ function(golem_strict_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
 endfunction()
 
+# Installed binaries find libgolem in ../lib.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
 add_subdirectory(cpp)
 
 if(GOLEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(GOLEM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+# The CMake package: find_package(golem CONFIG) and golem::golem.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cpp/cmake/golemConfig.cmake.in ${PROJECT_BINARY_DIR}/golemConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/golem)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/golemConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/golemConfig.cmake ${PROJECT_BINARY_DIR}/golemConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/golem)
+install(EXPORT golemTargets NAMESPACE golem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/golem)

@@ -1,5 +1,10 @@
 # The golem library (runtime, facade, traces) and the golem CLI.
-add_library(golem
+if(GOLEM_SHARED)
+  set(golem_library_type SHARED)
+else()
+  set(golem_library_type STATIC)
+endif()
+add_library(golem ${golem_library_type}
   src/adversary.cpp
   src/build.cpp
   src/domain.cpp
@@ -23,7 +28,8 @@ target_link_libraries(golem
 target_compile_definitions(golem PRIVATE
   GOLEM_SWIPL_ARGV0="${SWIPL_EXECUTABLE}"
   GOLEM_INSTALL_PROLOG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/golem/prolog")
-set_target_properties(golem PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(golem PROPERTIES POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 golem_strict_warnings(golem)
 
 add_executable(golem-cli cli/main.cpp)
@@ -31,5 +37,10 @@ set_target_properties(golem-cli PROPERTIES OUTPUT_NAME golem)
 target_link_libraries(golem-cli PRIVATE golem::golem CLI11::CLI11)
 golem_strict_warnings(golem-cli)
 
+install(TARGETS golem EXPORT golemTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/golem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS golem-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/prolog/ DESTINATION ${CMAKE_INSTALL_DATADIR}/golem/prolog)

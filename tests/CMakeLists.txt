@@ -34,3 +34,9 @@ catch_discover_tests(golem_tests)
 add_test(NAME installed_cli_finds_its_prolog_sources
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_cli.cmake)
+
+# An application outside the tree, built against an installed golem with
+# find_package(golem CONFIG), reproduces the Section 5.2 trace.
+add_test(NAME installed_package_builds_an_application
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer.cmake)

@@ -36,6 +36,10 @@
 
 :- use_module(syntax).
 :- use_module(context).
+
+% Programs and conditions are written (writeq, traces) with the paper's
+% operators wherever they are printed from.
+:- initialization(forall(golem_operator(P, T, N), op(P, T, user:N))).
 :- use_module(domain).
 :- use_module(programs).
 :- use_module(evaluator).

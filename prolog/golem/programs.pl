@@ -44,10 +44,7 @@ read_program_text(Text, Domain, Role, Prog) :-
     ),
     with_full_stop(String, Clause),
     read_single_term(Clause, Domain, Prog),
-    (   Role == exogenous, Prog == noOp
-    ->  true
-    ;   check_program(Prog, Domain, Role)
-    ).
+    check_program(Prog, Domain, Role).
 
 %!  read_condition_text(+Text, +Domain, -Cond) is det.
 %
@@ -98,11 +95,15 @@ lines_text(Lines, Text) :-
 %
 %   Prog uses only program constructs, conditions as check_condition/2
 %   accepts, and, for Role robot, the domain's primitive actions and
-%   procedures; for Role exogenous, its exogenous actions.  Throws
-%   error(golem_error(program, Msg), _) naming the first offence.
+%   procedures; for Role exogenous, its exogenous actions (or Prog is
+%   noOp: nothing happened).  Throws error(golem_error(program, Msg), _)
+%   naming the first offence.
 check_program(Prog, Domain, Role) :-
     must_be(oneof([robot, exogenous]), Role),
-    check_program(Prog, Domain, Role, []).
+    (   Role == exogenous, Prog == noOp
+    ->  true
+    ;   check_program(Prog, Domain, Role, [])
+    ).
 
 check_program(Prog, _, _, _) :-
     var(Prog),
