@@ -9,6 +9,7 @@ add_executable(golem_tests
   test_conditions.cpp
   test_domain_loading.cpp
   test_errors.cpp
+  test_interactive_exogenous.cpp
   test_interpreters.cpp
   test_monitor.cpp
   test_observed_fluents.cpp
@@ -24,7 +25,8 @@ target_link_libraries(golem_tests PRIVATE golem::golem Catch2::Catch2 swipl::lib
 target_compile_definitions(golem_tests PRIVATE
   GOLEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOLEM_CLI="$<TARGET_FILE:golem-cli>"
-  GOLEM_SWIPL="${SWIPL_EXECUTABLE}")
+  GOLEM_SWIPL="${SWIPL_EXECUTABLE}"
+  GOLEM_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 golem_strict_warnings(golem_tests)
 add_dependencies(golem_tests golem-cli)
 catch_discover_tests(golem_tests)

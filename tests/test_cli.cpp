@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <sstream>
 
 #include "support/prolog_test.hpp"
@@ -102,4 +103,36 @@ TEST_CASE("check reports a good domain and program", "[cli]") {
     const auto r = golem_cli("check " + kBlocks + " --program 'tower : ?(goal)' --exo " + kPaperExo);
     CHECK(r.status == 0);
     CHECK(r.out.find(": ok") != std::string::npos);
+}
+
+TEST_CASE("an adversary run can be replayed from its trace with --exo", "[cli][adversary]") {
+    const auto adversary = golem_cli("run " + kBlocks + " --adversary 5 --adversary-rate 0.6 --adversary-length 2 --trace jsonl");
+    REQUIRE(adversary.status <= 1);
+    // the exogenous events, one per monitor call, become an exogenous file
+    std::string exo_lines;
+    std::string without_start;
+    std::istringstream lines(adversary.out);
+    std::string line;
+    std::size_t acted = 0;
+    while (std::getline(lines, line)) {
+        const auto event = nlohmann::json::parse(line);
+        if (event.at("event") == "exogenous") {
+            exo_lines += event.at("program").get<std::string>() + "\n";
+            if (event.at("program") != "noOp") ++acted;
+        }
+        if (event.at("event") != "start") without_start += line + "\n";
+    }
+    CHECK(acted > 0);
+    const std::string exo_file = std::string(GOLEM_TEST_WORK_DIR) + "/adversary-5.exo";
+    {
+        std::ofstream out(exo_file);
+        out << exo_lines;
+    }
+    const auto replay = golem_cli("run " + kBlocks + " --exo " + exo_file + " --trace jsonl");
+    CHECK(replay.status == adversary.status);
+    std::string replay_without_start;
+    std::istringstream replay_lines(replay.out);
+    while (std::getline(replay_lines, line))
+        if (nlohmann::json::parse(line).at("event") != "start") replay_without_start += line + "\n";
+    CHECK(replay_without_start == without_start);
 }
