@@ -34,6 +34,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 if(GOLEM_SANITIZE STREQUAL "address")
+  # Its runtime options live in cpp/src/sanitizer_options.cpp.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 elseif(GOLEM_SANITIZE STREQUAL "thread")
@@ -46,6 +47,11 @@ endif()
 # Our own code builds without warnings.
 function(golem_strict_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  if(GOLEM_SANITIZE)
+    # GCC 12's flow analysis gives false maybe-uninitialized warnings in
+    # libstdc++ (std::function inside std::regex) under sanitizers.
+    target_compile_options(${target} PRIVATE -Wno-error=maybe-uninitialized)
+  endif()
 endfunction()
 
 # Installed binaries find libgolem in ../lib.

@@ -20,6 +20,11 @@ add_library(golem ${golem_library_type}
   src/term.cpp
   src/trace.cpp)
 add_library(golem::golem ALIAS golem)
+if(GOLEM_SANITIZE STREQUAL "address")
+  # The sanitizer runtime looks for its default options in the executable:
+  # every executable of the build that links golem gets them.
+  target_sources(golem INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/sanitizer_options.cpp>)
+endif()
 target_include_directories(golem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -39,6 +39,14 @@ add_test(NAME installed_cli_finds_its_prolog_sources
 
 # An application outside the tree, built against an installed golem with
 # find_package(golem CONFIG), reproduces the Section 5.2 trace.
+if(GOLEM_SANITIZE STREQUAL "address")
+  set(consumer_flags "-fsanitize=address,undefined")
+elseif(GOLEM_SANITIZE STREQUAL "thread")
+  set(consumer_flags "-fsanitize=thread")
+else()
+  set(consumer_flags "")
+endif()
 add_test(NAME installed_package_builds_an_application
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 "-DSANITIZER_FLAGS=${consumer_flags}"
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer.cmake)

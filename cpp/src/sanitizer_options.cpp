@@ -1,0 +1,15 @@
+// Built into every executable of the build that links golem, only with
+// -DGOLEM_SANITIZE=address: the defaults golem needs under AddressSanitizer,
+// so that tests, the CLI and the examples need no environment variables.
+extern "C" {
+
+// Threads that attach a Prolog engine need use_sigaltstack=0.
+const char* __asan_default_options() { return "use_sigaltstack=0:detect_leaks=1"; }
+
+const char* __ubsan_default_options() { return "print_stacktrace=1:halt_on_error=1"; }
+
+// golem never calls PL_cleanup() (anything still alive when it runs would
+// crash), so SWI-Prolog's own allocations are still there at exit; they
+// are libswipl's, not golem's.
+const char* __lsan_default_suppressions() { return "leak:libswipl.so\n"; }
+}
