@@ -7,7 +7,6 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <regex>
 #include <thread>
 
 #include "golem/golem.hpp"
@@ -100,9 +99,11 @@ TEST_CASE("many threads pushing at once lose nothing and keep each thread's orde
     CHECK(queue->pending() == 0);
 
     std::map<std::string, std::vector<std::string>> moved;  // mover -> targets, in the order drained
-    const std::regex move(R"(move\((\w+),(\w+)\))");
-    for (auto m = std::sregex_iterator(text.begin(), text.end(), move); m != std::sregex_iterator(); ++m)
-        moved[(*m)[1]].push_back((*m)[2]);
+    for (auto at = text.find("move("); at != std::string::npos; at = text.find("move(", at + 1)) {
+        const auto comma = text.find(',', at);
+        const auto close = text.find(')', comma);
+        moved[text.substr(at + 5, comma - at - 5)].push_back(text.substr(comma + 1, close - comma - 1));
+    }
     for (const auto& mover : movers) {
         INFO("mover " << mover);
         std::vector<std::string> expected;
