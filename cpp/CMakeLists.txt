@@ -11,6 +11,7 @@ add_library(golem ${golem_library_type}
   src/error.cpp
   src/exogenous.cpp
   src/monitor.cpp
+  src/native/store.cpp
   src/observed_fluents.cpp
   src/program.cpp
   src/prolog.cpp
@@ -28,6 +29,7 @@ endif()
 target_include_directories(golem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(golem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(golem
   PRIVATE swipl::libswipl nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(golem PRIVATE

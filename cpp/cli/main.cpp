@@ -22,7 +22,7 @@ struct RunOptions {
     std::string mode = "cautious";
     std::string exo_file;
     bool interactive = false;
-    std::string evaluator = "regression";
+    std::string evaluator;  // empty: native when the domain allows it
     std::string trace = "text";
     std::size_t max_recovery = golem::MonitorOptions{}.max_recovery;
     std::optional<std::uint64_t> adversary_seed;
@@ -66,7 +66,10 @@ int run(const RunOptions& o) {
 
     golem::MonitorOptions options;
     options.mode = o.mode == "brave" ? golem::Mode::Brave : golem::Mode::Cautious;
-    options.evaluator = golem::Evaluator::Regression;
+    if (o.evaluator.empty())
+        options.evaluator = domain.native_problem() ? golem::Evaluator::Regression : golem::Evaluator::Native;
+    else
+        options.evaluator = o.evaluator == "native" ? golem::Evaluator::Native : golem::Evaluator::Regression;
     options.max_recovery = o.max_recovery;
 
     golem::Monitor monitor(program, options);
@@ -142,9 +145,10 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)
         ->needs(adversary)
         ->capture_default_str();
-    run_command->add_option("--evaluator", o.evaluator, "Fluent evaluator: regression (the paper's)")
-        ->check(CLI::IsMember({"regression"}))
-        ->capture_default_str();
+    run_command->add_option("--evaluator", o.evaluator,
+                            "Fluent evaluator: native (fast, the default when the domain allows it) or "
+                            "regression (the paper's); both give the same answers")
+        ->check(CLI::IsMember({"native", "regression"}));
     run_command->add_option("--trace", o.trace, "Trace format: text (as the paper prints) or jsonl")
         ->check(CLI::IsMember({"text", "jsonl"}))
         ->capture_default_str();

@@ -17,6 +17,7 @@ struct Domain::Data {
     fs::path file;
     std::string module;
     std::vector<std::string> warnings;
+    std::optional<std::string> native_problem;
 };
 
 namespace {
@@ -79,6 +80,17 @@ Domain Domain::load(const fs::path& file) {
         detail::call_det(load, a.base(), "loading a domain");
         data->warnings = read_warnings(a[2]);
     }
+    {
+        detail::Frame frame;
+        detail::Args a(2);
+        detail::put_atom(a[0], data->module);
+        static predicate_t problem = detail::predicate("golem_embedding", "golem_native_problem", 2);
+        if (detail::call_once(problem, a.base())) {
+            data->native_problem = detail::text_of(a[1]);
+            data->warnings.push_back(path.string() + ": " + *data->native_problem +
+                                     "; this domain runs with the regression evaluator only");
+        }
+    }
     reg.loaded.emplace(path, data);
     return Domain(std::move(data));
 }
@@ -86,6 +98,7 @@ Domain Domain::load(const fs::path& file) {
 const fs::path& Domain::file() const noexcept { return data_->file; }
 const std::string& Domain::module() const noexcept { return data_->module; }
 const std::vector<std::string>& Domain::warnings() const noexcept { return data_->warnings; }
+const std::optional<std::string>& Domain::native_problem() const noexcept { return data_->native_problem; }
 
 std::optional<Program> Domain::default_program() const {
     Runtime::instance();

@@ -10,6 +10,9 @@ namespace {
 
 Term make_context(const Domain& domain, const MonitorOptions& options) {
     Runtime::instance();
+    if (options.evaluator == Evaluator::Native && domain.native_problem())
+        throw UsageError("the native evaluator cannot run " + domain.file().string() + ": " + *domain.native_problem() +
+                         " (use the regression evaluator)");
     detail::Frame frame;
     detail::Args a(2);
     // [domain(M), mode(Mode), evaluator(E), max_recovery(N)]

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "golem/error.hpp"
+#include "native/store.hpp"
 #include "prolog.hpp"
 
 namespace golem {
@@ -87,6 +88,7 @@ Runtime::Runtime() : prolog_dir_(find_prolog_dir()) {
     for (std::size_t i = 0; i + 1 < args.size(); ++i) argv[i] = args[i].data();
     argv[6] = nullptr;
     if (!PL_initialise(6, argv.data())) throw Error("cannot start SWI-Prolog");
+    native::register_predicates();
     load_semantics(prolog_dir_);
 }
 

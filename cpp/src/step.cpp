@@ -17,10 +17,7 @@ const char* to_string(Status status) noexcept {
 const char* to_string(Mode mode) noexcept { return mode == Mode::Brave ? "brave" : "cautious"; }
 
 const char* to_string(Evaluator evaluator) noexcept {
-    switch (evaluator) {
-        case Evaluator::Regression: return "regression";
-    }
-    return "regression";
+    return evaluator == Evaluator::Native ? "native" : "regression";
 }
 
 const char* to_string(ExogenousOutcome outcome) noexcept {

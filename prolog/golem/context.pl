@@ -28,7 +28,8 @@
 %     - domain(Module)        module holding the domain (default user)
 %     - mode(brave|cautious)  on-line interpreter (default cautious, as in
 %                             the paper's Section 5)
-%     - evaluator(Name)       fluent evaluator: regression (default)
+%     - evaluator(Name)       fluent evaluator: regression (default) or
+%                             native (golem_native)
 %     - max_recovery(N)       longest recovery plan tried (default 3)
 %     - exogenous(Closure)    call(Closure, S, Exo) yields the exogenous
 %                             program after each step (default: noOp)
@@ -50,7 +51,7 @@ golem_context(Options, ctx(Domain, Mode, Evaluator, Bound, Exo, Observer)) :-
 %
 %   The module implementing an evaluator (see golem_evaluator).
 evaluator_module(Name, Module) :-
-    must_be(oneof([regression]), Name),
+    must_be(oneof([regression, native]), Name),
     atom_concat(golem_, Name, Module).
 
 ctx_domain(Ctx, Domain) :- arg(1, Ctx, Domain).

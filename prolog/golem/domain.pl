@@ -20,6 +20,7 @@
 :- use_module(syntax).
 :- use_module(programs).
 :- use_module(observation).
+:- use_module(native, [native_clause/3]).
 :- use_module(library(lists)).
 :- use_module(library(error)).
 
@@ -96,8 +97,9 @@ note_fluent_declaration(Term, Module) :-
 :- multifile user:term_expansion/2.
 
 %   While a domain loads, each clause of a declared fluent is guarded
-%   against sensed/2, and the first brings the effect clauses of sensed/2
-%   for that fluent along.
+%   against sensed/2, and the first brings along the clause that answers
+%   for native situations (golem_native) and the effect clauses of
+%   sensed/2 for that fluent (golem_observation).
 user:term_expansion(Term, Expanded) :-
     collecting(Module),
     prolog_load_context(module, Module),
@@ -109,8 +111,9 @@ user:term_expansion(Term, Expanded) :-
     (   sensing_added(Module, Name, Arity)
     ->  Expanded = Guarded
     ;   assertz(sensing_added(Module, Name, Arity)),
+        native_clause(Name, Arity, Native),
         sensing_clauses(Name, Arity, Sensing),
-        append(Sensing, [Guarded], Expanded)
+        append([Native|Sensing], [Guarded], Expanded)
     ).
 
 fluent_clause_head((Head :- _), Head) :- !, callable(Head).

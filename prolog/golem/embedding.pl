@@ -31,7 +31,8 @@
             golem_primitive_fluents/2,% +Module, -Fluents
             golem_read_atoms/3,       % +Texts, +Module, -Atoms
             golem_discrepancies/5,    % +S, +Sensed, +Observed, -Prog, +Ctx
-            golem_fluent_atoms/5      % +Name, +Arity, +S, -Atoms, +Ctx
+            golem_fluent_atoms/5,     % +Name, +Arity, +S, -Atoms, +Ctx
+            golem_native_problem/2    % +Module, -Problem
           ]).
 
 :- use_module(syntax).
@@ -48,6 +49,7 @@
 :- use_module(interpreters).
 :- use_module(monitor).
 :- use_module(observation).
+:- use_module(progression).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 
@@ -213,3 +215,9 @@ golem_discrepancies(S, Sensed, Observed, Prog, Ctx) :-
 golem_fluent_atoms(Name, Arity, S, Atoms, Ctx) :-
     functor(Pattern, Name, Arity),
     findall(Pattern, holds(Pattern, S, Ctx), Atoms).
+
+%!  golem_native_problem(+Module, -Problem) is semidet.
+%
+%   Why the native evaluator cannot run Module; fails when it can.
+golem_native_problem(Module, Problem) :-
+    progression_problem(Module, Problem).

@@ -21,6 +21,7 @@
 :- use_module(context).
 :- use_module(observation, [sensed_action/1]).
 :- use_module(regression, []).
+:- use_module(native, []).
 
 %!  initial_situation(-S0, +Ctx) is det.
 %

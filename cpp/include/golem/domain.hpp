@@ -30,6 +30,10 @@ public:
     const std::vector<std::string>& warnings() const noexcept;
     /// The domain's default_program/1, if it declares one.
     std::optional<Program> default_program() const;
+    /// Why the native evaluator cannot run this domain (which fluent's
+    /// axiom, and why), or nothing when it can.  Such a domain runs with
+    /// Evaluator::Regression.
+    const std::optional<std::string>& native_problem() const noexcept;
 
     friend bool operator==(const Domain& a, const Domain& b) { return a.data_ == b.data_; }
     friend bool operator!=(const Domain& a, const Domain& b) { return !(a == b); }

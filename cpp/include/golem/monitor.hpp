@@ -21,7 +21,7 @@ namespace golem {
 /// How a monitor interprets and repairs its program.
 struct MonitorOptions {
     Mode mode = Mode::Cautious;                ///< the paper's Section 5 uses cautious
-    Evaluator evaluator = Evaluator::Regression;
+    Evaluator evaluator = Evaluator::Native;   ///< see Domain::native_problem()
     std::size_t max_recovery = 3;              ///< longest recovery plan tried
 };
 

@@ -16,8 +16,10 @@ namespace golem {
 /// Brave or cautious on-line interpretation (Section 3 of the paper).
 enum class Mode { Brave, Cautious };
 
-/// How fluents are evaluated.
-enum class Evaluator { Regression };
+/// How fluents are evaluated.  Both give the same answers in the same
+/// order; native is fast (each query a lookup), regression is the
+/// paper's (each query regresses down the whole history).
+enum class Evaluator { Native, Regression };
 
 /// What kind of program step Trans took.
 enum class StepKind { Action, Test };

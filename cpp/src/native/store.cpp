@@ -1,0 +1,586 @@
+#include "native/store.hpp"
+
+#include <SWI-Stream.h>
+#include <SWI-Prolog.h>
+
+#include <atomic>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace golem::native {
+namespace {
+
+// ---------------------------------------------------------------------------
+// Values and atom lists
+
+/// One argument of a ground fluent atom.
+struct Value {
+    enum class Kind : std::uint8_t { Atom, Integer, Compound };
+    Kind kind = Kind::Atom;
+    std::uintptr_t word = 0;  // atom_t or int64 bits
+    std::shared_ptr<const std::string> text;  // Compound: canonical writeq text
+    record_t record = nullptr;                // Compound: for unification
+
+    bool operator==(const Value& o) const {
+        if (kind != o.kind) return false;
+        if (kind == Kind::Compound) return *text == *o.text;
+        return word == o.word;
+    }
+    std::size_t hash() const {
+        if (kind == Kind::Compound) return std::hash<std::string>()(*text) ^ 0x9e3779b97f4a7c15ULL;
+        return std::hash<std::uintptr_t>()(word) * 31u + static_cast<std::size_t>(kind);
+    }
+};
+
+std::size_t combine(std::size_t h, std::size_t v) { return h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2)); }
+
+/// The true atoms of one fluent at a node, in the axioms' order (with
+/// repetitions, as the axioms give them), and a set for ground lookups.
+class AtomList {
+public:
+    AtomList(std::size_t arity, std::vector<Value> values) : arity_(arity), values_(std::move(values)) {
+        hash_ = combine(arity_, count());
+        for (const auto& v : values_) hash_ = combine(hash_, v.hash());
+        index_.reserve(count());
+        for (std::size_t i = 0; i < count(); ++i) index_.emplace(tuple_hash(&values_[i * arity_]), i);
+    }
+    ~AtomList() {
+        for (auto& v : values_) {
+            if (v.kind == Value::Kind::Atom) PL_unregister_atom(static_cast<atom_t>(v.word));
+            if (v.kind == Value::Kind::Compound) PL_erase(v.record);
+        }
+    }
+    AtomList(const AtomList&) = delete;
+    AtomList& operator=(const AtomList&) = delete;
+
+    std::size_t arity() const { return arity_; }
+    std::size_t count() const { return arity_ == 0 ? (values_.empty() ? zero_arity_count_ : 0) : values_.size() / arity_; }
+    const Value* tuple(std::size_t i) const { return &values_[i * arity_]; }
+    std::size_t hash() const { return hash_; }
+    bool same(const AtomList& o) const { return arity_ == o.arity_ && count() == o.count() && values_ == o.values_; }
+
+    /// Whether the ground tuple is in the list.
+    bool contains(const Value* tuple) const {
+        auto range = index_.equal_range(tuple_hash(tuple));
+        for (auto it = range.first; it != range.second; ++it)
+            if (std::equal(tuple, tuple + arity_, this->tuple(it->second))) return true;
+        return false;
+    }
+
+    void set_zero_arity_count(std::size_t n) { zero_arity_count_ = n; hash_ = combine(hash_, n); }
+
+private:
+    std::size_t tuple_hash(const Value* t) const {
+        std::size_t h = 17;
+        for (std::size_t a = 0; a < arity_; ++a) h = combine(h, t[a].hash());
+        return h;
+    }
+    std::size_t arity_;
+    std::vector<Value> values_;
+    std::size_t zero_arity_count_ = 0;  // for fluents without arguments: how often they hold
+    std::size_t hash_ = 0;
+    std::unordered_multimap<std::size_t, std::size_t> index_;
+};
+
+using ListPtr = std::shared_ptr<const AtomList>;
+
+// ---------------------------------------------------------------------------
+// Nodes
+
+struct DomainStore;
+
+/// A situation: the root s0 of a domain, or do(action, parent).
+struct Node {
+    DomainStore* domain = nullptr;
+    Node* parent = nullptr;          // retained
+    record_t action = nullptr;       // null at the root
+    std::uint64_t id = 0;
+    std::size_t depth = 0;
+    std::atomic<long> refs{0};       // the blob, children, and the root's domain
+    std::unique_ptr<ListPtr[]> lists;  // per fluent, computed on first use
+};
+
+struct DomainStore {
+    atom_t module = 0;
+    std::vector<functor_t> fluents;  // F/N without the situation
+    std::unordered_map<functor_t, std::size_t> index;
+    Node* root = nullptr;
+};
+
+struct Store {
+    std::mutex mutex;  // guards everything below
+    std::unordered_map<atom_t, std::unique_ptr<DomainStore>> domains;
+    std::unordered_multimap<std::size_t, std::weak_ptr<const AtomList>> lists;
+    std::vector<Node*> released;  // nodes whose last reference went away
+    std::atomic<std::uint64_t> next_id{1};
+    std::atomic<std::size_t> live_nodes{0};
+    std::atomic<std::size_t> created_nodes{0};
+    std::atomic<std::size_t> computed_lists{0};
+};
+
+Store& store() {
+    static Store s;
+    return s;
+}
+
+void retain(Node* n) { n->refs.fetch_add(1, std::memory_order_relaxed); }
+
+/// Drops a reference.  Nodes are not freed here (this may run inside
+/// Prolog's atom garbage collector, where Prolog must not be called);
+/// they are queued and freed by reclaim().
+void release(Node* n) {
+    if (n->refs.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+        std::lock_guard<std::mutex> lock(store().mutex);
+        store().released.push_back(n);
+    }
+}
+
+/// Frees the nodes (and then their parents, lists and atoms) that lost
+/// their last reference.  Called from foreign predicates, outside AGC.
+void reclaim() {
+    std::vector<Node*> batch;
+    for (;;) {
+        {
+            std::lock_guard<std::mutex> lock(store().mutex);
+            if (store().released.empty()) return;
+            batch.swap(store().released);
+        }
+        for (Node* n : batch) {
+            Node* parent = n->parent;
+            if (n->action != nullptr) PL_erase(n->action);
+            delete n;
+            store().live_nodes.fetch_sub(1, std::memory_order_relaxed);
+            if (parent != nullptr) release(parent);  // queued for the next round: no deep recursion
+        }
+        batch.clear();
+    }
+}
+
+Node* make_node(DomainStore* domain, Node* parent, record_t action) {
+    auto* n = new Node;
+    n->domain = domain;
+    n->parent = parent;
+    n->action = action;
+    n->id = store().next_id.fetch_add(1, std::memory_order_relaxed);
+    n->depth = parent == nullptr ? 0 : parent->depth + 1;
+    n->lists = std::make_unique<ListPtr[]>(domain->fluents.size());
+    if (parent != nullptr) retain(parent);
+    store().live_nodes.fetch_add(1, std::memory_order_relaxed);
+    store().created_nodes.fetch_add(1, std::memory_order_relaxed);
+    return n;
+}
+
+// ---------------------------------------------------------------------------
+// The blob: how Prolog holds a node
+
+int blob_release(atom_t a);
+int blob_compare(atom_t a, atom_t b);
+int blob_write(IOSTREAM* s, atom_t a, int flags);
+void blob_acquire(atom_t a);
+
+PL_blob_t situation_blob = {
+    PL_BLOB_MAGIC,
+    PL_BLOB_UNIQUE,  // one atom per node: == is node identity
+    "golem_situation",
+    blob_release,
+    blob_compare,
+    blob_write,
+    blob_acquire,
+    nullptr,
+    nullptr,
+    0,
+    {nullptr},
+    0,
+    0,
+    nullptr,
+    0};
+
+Node* blob_node(atom_t a) {
+    size_t len = 0;
+    PL_blob_t* type = nullptr;
+    void* data = PL_blob_data(a, &len, &type);
+    Node* n = nullptr;
+    std::memcpy(&n, data, sizeof n);
+    return n;
+}
+
+void blob_acquire(atom_t a) { retain(blob_node(a)); }
+int blob_release(atom_t a) {
+    release(blob_node(a));
+    return TRUE;
+}
+int blob_compare(atom_t a, atom_t b) {
+    const auto x = blob_node(a)->id, y = blob_node(b)->id;
+    return x < y ? -1 : x > y ? 1 : 0;
+}
+int blob_write(IOSTREAM* s, atom_t a, int) {
+    Sfprintf(s, "<golem_situation>(%llu)", static_cast<unsigned long long>(blob_node(a)->id));
+    return TRUE;
+}
+
+bool get_node(term_t t, Node** n) {
+    PL_blob_t* type = nullptr;
+    void* data = nullptr;
+    size_t len = 0;
+    if (!PL_get_blob(t, &data, &len, &type) || type != &situation_blob) return false;
+    std::memcpy(n, data, sizeof *n);
+    return true;
+}
+
+bool unify_node(term_t t, Node* n) { return PL_unify_blob(t, &n, sizeof n, &situation_blob) != 0; }
+
+// ---------------------------------------------------------------------------
+// Errors for Prolog
+
+foreign_t raise(const std::string& message) {
+    term_t ex = PL_new_term_ref();
+    term_t msg = PL_new_term_ref();
+    if (!PL_put_chars(msg, PL_STRING | REP_UTF8, message.size(), message.data())) return FALSE;
+    if (!PL_unify_term(ex, PL_FUNCTOR_CHARS, "error", 2, PL_FUNCTOR_CHARS, "golem_error", 2, PL_ATOM,
+                       PL_new_atom("native"), PL_TERM, msg, PL_VARIABLE))
+        return FALSE;
+    return PL_raise_exception(ex);
+}
+
+foreign_t type_error(const char* expected, term_t culprit) {
+    term_t ex = PL_new_term_ref();
+    if (!PL_unify_term(ex, PL_FUNCTOR_CHARS, "error", 2, PL_FUNCTOR_CHARS, "type_error", 2, PL_CHARS, expected,
+                       PL_TERM, culprit, PL_VARIABLE))
+        return FALSE;
+    return PL_raise_exception(ex);
+}
+
+// ---------------------------------------------------------------------------
+// Computing a fluent's atoms at a node
+
+/// Converts a ground argument; false when it is not ground.
+bool to_value(term_t arg, Value* v) {
+    atom_t a = 0;
+    int64_t i = 0;
+    if (PL_get_atom(arg, &a)) {
+        v->kind = Value::Kind::Atom;
+        v->word = a;
+        return true;
+    }
+    if (PL_is_integer(arg) && PL_get_int64(arg, &i)) {
+        v->kind = Value::Kind::Integer;
+        v->word = static_cast<std::uintptr_t>(i);
+        return true;
+    }
+    if (!PL_is_ground(arg)) return false;
+    char* s = nullptr;
+    size_t len = 0;
+    if (!PL_get_nchars(arg, &len, &s, CVT_WRITEQ | BUF_STACK | REP_UTF8)) return false;
+    v->kind = Value::Kind::Compound;
+    v->text = std::make_shared<const std::string>(s, len);
+    return true;
+}
+
+ListPtr intern(std::unique_ptr<AtomList> fresh) {
+    std::lock_guard<std::mutex> lock(store().mutex);
+    auto& table = store().lists;
+    auto range = table.equal_range(fresh->hash());
+    for (auto it = range.first; it != range.second;) {
+        if (auto existing = it->second.lock()) {
+            if (existing->same(*fresh)) return existing;
+            ++it;
+        } else {
+            it = table.erase(it);
+        }
+    }
+    ListPtr shared(fresh.release());
+    table.emplace(shared->hash(), shared);
+    return shared;
+}
+
+/// The situation term the axioms are run on: s0, or do(A, Parent).
+bool put_axiom_situation(term_t t, Node* n) {
+    if (n->parent == nullptr) return PL_put_atom_chars(t, "s0");
+    term_t action = PL_new_term_ref();
+    term_t parent = PL_new_term_ref();
+    term_t wrapped = PL_new_term_ref();
+    return PL_recorded(n->action, action) && unify_node(parent, n->parent) &&
+           PL_cons_functor(wrapped, PL_new_functor(PL_new_atom("$golem_sit"), 1), parent) &&
+           PL_cons_functor(t, PL_new_functor(PL_new_atom("do"), 2), action, wrapped);
+}
+
+/// Runs the axioms of fluent f at n (nested Prolog query); exceptions
+/// are left pending for the caller.  Null on failure.
+ListPtr compute_list(Node* n, std::size_t f) {
+    DomainStore* d = n->domain;
+    const functor_t functor = d->fluents[f];
+    const std::size_t arity = PL_functor_arity(functor);
+    fid_t fid = PL_open_foreign_frame();
+    term_t args = PL_new_term_refs(4);
+    ListPtr result;
+    static predicate_t solutions = PL_predicate("fluent_solutions", 4, "golem_native");
+    if (PL_put_atom(args, d->module) && PL_put_functor(args + 1, functor) && put_axiom_situation(args + 2, n)) {
+        qid_t q = PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, solutions, args);
+        const int ok = q != 0 && PL_next_solution(q);
+        if (q != 0) PL_cut_query(q);
+        if (ok) {
+            std::vector<Value> values;
+            std::size_t count = 0;
+            term_t tail = PL_copy_term_ref(args + 3);
+            term_t head = PL_new_term_ref();
+            term_t arg = PL_new_term_ref();
+            bool ground = true;
+            while (ground && PL_get_list(tail, head, tail)) {
+                ++count;
+                for (std::size_t a = 1; a <= arity; ++a) {
+                    Value v;
+                    _PL_get_arg(a, head, arg);
+                    if (!to_value(arg, &v)) {
+                        ground = false;
+                        break;
+                    }
+                    if (v.kind == Value::Kind::Atom) PL_register_atom(static_cast<atom_t>(v.word));
+                    if (v.kind == Value::Kind::Compound) v.record = PL_record(arg);
+                    values.push_back(std::move(v));
+                }
+            }
+            if (!ground) {
+                // values registered so far are released with the list
+                AtomList discard(arity, std::move(values));
+                char* s = nullptr;
+                if (!PL_get_chars(head, &s, CVT_WRITEQ | BUF_STACK)) s = nullptr;
+                raise(std::string("the axioms of fluent ") + PL_atom_chars(PL_functor_name(functor)) + "/" +
+                      std::to_string(arity) + " give an atom with unbound arguments, " + (s ? s : "?") +
+                      ", which the native evaluator cannot store; use the regression evaluator");
+            } else {
+                auto list = std::make_unique<AtomList>(arity, std::move(values));
+                if (arity == 0) list->set_zero_arity_count(count);
+                store().computed_lists.fetch_add(1, std::memory_order_relaxed);
+                result = intern(std::move(list));
+            }
+        }
+    }
+    PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
+    return result;
+}
+
+/// The atoms of fluent f at n, computed if need be.
+ListPtr list_at(Node* n, std::size_t f) {
+    ListPtr known = std::atomic_load(&n->lists[f]);
+    if (known) return known;
+    ListPtr computed = compute_list(n, f);
+    if (!computed) return nullptr;
+    ListPtr expected;
+    if (!std::atomic_compare_exchange_strong(&n->lists[f], &expected, computed)) return expected;
+    return computed;
+}
+
+// ---------------------------------------------------------------------------
+// Foreign predicates
+
+/// golem_native_root(+Module, -Root): the node of s0 for Module.
+foreign_t pl_root(term_t module, term_t root) {
+    reclaim();
+    atom_t m = 0;
+    if (!PL_get_atom(module, &m)) return type_error("atom", module);
+    DomainStore* d = nullptr;
+    {
+        std::lock_guard<std::mutex> lock(store().mutex);
+        auto found = store().domains.find(m);
+        if (found != store().domains.end()) d = found->second.get();
+    }
+    if (d == nullptr) {
+        // The fluents, in declaration order.
+        fid_t fid = PL_open_foreign_frame();
+        term_t args = PL_new_term_refs(2);
+        static predicate_t fluents = PL_predicate("golem_primitive_fluents", 2, "golem_embedding");
+        auto fresh = std::make_unique<DomainStore>();
+        fresh->module = m;
+        int ok = PL_put_atom(args, m);
+        qid_t q = ok ? PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, fluents, args) : 0;
+        ok = q != 0 && PL_next_solution(q);
+        if (q != 0) PL_cut_query(q);
+        if (ok) {
+            term_t tail = PL_copy_term_ref(args + 1);
+            term_t head = PL_new_term_ref();
+            term_t name = PL_new_term_ref();
+            term_t arity = PL_new_term_ref();
+            while (PL_get_list(tail, head, tail)) {
+                atom_t n = 0;
+                int a = 0;
+                if (!PL_get_arg(1, head, name) || !PL_get_arg(2, head, arity) || !PL_get_atom(name, &n) ||
+                    !PL_get_integer(arity, &a))
+                    continue;
+                fresh->index.emplace(PL_new_functor(n, static_cast<size_t>(a)), fresh->fluents.size());
+                fresh->fluents.push_back(PL_new_functor(n, static_cast<size_t>(a)));
+            }
+        }
+        PL_close_foreign_frame(fid);
+        if (!ok) return FALSE;
+        PL_register_atom(m);
+        fresh->root = make_node(fresh.get(), nullptr, nullptr);
+        retain(fresh->root);  // the domain keeps its root
+        std::lock_guard<std::mutex> lock(store().mutex);
+        auto [it, inserted] = store().domains.emplace(m, std::move(fresh));
+        if (!inserted) {
+            // another thread got there first: ours is dropped
+        }
+        d = it->second.get();
+    }
+    return unify_node(root, d->root);
+}
+
+/// golem_native_child(+Node, +Action, -Child): the node of do(Action, Node).
+foreign_t pl_child(term_t node, term_t action, term_t child) {
+    reclaim();
+    Node* n = nullptr;
+    if (!get_node(node, &n)) return type_error("golem_situation", node);
+    record_t r = PL_record(action);
+    if (r == nullptr) return FALSE;
+    Node* c = make_node(n->domain, n, r);
+    if (!unify_node(child, c)) {
+        // not held by anyone: free it at once
+        c->refs.store(1);
+        release(c);
+        return FALSE;
+    }
+    return TRUE;
+}
+
+/// golem_native_holds(+Node, ?Atom): Atom (a primitive fluent without its
+/// situation argument) is true at Node, enumerated in the axioms' order.
+foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
+    std::size_t start = 0;
+    switch (PL_foreign_control(handle)) {
+        case PL_FIRST_CALL: break;
+        case PL_REDO: start = static_cast<std::size_t>(PL_foreign_context(handle)); break;
+        case PL_PRUNED: return TRUE;
+        default: return FALSE;
+    }
+    Node* n = nullptr;
+    if (!get_node(node, &n)) return type_error("golem_situation", node);
+    functor_t functor = 0;
+    atom_t name = 0;
+    size_t arity = 0;
+    if (!PL_get_name_arity(atom, &name, &arity)) return type_error("callable", atom);
+    functor = PL_new_functor(name, arity);
+    auto found = n->domain->index.find(functor);
+    if (found == n->domain->index.end()) return raise(std::string("not a primitive fluent: ") + PL_atom_chars(name));
+    ListPtr list = list_at(n, found->second);
+    if (!list) return FALSE;  // exception pending, or the axioms failed
+
+    if (arity == 0) {
+        if (start >= list->count()) return FALSE;
+        if (start + 1 == list->count()) return TRUE;
+        PL_retry(static_cast<intptr_t>(start + 1));
+    }
+
+    // Which arguments are bound, and to what.
+    std::vector<Value> query(arity);
+    std::vector<bool> bound(arity, false);
+    bool all_bound = true;
+    term_t arg = PL_new_term_ref();
+    for (std::size_t a = 0; a < arity; ++a) {
+        _PL_get_arg(a + 1, atom, arg);
+        bound[a] = to_value(arg, &query[a]);
+        all_bound = all_bound && bound[a];
+    }
+    if (all_bound) return start == 0 && list->contains(query.data());
+
+    const std::size_t count = list->count();
+    for (std::size_t i = start; i < count; ++i) {
+        const Value* t = list->tuple(i);
+        bool match = true;
+        for (std::size_t a = 0; a < arity && match; ++a) match = !bound[a] || query[a] == t[a];
+        if (!match) continue;
+        fid_t fid = PL_open_foreign_frame();
+        bool unified = true;
+        for (std::size_t a = 0; a < arity && unified; ++a) {
+            if (bound[a]) continue;
+            _PL_get_arg(a + 1, atom, arg);
+            switch (t[a].kind) {
+                case Value::Kind::Atom: unified = PL_unify_atom(arg, static_cast<atom_t>(t[a].word)); break;
+                case Value::Kind::Integer:
+                    unified = PL_unify_int64(arg, static_cast<int64_t>(t[a].word));
+                    break;
+                case Value::Kind::Compound: {
+                    term_t value = PL_new_term_ref();
+                    unified = PL_recorded(t[a].record, value) && PL_unify(arg, value);
+                    break;
+                }
+            }
+        }
+        if (!unified) {
+            PL_discard_foreign_frame(fid);
+            continue;
+        }
+        PL_close_foreign_frame(fid);
+        if (i + 1 == count) return TRUE;
+        PL_retry(static_cast<intptr_t>(i + 1));
+    }
+    return FALSE;
+}
+
+/// golem_native_parent(+Node, -Parent, -Action): Node is do(Action, Parent).
+foreign_t pl_parent(term_t node, term_t parent, term_t action) {
+    Node* n = nullptr;
+    if (!get_node(node, &n)) return type_error("golem_situation", node);
+    if (n->parent == nullptr) return FALSE;
+    term_t a = PL_new_term_ref();
+    return PL_recorded(n->action, a) && PL_unify(action, a) && unify_node(parent, n->parent);
+}
+
+/// golem_native_history(+Node, -Actions): the actions from s0, oldest first.
+foreign_t pl_history(term_t node, term_t actions) {
+    Node* n = nullptr;
+    if (!get_node(node, &n)) return type_error("golem_situation", node);
+    term_t list = PL_new_term_ref();
+    term_t a = PL_new_term_ref();
+    PL_put_nil(list);
+    for (Node* m = n; m->parent != nullptr; m = m->parent)
+        if (!PL_recorded(m->action, a) || !PL_cons_list(list, a, list)) return FALSE;
+    return PL_unify(actions, list);
+}
+
+/// golem_native_depth(+Node, -Depth): the number of actions from s0.
+foreign_t pl_depth(term_t node, term_t depth) {
+    Node* n = nullptr;
+    if (!get_node(node, &n)) return type_error("golem_situation", node);
+    return PL_unify_int64(depth, static_cast<int64_t>(n->depth));
+}
+
+/// golem_native_reclaim: frees what lost its last reference.
+foreign_t pl_reclaim() {
+    reclaim();
+    return TRUE;
+}
+
+}  // namespace
+
+void register_predicates() {
+    PL_register_foreign_in_module("golem_native", "golem_native_root", 2, reinterpret_cast<pl_function_t>(pl_root), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_child", 3, reinterpret_cast<pl_function_t>(pl_child), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_holds", 2, reinterpret_cast<pl_function_t>(pl_holds),
+                                  PL_FA_NONDETERMINISTIC);
+    PL_register_foreign_in_module("golem_native", "golem_native_parent", 3, reinterpret_cast<pl_function_t>(pl_parent), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_history", 2,
+                                  reinterpret_cast<pl_function_t>(pl_history), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_depth", 2, reinterpret_cast<pl_function_t>(pl_depth), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_reclaim", 0,
+                                  reinterpret_cast<pl_function_t>(pl_reclaim), 0);
+}
+
+StoreStatistics statistics() {
+    reclaim();
+    StoreStatistics s;
+    s.live_nodes = store().live_nodes.load();
+    s.created_nodes = store().created_nodes.load();
+    s.computed_lists = store().computed_lists.load();
+    std::lock_guard<std::mutex> lock(store().mutex);
+    for (const auto& entry : store().lists)
+        if (!entry.second.expired()) ++s.live_lists;
+    return s;
+}
+
+}  // namespace golem::native

@@ -1,0 +1,28 @@
+// Internal: the native fluent store.  A situation is a node of a C++ tree
+// (do(Action, Parent)); the true atoms of each primitive fluent at a node
+// are computed once, on first use, by running the domain's own
+// successor-state axioms for do(Action, Parent) against the parent's
+// atoms held here, and kept in the order those axioms produce them.
+// Equal atom lists are shared.  Prolog sees a node as the term
+// '$golem_sit'(Blob); the foreign predicates below are its interface
+// (module golem_native, used by prolog/golem/native.pl).
+#pragma once
+
+#include <cstddef>
+
+namespace golem::native {
+
+/// Registers the foreign predicates; called once, before golem's Prolog
+/// sources are loaded.
+void register_predicates();
+
+/// Counts for tests and benchmarks.
+struct StoreStatistics {
+    std::size_t live_nodes = 0;       ///< nodes not yet reclaimed
+    std::size_t created_nodes = 0;    ///< nodes ever made
+    std::size_t live_lists = 0;       ///< distinct atom lists alive (shared)
+    std::size_t computed_lists = 0;   ///< lists computed by running axioms
+};
+StoreStatistics statistics();
+
+}  // namespace golem::native
