@@ -12,9 +12,11 @@ add_executable(golem_tests
   test_interactive_exogenous.cpp
   test_interpreters.cpp
   test_monitor.cpp
+  test_native_evaluator.cpp
   test_observed_fluents.cpp
   test_paper_trace.cpp
   test_programs.cpp
+  test_progression.cpp
   test_queue_exogenous.cpp
   test_random_adversary.cpp
   test_stepping.cpp

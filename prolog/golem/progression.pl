@@ -118,6 +118,16 @@ body_problem(M, C, S, (A ; B), Bound0, Bound, Why) :- !,
     ).
 body_problem(M, C, S, (If -> Then), Bound0, Bound, Why) :- !,
     body_problem(M, C, S, (If, Then), Bound0, Bound, Why).
+body_problem(_, C, _, Goal, _, Bound, _) :-
+    ( Goal == fail ; Goal == false ),
+    !,
+    term_variables(C, Bound).       % nothing after it is ever reached
+body_problem(M, C, S, \+ Inner, Bound, Bound, Why) :- !,
+    body_problem(M, C, S, Inner, Bound, _, Why),     % situations inside it
+    (   var(Why)
+    ->  negation_problem(C, \+ Inner, Bound, Why)
+    ;   true
+    ).
 body_problem(_, C, _, Goal, Bound, Bound, Why) :-
     negation(Goal),
     !,

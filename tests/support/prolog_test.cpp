@@ -107,6 +107,19 @@ bool same_term(const golem::Domain& domain, const std::string& actual, const std
     return call("test_variant", 3, a);
 }
 
+bool evaluators_agree(const golem::Domain& domain, int first_seed, int count, int max_length, std::string& report) {
+    load_helpers();
+    golem::Runtime::instance();
+    Frame frame;
+    term_t a = PL_new_term_refs(6);
+    put_atom(a, domain.module());
+    if (!PL_put_integer(a + 1, first_seed) || !PL_put_integer(a + 2, count) || !PL_put_integer(a + 3, max_length))
+        throw std::runtime_error("evaluators_agree: cannot pass integers");
+    if (!call("test_differential", 6, a)) throw std::runtime_error("test_differential failed");
+    report = text(a + 5);
+    return text(a + 4) == "true";
+}
+
 bool same_terms(const golem::Domain& domain, const std::vector<std::string>& actual,
                 const std::vector<std::string>& expected) {
     if (actual.size() != expected.size()) return false;

@@ -32,6 +32,11 @@ bool same_term(const golem::Domain& domain, const std::string& actual, const std
 bool same_terms(const golem::Domain& domain, const std::vector<std::string>& actual,
                 const std::vector<std::string>& expected);
 
+/// Compares the native and the regression evaluators on `count` seeded
+/// random histories (tests/support/differential.pl); true when they
+/// agree, with `report` saying what was compared or the first difference.
+bool evaluators_agree(const golem::Domain& domain, int first_seed, int count, int max_length, std::string& report);
+
 /// Runs a shell command, returning its stdout and exit status.
 struct CommandResult {
     int status = -1;

@@ -4,7 +4,9 @@
     final/3, holds/3, offline/4, ...) and may mention the variable Ctx,
     which is bound to a context for the domain under test.
 */
-:- module(golem_testing, [test_solutions/5, test_variant/3]).
+:- module(golem_testing, [test_solutions/5, test_variant/3, test_differential/6]).
+
+:- use_module(differential).
 
 :- initialization(see_semantics).
 
@@ -36,3 +38,16 @@ test_variant(Domain, ActualText, ExpectedText) :-
     term_string(Actual, ActualText, [module(Domain)]),
     term_string(Expected, ExpectedText, [module(Domain)]),
     Actual =@= Expected.
+
+%!  test_differential(+Domain, +FirstSeed, +Count, +MaxLength, -Ok, -Report) is det.
+%
+%   Runs golem_differential:differential_check/5; Ok is true or false and
+%   Report says what was compared, or the first difference.
+test_differential(Domain, First, Count, MaxLength, Ok, Report) :-
+    differential_check(Domain, First, Count, MaxLength, Result),
+    (   Result = ok(Queries)
+    ->  Ok = true,
+        format(string(Report), "~d histories, ~d queries compared", [Count, Queries])
+    ;   Ok = false,
+        format(string(Report), "~q", [Result])
+    ).

@@ -1,0 +1,104 @@
+// The native evaluator means exactly what the regression evaluator (the
+// paper's) means: the same solutions, in the same order, for every fluent
+// query and every precondition on seeded random histories; the same JSONL
+// traces for the paper's run and for random adversary runs.
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <sstream>
+
+#include "golem/golem.hpp"
+#include "support/prolog_test.hpp"
+
+namespace {
+
+// Histories of up to 16 actions: regression's cost grows with the square
+// of the history here (clear/2 regresses through on/3 at every step), so
+// longer ones would make the suite slow without testing anything new.
+constexpr int kBlocksLength = 16;
+
+void check_agreement(const golem::Domain& domain, int first_seed, int count, int max_length) {
+    std::string report;
+    const bool agree = golem_test::evaluators_agree(domain, first_seed, count, max_length, report);
+    INFO(report);
+    CHECK(agree);
+}
+
+/// The JSONL trace of a run, without the start event (which names the
+/// evaluator).
+std::string trace_of(const golem::Program& program, golem::Evaluator evaluator,
+                     std::shared_ptr<golem::ExogenousSource> source, std::size_t max_recovery = 3) {
+    golem::MonitorOptions options;
+    options.evaluator = evaluator;
+    options.max_recovery = max_recovery;
+    golem::Monitor monitor(program, options);
+    monitor.set_exogenous_source(std::move(source));
+    std::ostringstream out;
+    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, "d"));
+    monitor.run();
+    const std::string all = out.str();
+    return all.substr(all.find('\n') + 1);
+}
+
+}  // namespace
+
+TEST_CASE("native and regression agree on 1000 random blocks histories: seeds 1-250", "[native][differential]") {
+    check_agreement(golem_test::blocks(), 1, 250, kBlocksLength);
+}
+TEST_CASE("native and regression agree on 1000 random blocks histories: seeds 251-500", "[native][differential]") {
+    check_agreement(golem_test::blocks(), 251, 250, kBlocksLength);
+}
+TEST_CASE("native and regression agree on 1000 random blocks histories: seeds 501-750", "[native][differential]") {
+    check_agreement(golem_test::blocks(), 501, 250, kBlocksLength);
+}
+TEST_CASE("native and regression agree on 1000 random blocks histories: seeds 751-1000", "[native][differential]") {
+    check_agreement(golem_test::blocks(), 751, 250, kBlocksLength);
+}
+
+TEST_CASE("native and regression agree on 1000 random histories of the toy domain", "[native][differential]") {
+    check_agreement(golem_test::toy(), 1, 1000, 25);
+}
+
+TEST_CASE("native and regression agree on 1000 random histories of the coffee domain", "[native][differential]") {
+    check_agreement(golem::Domain::load(golem_test::source_path("examples/04_your_domain/coffee.pl")), 1, 1000, 25);
+}
+
+TEST_CASE("the Section 5.2 trace is the same under both evaluators", "[native][paper]") {
+    const auto blocks = golem_test::blocks();
+    const auto program = golem::Program::parse(blocks, "tower : ?(goal)");
+    auto exo = [&] {
+        return std::make_shared<golem::ScriptedExogenous>(
+            golem::ScriptedExogenous::from_file(blocks, golem_test::source_path("domains/blocks/paper-5.2.exo")));
+    };
+    const std::string native = trace_of(program, golem::Evaluator::Native, exo());
+    CHECK(native == trace_of(program, golem::Evaluator::Regression, exo()));
+    CHECK(native.find("\"plan\":[\"moveToTable(r2)\",\"moveToTable(r1)\",\"moveToTable(a1)\"]") != std::string::npos);
+}
+
+namespace {
+void check_adversary_runs(std::uint64_t first, std::uint64_t last) {
+    const auto blocks = golem_test::blocks();
+    const auto program = golem::Program::parse(blocks, "tower : ?(goal)");
+    for (std::uint64_t seed = first; seed <= last; ++seed) {
+        INFO("seed " << seed);
+        const std::string native =
+            trace_of(program, golem::Evaluator::Native, std::make_shared<golem::RandomAdversary>(seed, 0.35, 2), 2);
+        const std::string regression = trace_of(program, golem::Evaluator::Regression,
+                                                std::make_shared<golem::RandomAdversary>(seed, 0.35, 2), 2);
+        REQUIRE(native == regression);
+    }
+}
+}  // namespace
+
+TEST_CASE("200 random adversary runs give the same trace under both evaluators: seeds 1-50", "[native][adversary]") {
+    check_adversary_runs(1, 50);
+}
+TEST_CASE("200 random adversary runs give the same trace under both evaluators: seeds 51-100", "[native][adversary]") {
+    check_adversary_runs(51, 100);
+}
+TEST_CASE("200 random adversary runs give the same trace under both evaluators: seeds 101-150", "[native][adversary]") {
+    check_adversary_runs(101, 150);
+}
+TEST_CASE("200 random adversary runs give the same trace under both evaluators: seeds 151-200", "[native][adversary]") {
+    check_adversary_runs(151, 200);
+}
