@@ -7,6 +7,7 @@ endif()
 add_library(golem ${golem_library_type}
   src/adversary.cpp
   src/build.cpp
+  src/diagnostics.cpp
   src/domain.cpp
   src/error.cpp
   src/exogenous.cpp

@@ -104,6 +104,17 @@ void Monitor::add_observer(std::shared_ptr<Observer> observer) {
     if (observer) observers_.push_back(std::move(observer));
 }
 
+void Monitor::assign(Program next) {
+    if (status_ == Status::Running && started_)
+        throw UsageError("Monitor::assign: the current program is still running");
+    if (next.role() != ProgramRole::Robot) throw UsageError("a monitor runs a robot program, not an exogenous one");
+    if (next.domain() != program_.domain()) throw UsageError("Monitor::assign: the program is of another domain");
+    program_ = std::move(next);
+    status_ = Status::Running;
+    message_.clear();
+    stop_requested_.store(false);
+}
+
 Outcome Monitor::outcome() const { return Outcome{status_, steps_, program_, situation_, message_}; }
 
 StepResult Monitor::finish(Status status, std::string message, StepResult result) {

@@ -73,17 +73,33 @@ errors_message(First, N, Message) :-
 %   the load proper reports them.
 scan_fluent_declarations(Path, Module) :-
     retractall(scanned_fluent(Module, _, _)),
-    setup_call_cleanup(
-        open(Path, read, In),
-        scan_terms(In, Module),
-        close(In)).
+    scan_file(Path, Module, [Path]).
 
-scan_terms(In, Module) :-
+scan_file(Path, Module, Seen) :-
+    catch(setup_call_cleanup(
+              open(Path, read, In),
+              scan_terms(In, Path, Module, Seen),
+              close(In)),
+          _, true).                         % an unreadable include: the load reports it
+
+scan_terms(In, Path, Module, Seen) :-
     catch(read_term(In, Term, [module(Module), syntax_errors(error)]), _, Term = '$skip'),
     (   Term == end_of_file
     ->  true
     ;   note_fluent_declaration(Term, Module),
-        scan_terms(In, Module)
+        scan_included(Term, Path, Module, Seen),
+        scan_terms(In, Path, Module, Seen)
+    ).
+
+%   Fluents declared in a file the domain includes count too.
+scan_included(Term, Path, Module, Seen) :-
+    (   Term = (:- include(Spec)),
+        file_directory_name(Path, Dir),
+        absolute_file_name(Spec, Included,
+                           [relative_to(Dir), extensions(['', pl]), access(read), file_errors(fail)]),
+        \+ memberchk(Included, Seen)
+    ->  scan_file(Included, Module, [Included|Seen])
+    ;   true
     ).
 
 note_fluent_declaration(Term, Module) :-
@@ -248,7 +264,7 @@ check_fluent_scanned(File, Module, Pattern) :-
     Arity is Arity0 + 1,
     (   scanned_fluent(Module, Name, Arity)
     ->  true
-    ;   format(string(Msg), "fluent ~w/~d must be declared by a fluent/1 fact in the domain file itself, not in an included file or by a rule",
+    ;   format(string(Msg), "fluent ~w/~d must be declared by a fluent/1 fact (in the domain file or a file it includes), not by a rule",
                [Name, Arity0]),
         load_error(File, 0, Msg)
     ).

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "golem/build.hpp"
+#include "golem/diagnostics.hpp"
 #include "golem/domain.hpp"
 #include "golem/error.hpp"
 #include "golem/adversary.hpp"

@@ -50,6 +50,11 @@ public:
     /// Steps until the program is final, stuck, unrecoverable, failed or
     /// stopped.
     Outcome run();
+    /// Gives the robot its next program, to run from the situation it is
+    /// in now (a robot doing one task after another keeps its history).
+    /// Only between runs: throws UsageError while the status is Running.
+    void assign(Program next);
+
     /// Asks the run to stop; honoured before the next step begins.  Safe
     /// to call from any thread.
     void request_stop() noexcept { stop_requested_.store(true); }

@@ -1,0 +1,22 @@
+// Counts that show what the native fluent store holds, for tests,
+// benchmarks and applications watching their memory.
+#pragma once
+
+#include <cstddef>
+
+namespace golem {
+
+/// What the native evaluator's store holds.
+struct NativeStoreStatistics {
+    std::size_t live_nodes = 0;      ///< situations not yet reclaimed
+    std::size_t created_nodes = 0;   ///< situations ever made
+    std::size_t live_lists = 0;      ///< distinct fluent atom lists alive (shared between situations)
+    std::size_t computed_lists = 0;  ///< atom lists computed by running a domain's axioms
+};
+
+/// The store's counts.  With collect_garbage, Prolog's atom garbage
+/// collector runs first, so that situations no one refers to any more
+/// (those only an abandoned search reached) are reclaimed before counting.
+NativeStoreStatistics native_store_statistics(bool collect_garbage = false);
+
+}  // namespace golem

@@ -1,0 +1,58 @@
+/*  golem_bench: Prolog-side timing helpers of golem-bench.
+
+    Timing loops run inside Prolog so that what is measured is the
+    evaluator, not the C++ to Prolog call.
+*/
+:- module(golem_bench, [bench_history/4, bench_situation/4, bench_query/5]).
+
+:- use_module(library(random)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+%!  bench_history(+Domain, +Seed, +Length, -Actions) is det.
+%
+%   A seeded random history of Length possible primitive actions (made
+%   with the native evaluator, which is fast at any length).
+bench_history(Domain, Seed, Length, Actions) :-
+    golem_context:golem_context([domain(Domain), evaluator(native)], Ctx),
+    golem_evaluator:initial_situation(S0, Ctx),
+    findall(A, ( Domain:primitive_action(A), ground(A) ), All),
+    set_random(seed(Seed)),
+    walk(Length, All, S0, Ctx, Actions).
+
+walk(0, _, _, _, []) :- !.
+walk(K, All, S, Ctx, [A|As]) :-
+    include(possible_in(Ctx, S), All, Possible),
+    random_member(A, Possible),
+    golem_evaluator:successor(A, S, S1, Ctx),
+    K1 is K - 1,
+    walk(K1, All, S1, Ctx, As).
+
+possible_in(Ctx, S, A) :-
+    once(golem_evaluator:possible(A, S, Ctx)).
+
+%!  bench_situation(+Domain, +Evaluator, +Actions, -SituationAndContext) is det.
+bench_situation(Domain, Evaluator, Actions, S-Ctx) :-
+    golem_context:golem_context([domain(Domain), evaluator(Evaluator)], Ctx),
+    golem_evaluator:initial_situation(S0, Ctx),
+    foldl(advance(Ctx), Actions, S0, S).
+
+advance(Ctx, A, S0, S) :-
+    golem_evaluator:successor(A, S0, S, Ctx).
+
+%!  bench_query(+Kind, +SituationAndContext, +Repetitions, -Seconds, -Answer) is det.
+%
+%   Times Repetitions evaluations of one fluent query: Kind ground asks
+%   clear(r1); Kind enumerate lists every on(X, Y).
+bench_query(ground, S-Ctx, Reps, Seconds, Answer) :-
+    get_time(T0),
+    forall(between(1, Reps, _), \+ \+ golem_conditions:holds(clear(r1), S, Ctx)),
+    get_time(T1),
+    Seconds is T1 - T0,
+    (   golem_conditions:holds(clear(r1), S, Ctx) -> Answer = true ; Answer = false ).
+bench_query(enumerate, S-Ctx, Reps, Seconds, Answer) :-
+    get_time(T0),
+    forall(between(1, Reps, _), findall(X-Y, golem_conditions:holds(on(X, Y), S, Ctx), _)),
+    get_time(T1),
+    Seconds is T1 - T0,
+    findall(X-Y, golem_conditions:holds(on(X, Y), S, Ctx), Answer).
