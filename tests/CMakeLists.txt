@@ -53,3 +53,4 @@ add_test(NAME installed_package_builds_an_application
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  "-DSANITIZER_FLAGS=${consumer_flags}"
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer.cmake)
+add_subdirectory(bench)

@@ -37,12 +37,14 @@ successor(A, S, S1, Ctx) :-
 
 %!  possible(+Action, +S, +Ctx) is nondet.
 %
-%   Poss(Action, S) by the domain's precondition axioms.  The fictitious
+%   Poss(Action, S) by the domain's precondition axioms, which read
+%   either evaluator's situations (see golem_native).  The fictitious
 %   actions of footnote 7 (golem_observation) are always possible.
 possible(A, S, Ctx) :-
     (   sensed_action(A)
     ->  true
-    ;   ctx_evaluator(Ctx, E), E:possible(A, S, Ctx)
+    ;   ctx_domain(Ctx, D),
+        D:poss(A, S)
     ).
 
 %!  fluent_holds(+Fluent, +S, +Ctx) is nondet.

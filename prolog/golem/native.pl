@@ -31,10 +31,6 @@ initial_situation('$golem_sit'(Root), Ctx) :-
 successor(A, '$golem_sit'(Node), '$golem_sit'(Child), _) :-
     golem_native_child(Node, A, Child).
 
-possible(A, S, Ctx) :-
-    ctx_domain(Ctx, D),
-    D:poss(A, S).
-
 fluent_holds(F, S, Ctx) :-
     ctx_domain(Ctx, D),
     call(D:F, S).

@@ -14,10 +14,6 @@ initial_situation(s0, _).
 
 successor(A, S, do(A, S), _).
 
-possible(A, S, Ctx) :-
-    ctx_domain(Ctx, D),
-    D:poss(A, S).
-
 fluent_holds(F, S, Ctx) :-
     ctx_domain(Ctx, D),
     call(D:F, S).

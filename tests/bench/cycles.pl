@@ -4,7 +4,7 @@
 
 % Puts every block that is not on the table onto it, top first.
 proc(unbuild,
-     while(some(x, neg(ontable(x))),
+     while(some(x, block(x) & neg(ontable(x))),
            pi(x, ?(clear(x) & neg(ontable(x))) : moveToTable(x)))).
 
 proc(round, makeRome : ?(goal) : unbuild).

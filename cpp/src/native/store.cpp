@@ -365,8 +365,9 @@ ListPtr compute_list(Node* n, std::size_t f) {
     return result;
 }
 
-/// The atoms of fluent f at n, computed if need be.
-ListPtr list_at(Node* n, std::size_t f) {
+/// Fluent f's atoms at n, computing them (and, recursively, what the
+/// axioms ask of the parent) if need be.
+ListPtr lazy_list_at(Node* n, std::size_t f) {
     ListPtr known = std::atomic_load(&n->lists[f]);
     if (known) return known;
     ListPtr computed = compute_list(n, f);
@@ -374,6 +375,32 @@ ListPtr list_at(Node* n, std::size_t f) {
     ListPtr expected;
     if (!std::atomic_compare_exchange_strong(&n->lists[f], &expected, computed)) return expected;
     return computed;
+}
+
+bool complete(const Node* n) {
+    for (std::size_t f = 0; f < n->domain->fluents.size(); ++f)
+        if (!std::atomic_load(&n->lists[f])) return false;
+    return true;
+}
+
+/// Computing a list asks the parent, which may ask its parent: each level
+/// is a nested Prolog query on the C stack.  A long history never asked
+/// about (a situation built action by action without queries) is filled
+/// in from its oldest incomplete ancestor down instead, all fluents at a
+/// time, so that each computation finds its parent complete.
+constexpr std::size_t kLazyDepth = 32;
+
+ListPtr list_at(Node* n, std::size_t f) {
+    ListPtr known = std::atomic_load(&n->lists[f]);
+    if (known) return known;
+    std::vector<Node*> incomplete;
+    for (Node* m = n->parent; m != nullptr && !complete(m); m = m->parent) incomplete.push_back(m);
+    if (incomplete.size() > kLazyDepth) {
+        for (auto it = incomplete.rbegin(); it != incomplete.rend(); ++it)
+            for (std::size_t g = 0; g < (*it)->domain->fluents.size(); ++g)
+                if (!lazy_list_at(*it, g)) return nullptr;
+    }
+    return lazy_list_at(n, f);
 }
 
 // ---------------------------------------------------------------------------
@@ -461,12 +488,11 @@ foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
     Node* n = nullptr;
     if (!get_node(node, &n)) return type_error("golem_situation", node);
     functor_t functor = 0;
-    atom_t name = 0;
-    size_t arity = 0;
-    if (!PL_get_name_arity(atom, &name, &arity)) return type_error("callable", atom);
-    functor = PL_new_functor(name, arity);
-    auto found = n->domain->index.find(functor);
-    if (found == n->domain->index.end()) return raise(std::string("not a primitive fluent: ") + PL_atom_chars(name));
+    if (!PL_get_functor(atom, &functor)) return type_error("callable", atom);
+    const auto found = n->domain->index.find(functor);
+    if (found == n->domain->index.end())
+        return raise(std::string("not a primitive fluent: ") + PL_atom_chars(PL_functor_name(functor)));
+    const std::size_t arity = PL_functor_arity(functor);
     ListPtr list = list_at(n, found->second);
     if (!list) return FALSE;  // exception pending, or the axioms failed
 
@@ -476,9 +502,11 @@ foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
         PL_retry(static_cast<intptr_t>(start + 1));
     }
 
-    // Which arguments are bound, and to what.
-    std::vector<Value> query(arity);
-    std::vector<bool> bound(arity, false);
+    // Which arguments are bound, and to what (fluents have few arguments).
+    constexpr std::size_t kMaxArity = 16;
+    if (arity > kMaxArity) return raise("fluents with more than 16 arguments are not supported natively");
+    Value query[kMaxArity];
+    bool bound[kMaxArity];
     bool all_bound = true;
     term_t arg = PL_new_term_ref();
     for (std::size_t a = 0; a < arity; ++a) {
@@ -486,7 +514,7 @@ foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
         bound[a] = to_value(arg, &query[a]);
         all_bound = all_bound && bound[a];
     }
-    if (all_bound) return start == 0 && list->contains(query.data());
+    if (all_bound) return start == 0 && list->contains(query);
 
     const std::size_t count = list->count();
     for (std::size_t i = start; i < count; ++i) {

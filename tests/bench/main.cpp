@@ -1,0 +1,270 @@
+// golem-bench: the native fluent evaluator against the paper's regression,
+// side by side in one run (issue 4's benchmarks).  Prints medians and the
+// machine they ran on; asserts nothing.
+//
+//   golem-bench [--smoke] [--only paper|queries|long]
+//   (--smoke: tiny sizes, to check it runs; its numbers mean nothing)
+//
+// 1. The Section 5.2 trace in-process (Prolog already started).
+// 2. One fluent query at situation length 10, 100, 1,000, 10,000: the
+//    ground query clear(r1) and the enumeration of every on(X, Y).
+// 3. A long monitored run: rounds of "build rome, put everything back"
+//    (tests/bench/cycles.pl) from one situation to the next, cautious,
+//    against a seeded adversary, for 10,000 steps: the step latency at the
+//    start and at the end, and memory.
+#include <SWI-Prolog.h>
+#include <pthread.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "golem/golem.hpp"
+#include "machine.hpp"
+
+namespace {
+
+using golem_bench::median;
+using golem_bench::seconds;
+
+struct Frame {
+    fid_t fid = PL_open_foreign_frame();
+    Frame() = default;
+    Frame(const Frame&) = delete;
+    Frame& operator=(const Frame&) = delete;
+    ~Frame() { PL_discard_foreign_frame(fid); }
+};
+
+void check(bool ok, const char* what) {
+    if (!ok) {
+        std::cerr << "golem-bench: " << what << " failed\n";
+        std::exit(2);
+    }
+}
+
+bool call(const char* name, int arity, term_t args) {
+    predicate_t p = PL_predicate(name, arity, "golem_bench");
+    qid_t q = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_NODEBUG, p, args);
+    const int ok = PL_next_solution(q);
+    if (!ok && PL_exception(q)) {
+        char* s = nullptr;
+        if (PL_get_chars(PL_exception(q), &s, CVT_WRITEQ | BUF_STACK)) std::cerr << "Prolog: " << s << "\n";
+    }
+    PL_cut_query(q);
+    return ok != 0;
+}
+
+void load_helpers() {
+    golem::Runtime::instance();
+    Frame frame;
+    term_t a = PL_new_term_refs(1);
+    check(PL_put_atom_chars(a, GOLEM_BENCH_DIR "/bench.pl") != 0, "path");
+    predicate_t use_module = PL_predicate("use_module", 1, "user");
+    qid_t q = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_NODEBUG, use_module, a);
+    check(PL_next_solution(q) != 0, "loading bench.pl");
+    PL_close_query(q);
+}
+
+/// Median seconds per query over batches.
+double query_time(term_t situation, const char* kind, long reps, int batches) {
+    std::vector<double> per_query;
+    for (int b = 0; b < batches; ++b) {
+        Frame frame;
+        term_t a = PL_new_term_refs(5);
+        check(PL_put_atom_chars(a, kind) && PL_put_term(a + 1, situation) && PL_put_int64(a + 2, reps), "args");
+        check(call("bench_query", 5, a), "bench_query");
+        double s = 0;
+        check(PL_get_float(a + 3, &s) != 0, "seconds");
+        per_query.push_back(s / static_cast<double>(reps));
+    }
+    return median(per_query);
+}
+
+void queries(const golem::Domain& blocks, bool smoke) {
+    std::cout << "\n2. One fluent query at situation length L (median of 5 batches, microseconds per query)\n"
+              << std::setw(8) << "L" << std::setw(16) << "native ground" << std::setw(18) << "regression ground"
+              << std::setw(9) << "ratio" << std::setw(16) << "native enum" << std::setw(18) << "regression enum"
+              << std::setw(9) << "ratio" << '\n';
+    const std::vector<long> lengths = smoke ? std::vector<long>{10, 100} : std::vector<long>{10, 100, 1000, 10000};
+    for (long length : lengths) {
+        Frame frame;
+        term_t a = PL_new_term_refs(4);
+        check(PL_put_atom_chars(a, blocks.module().c_str()) && PL_put_integer(a + 1, 7) && PL_put_int64(a + 2, length),
+              "args");
+        check(call("bench_history", 4, a), "bench_history");
+        term_t native = PL_new_term_refs(4);
+        term_t regression = PL_new_term_refs(4);
+        check(PL_put_atom_chars(native, blocks.module().c_str()) && PL_put_atom_chars(native + 1, "native") &&
+                  PL_put_term(native + 2, a + 3),
+              "args");
+        check(PL_put_atom_chars(regression, blocks.module().c_str()) && PL_put_atom_chars(regression + 1, "regression") &&
+                  PL_put_term(regression + 2, a + 3),
+              "args");
+        check(call("bench_situation", 4, native) && call("bench_situation", 4, regression), "bench_situation");
+        // repetitions: about 0.05 s a batch on this kind of machine
+        const long native_reps = smoke ? 100 : 20000;
+        const long regression_reps = smoke ? 10 : std::max(1L, 2000000L / (length * length / 10 + 100));
+        const double ng = query_time(native + 3, "ground", native_reps, 5);
+        const double rg = query_time(regression + 3, "ground", regression_reps, 5);
+        const double ne = query_time(native + 3, "enumerate", native_reps / 10, 5);
+        const double re = query_time(regression + 3, "enumerate", std::max(1L, regression_reps / 10), 5);
+        std::cout << std::fixed << std::setprecision(2) << std::setw(8) << length << std::setw(16) << ng * 1e6
+                  << std::setw(18) << rg * 1e6 << std::setw(8) << std::setprecision(0) << rg / ng << "x"
+                  << std::setprecision(2) << std::setw(16) << ne * 1e6 << std::setw(18) << re * 1e6 << std::setw(8)
+                  << std::setprecision(0) << re / ne << "x" << '\n';
+    }
+}
+
+double paper_trace_seconds(const golem::Domain& blocks, golem::Evaluator evaluator) {
+    golem::MonitorOptions options;
+    options.evaluator = evaluator;
+    const auto program = golem::Program::parse(blocks, "tower : ?(goal)");
+    const auto exo = golem::ScriptedExogenous::from_file(blocks, GOLEM_SOURCE_DIR "/domains/blocks/paper-5.2.exo");
+    golem::Monitor monitor(program, options);
+    monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(exo));
+    golem::Status status = golem::Status::Running;
+    const double s = seconds([&] { status = monitor.run().status; });
+    check(status == golem::Status::Completed, "the paper trace");
+    return s;
+}
+
+void paper_trace(const golem::Domain& blocks, bool smoke) {
+    const int runs = smoke ? 1 : 11;
+    std::vector<double> native, regression;
+    for (int i = 0; i < runs; ++i) {
+        native.push_back(paper_trace_seconds(blocks, golem::Evaluator::Native));
+        regression.push_back(paper_trace_seconds(blocks, golem::Evaluator::Regression));
+    }
+    const double n = median(native), r = median(regression);
+    std::cout << "\n1. The Section 5.2 trace in-process (median of " << runs << " runs)\n"
+              << std::fixed << std::setprecision(2) << "   native " << n * 1e3 << " ms, regression " << r * 1e3
+              << " ms: native " << std::setprecision(1) << r / n << "x faster\n";
+}
+
+/// Rounds of work from one situation to the next, for `steps` steps.
+struct LongRun {
+    std::vector<double> step_seconds;
+    std::vector<std::pair<std::size_t, double>> rss;  // (step, MiB)
+    std::size_t recoveries = 0;
+    golem::Status status = golem::Status::Running;
+};
+
+LongRun long_run(const golem::Domain& cycles, golem::Evaluator evaluator, std::size_t steps) {
+    golem::MonitorOptions options;
+    options.evaluator = evaluator;
+    const auto round = golem::Program::parse(cycles, "round");
+    golem::Monitor monitor(round, options);
+    monitor.set_exogenous_source(std::make_shared<golem::RandomAdversary>(2026, 0.1, 2));
+    LongRun result;
+    while (result.step_seconds.size() < steps) {
+        golem::StepResult r;
+        const double s = seconds([&] { r = monitor.step(); });
+        if (r.step) {
+            result.step_seconds.push_back(s);
+            if (r.exogenous && r.exogenous->outcome == golem::ExogenousOutcome::Recovered) ++result.recoveries;
+            const std::size_t n = result.step_seconds.size();
+            if (n == 10 || n % 1000 == 0) result.rss.emplace_back(n, golem_bench::rss_mib());
+        }
+        if (r.status == golem::Status::Completed) {
+            monitor.assign(round);  // the next round, from where the robot is
+        } else if (r.status != golem::Status::Running) {
+            result.status = r.status;
+            break;
+        }
+    }
+    return result;
+}
+
+double window_median(const std::vector<double>& v, std::size_t from, std::size_t to) {
+    if (v.size() < to) return 0;
+    return median(std::vector<double>(v.begin() + static_cast<long>(from), v.begin() + static_cast<long>(to)));
+}
+
+void long_runs(const golem::Domain& cycles, bool smoke) {
+    const std::size_t native_steps = smoke ? 300 : 10000;
+    const std::size_t regression_steps = smoke ? 100 : 500;
+    std::cout << "\n3. Long monitored run: rounds of tests/bench/cycles.pl's round, cautious, adversary seed 2026\n"
+              << "   (rate 0.1, up to 2 actions); step latency is the median over a window of 100 steps\n";
+    const double rss_before = golem_bench::rss_mib();
+    const LongRun native = long_run(cycles, golem::Evaluator::Native, native_steps);
+    const auto store = golem::native_store_statistics(true);
+    const double peak = golem_bench::peak_rss_mib();
+    const std::size_t n = native.step_seconds.size();
+    std::cout << std::fixed << std::setprecision(1) << "   native: " << n << " steps, " << native.recoveries
+              << " recoveries; step 1-100 " << window_median(native.step_seconds, 0, 100) * 1e6 << " us, steps "
+              << n - 99 << "-" << n << " " << window_median(native.step_seconds, n - 100, n) * 1e6
+              << " us: end/start " << std::setprecision(2)
+              << window_median(native.step_seconds, n - 100, n) / window_median(native.step_seconds, 0, 100) << "\n";
+    std::cout << std::setprecision(1) << "   native memory: resident " << rss_before << " MiB before;";
+    for (const auto& [step, mib] : native.rss) std::cout << " " << mib << " at step " << step << ";";
+    std::cout << " peak " << peak << " MiB; store: " << store.live_nodes << " situations alive of "
+              << store.created_nodes << " made, " << store.live_lists << " atom lists alive\n";
+
+    const LongRun regression = long_run(cycles, golem::Evaluator::Regression, regression_steps);
+    const std::size_t m = regression.step_seconds.size();
+    std::cout << "   regression (only " << m << " steps: its steps grow with the history): step 1-100 "
+              << window_median(regression.step_seconds, 0, 100) * 1e6 << " us, steps " << m - 99 << "-" << m << " "
+              << window_median(regression.step_seconds, m - 100, m) * 1e6 << " us: end/start " << std::setprecision(2)
+              << window_median(regression.step_seconds, m - 100, m) / window_median(regression.step_seconds, 0, 100)
+              << "\n   at step " << m << ", native's step is " << std::setprecision(0)
+              << window_median(regression.step_seconds, m - 100, m) /
+                     window_median(native.step_seconds, m - 100, m)
+              << "x faster than regression's\n";
+}
+
+int run(bool smoke, const std::string& only) {
+    try {
+        golem_bench::print_machine(std::cout);
+        std::cout << "golem-bench" << (smoke ? " --smoke (tiny sizes; not for the record)" : "") << '\n';
+        const auto blocks = golem::Domain::load(GOLEM_SOURCE_DIR "/domains/blocks/blocks.pl");
+        const auto cycles = golem::Domain::load(GOLEM_BENCH_DIR "/cycles.pl");
+        load_helpers();
+        if (only.empty() || only == "paper") paper_trace(blocks, smoke);
+        if (only.empty() || only == "queries") queries(blocks, smoke);
+        if (only.empty() || only == "long") long_runs(cycles, smoke);
+        return 0;
+    } catch (const golem::Error& e) {
+        std::cerr << "golem-bench: " << e.what() << '\n';
+        return 2;
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    bool smoke = false;
+    std::string only;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--smoke") == 0) {
+            smoke = true;
+        } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
+            only = argv[++i];
+        } else {
+            std::cerr << "usage: golem-bench [--smoke] [--only paper|queries|long]\n";
+            return 2;
+        }
+    }
+    // Regression over a history of 10,000 actions recurses deeply, also
+    // in C: run on a thread with a large stack.
+    pthread_attr_t attr;
+    pthread_attr_init(&attr);
+    pthread_attr_setstacksize(&attr, 1024UL * 1024 * 1024);
+    struct Job {
+        bool smoke;
+        std::string only;
+        int status;
+    } job{smoke, only, 0};
+    pthread_t thread;
+    if (pthread_create(&thread, &attr, [](void* p) -> void* {
+            auto* j = static_cast<Job*>(p);
+            j->status = run(j->smoke, j->only);
+            return nullptr;
+        }, &job) != 0)
+        return 2;
+    pthread_join(thread, nullptr);
+    return job.status;
+}
