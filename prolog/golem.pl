@@ -120,10 +120,10 @@ print_event(step(Prog, _, S)) :-
 print_event(exogenous(_, no_exogenous)).
 print_event(exogenous(_, irrelevant(_))) :-
     format("No recovery necessary. Proceeding with the next step of program.~n").
-print_event(exogenous(_, recovered(_, _, Prog))) :-
+print_event(exogenous(_, recovered(_, _, Prog, _))) :-
     program_text(Prog, Text),
     format("Start recovering...~nNew program = ~w~n", [Text]).
-print_event(exogenous(_, unrecoverable(_))) :-
-    format("Start recovering...~nNo recovery plan within the bound: the program cannot be completed.~n").
+print_event(exogenous(_, unrecoverable(_, Why))) :-
+    format("Start recovering...~nNo recovery plan (~w): the program cannot be completed.~n", [Why]).
 print_event(exogenous(Exo, impossible)) :-
     format("The exogenous program ~q cannot happen in the current situation; ignored.~n", [Exo]).

@@ -23,10 +23,29 @@ Term make_context(const Domain& domain, const MonitorOptions& options) {
         if (!PL_cons_functor(option, PL_new_functor(PL_new_atom(name), 1), value) || !PL_cons_list(list, option, list))
             throw PrologError("cannot build monitor options");
     };
+    auto integer_option = [&](const char* name, std::size_t n) {
+        term_t v = PL_new_term_ref();
+        if (!PL_put_int64(v, static_cast<int64_t>(n))) throw PrologError("cannot build monitor options");
+        cons_option(name, v);
+    };
+    auto atom_option = [&](const char* name, const char* atom) {
+        term_t v = PL_new_term_ref();
+        detail::put_atom(v, atom);
+        cons_option(name, v);
+    };
+    integer_option("max_recovery", options.max_recovery);
+    integer_option("recovery_nodes", options.recovery_nodes);
+    {
+        term_t v = PL_new_term_ref();
+        if (options.recovery_seconds < 0 || !PL_put_float(v, options.recovery_seconds))
+            throw UsageError("recovery_seconds must be 0 or more");
+        cons_option("recovery_seconds", v);
+    }
+    atom_option("recovery", options.recovery == Recovery::Fast        ? "fast"
+                            : options.recovery == Recovery::Reference ? "reference"
+                                                                      : "undo_first");
+    atom_option("lookahead", options.lookahead == Lookahead::Complete ? "complete" : "reference");
     term_t value = PL_new_term_ref();
-    if (!PL_put_int64(value, static_cast<int64_t>(options.max_recovery)))
-        throw PrologError("cannot build monitor options");
-    cons_option("max_recovery", value);
     value = PL_new_term_ref();
     detail::put_atom(value, to_string(options.evaluator));
     cons_option("evaluator", value);
@@ -71,10 +90,24 @@ std::vector<Term> record_list(term_t list) {
 ExogenousOutcome outcome_of(term_t outcome) {
     if (functor_is(outcome, "no_exogenous", 0)) return ExogenousOutcome::None;
     if (functor_is(outcome, "irrelevant", 1)) return ExogenousOutcome::Irrelevant;
-    if (functor_is(outcome, "recovered", 3)) return ExogenousOutcome::Recovered;
-    if (functor_is(outcome, "unrecoverable", 1)) return ExogenousOutcome::Unrecoverable;
+    if (functor_is(outcome, "recovered", 4)) return ExogenousOutcome::Recovered;
+    if (functor_is(outcome, "unrecoverable", 2)) return ExogenousOutcome::Unrecoverable;
     if (functor_is(outcome, "impossible", 0)) return ExogenousOutcome::Impossible;
     throw PrologError("internal error: unknown monitor outcome " + detail::writeq(outcome));
+}
+
+/// Why a recovery found no plan: bound(N) or budget(nodes|seconds, Limit).
+std::string unrecoverable_reason(term_t why) {
+    if (functor_is(why, "bound", 1))
+        return "no recovery plan of at most " + detail::writeq(arg(1, why)) + " actions repairs it";
+    if (functor_is(why, "budget", 2)) {
+        const std::string which = detail::writeq(arg(1, why));
+        const std::string limit = detail::writeq(arg(2, why));
+        return "the recovery search stopped at its " +
+               (which == "nodes" ? "node budget of " + limit + " world states" : "time budget of " + limit + " s") +
+               " before finding a plan";
+    }
+    return "no recovery plan was found (" + detail::writeq(why) + ")";
 }
 
 }  // namespace
@@ -198,10 +231,14 @@ StepResult Monitor::take_step() {
     const term_t outcome_term = arg(1, monitored);
     const ExogenousOutcome outcome = outcome_of(outcome_term);
 
-    ExogenousReport report{exogenous, outcome, record_list(arg(4, monitored)), {}, step.program, step.situation};
-    if (outcome == ExogenousOutcome::Recovered) report.plan = record_list(arg(2, outcome_term));
+    ExogenousReport report{exogenous, outcome, record_list(arg(4, monitored)), {}, step.program, step.situation, true, {}};
+    if (outcome == ExogenousOutcome::Recovered) {
+        report.plan = record_list(arg(2, outcome_term));
+        report.shortest = functor_is(arg(4, outcome_term), "true", 0);
+    }
     if (outcome == ExogenousOutcome::Unrecoverable) {
         report.next_situation = Situation(detail::record(arg(1, outcome_term)), context_);
+        report.unrecoverable_reason = unrecoverable_reason(arg(2, outcome_term));
     } else {
         report.next_program = Program(domain, detail::record(arg(2, monitored)), ProgramRole::Robot);
         report.next_situation = Situation(detail::record(arg(3, monitored)), context_);
@@ -216,8 +253,7 @@ StepResult Monitor::take_step() {
     if (outcome == ExogenousOutcome::Unrecoverable) {
         return finish(Status::Unrecoverable,
                       "after the exogenous program " + exogenous.to_string() +
-                          " the program can no longer terminate, and no recovery plan of at most " +
-                          std::to_string(options_.max_recovery) + " actions repairs it",
+                          " the program can no longer terminate, and " + report.unrecoverable_reason,
                       out);
     }
     return out;

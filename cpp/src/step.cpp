@@ -31,4 +31,17 @@ const char* to_string(ExogenousOutcome outcome) noexcept {
     return "none";
 }
 
+const char* to_string(Recovery recovery) noexcept {
+    switch (recovery) {
+        case Recovery::Fast: return "fast";
+        case Recovery::Reference: return "reference";
+        case Recovery::UndoFirst: return "undo-first";
+    }
+    return "fast";
+}
+
+const char* to_string(Lookahead lookahead) noexcept {
+    return lookahead == Lookahead::Complete ? "complete" : "reference";
+}
+
 }  // namespace golem

@@ -16,7 +16,11 @@
             ctx_evaluator/2,          % +Context, -EvaluatorModule
             ctx_max_recovery/2,       % +Context, -Bound
             ctx_exogenous/2,          % +Context, -Closure
-            ctx_observer/2            % +Context, -Closure
+            ctx_observer/2,           % +Context, -Closure
+            ctx_recovery/2,           % +Context, -reference|fast|undo_first
+            ctx_lookahead/2,          % +Context, -reference|complete
+            ctx_budget/2,             % +Context, -budget(Nodes, Seconds)
+            ctx_with_evaluator/3      % +Context, +EvaluatorModule, -Context1
           ]).
 
 :- use_module(library(option)).
@@ -35,7 +39,22 @@
 %                             program after each step (default: noOp)
 %     - observer(Closure)     call(Closure, Event) hears each event
 %                             (default: nobody)
-golem_context(Options, ctx(Domain, Mode, Evaluator, Bound, Exo, Observer)) :-
+%     - recovery(How)         reference (the paper's iterative deepening
+%                             over action sequences), fast (breadth-first
+%                             over distinct world states: the same plan;
+%                             the default) or undo_first (undo the
+%                             disturbance when the domain says how, else
+%                             fast)
+%     - lookahead(How)        reference (the paper's depth-first Do) or
+%                             complete (the same answers, and an answer
+%                             also where depth-first search never returns;
+%                             the default)
+%     - recovery_nodes(N)     most world states one recovery may visit
+%                             (0: no limit; default 1000000)
+%     - recovery_seconds(T)   most seconds one recovery may take (0: no
+%                             limit; the default)
+golem_context(Options, ctx(Domain, Mode, Evaluator, Bound, Exo, Observer,
+                           search(Recovery, Lookahead, budget(Nodes, Seconds)))) :-
     option(domain(Domain), Options, user),
     must_be(atom, Domain),
     option(mode(Mode), Options, cautious),
@@ -45,7 +64,19 @@ golem_context(Options, ctx(Domain, Mode, Evaluator, Bound, Exo, Observer)) :-
     option(max_recovery(Bound), Options, 3),
     must_be(nonneg, Bound),
     option(exogenous(Exo), Options, golem_context:no_exogenous),
-    option(observer(Observer), Options, golem_context:no_observer).
+    option(observer(Observer), Options, golem_context:no_observer),
+    option(recovery(Recovery), Options, fast),
+    must_be(oneof([reference, fast, undo_first]), Recovery),
+    option(lookahead(Lookahead), Options, complete),
+    must_be(oneof([reference, complete]), Lookahead),
+    option(recovery_nodes(Nodes), Options, 1000000),
+    must_be(nonneg, Nodes),
+    option(recovery_seconds(Seconds), Options, 0),
+    must_be(number, Seconds),
+    (   Seconds >= 0
+    ->  true
+    ;   domain_error(non_negative, Seconds)
+    ).
 
 %!  evaluator_module(+Name, -Module) is det.
 %
@@ -60,6 +91,9 @@ ctx_evaluator(Ctx, Evaluator) :- arg(3, Ctx, Evaluator).
 ctx_max_recovery(Ctx, Bound) :- arg(4, Ctx, Bound).
 ctx_exogenous(Ctx, Closure) :- arg(5, Ctx, Closure).
 ctx_observer(Ctx, Closure) :- arg(6, Ctx, Closure).
+ctx_recovery(Ctx, How) :- arg(7, Ctx, search(How, _, _)).
+ctx_lookahead(Ctx, How) :- arg(7, Ctx, search(_, How, _)).
+ctx_budget(Ctx, Budget) :- arg(7, Ctx, search(_, _, Budget)).
 
 %!  no_exogenous(+S, -Exo) is det.
 %
@@ -68,3 +102,10 @@ no_exogenous(_, noOp).
 
 %!  no_observer(+Event) is det.
 no_observer(_).
+
+%!  ctx_with_evaluator(+Ctx, +EvaluatorModule, -Ctx1) is det.
+%
+%   Ctx1 is Ctx with another evaluator.
+ctx_with_evaluator(Ctx, Evaluator, Ctx1) :-
+    Ctx =.. [ctx, D, Mode, _|Rest],
+    Ctx1 =.. [ctx, D, Mode, Evaluator|Rest].

@@ -111,8 +111,8 @@ exogenous_actions(Outcome, S, Actions, Ctx) :-
     ).
 
 outcome_situation(irrelevant(S1), S1).
-outcome_situation(recovered(S1, _, _), S1).
-outcome_situation(unrecoverable(S1), S1).
+outcome_situation(recovered(S1, _, _, _), S1).
+outcome_situation(unrecoverable(S1, _), S1).
 
 golem_situation_actions(S, Actions, Ctx) :-
     situation_actions(S, Actions, Ctx).

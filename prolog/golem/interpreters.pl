@@ -6,15 +6,33 @@
     the first step after which the rest still terminates off-line),
     according to the context's mode.  The cut in online/4 is the paper's
     point of commitment: a robot cannot undo what it has done.
+
+    terminates/3 is the check "the rest still terminates off-line" that
+    the cautious interpreter and the monitor make.  The paper's Do is
+    depth-first and never returns on some programs that do terminate
+    (star(a) : ?(C) where C needs two a's: it keeps taking another a).
+    The complete check (lookahead complete) runs the listing's search
+    first, and only when it has not answered within a bound of
+    inferences, a breadth-first search over configurations (program,
+    world), each once, which finds a terminating one whenever there is
+    one.  Where the listing answers, its answer is kept, so the cautious
+    interpreter commits to exactly the step the listing commits to.
 */
 :- module(golem_interpreters,
           [ offline/4,                % +Prog, +S0, -Sf, +Ctx
             online/4,                 % +Prog, +S0, -Sf, +Ctx
-            online_trans/5            % +Prog, +S, -Prog1, -S1, +Ctx
+            online_trans/5,           % +Prog, +S, -Prog1, -S1, +Ctx
+            terminates/3,             % +Prog, +S, +Ctx
+            native_available/0,
+            native_context/4          % +S, +Ctx, -NativeS, -NativeCtx
           ]).
 
 :- use_module(context).
+:- use_module(evaluator).
 :- use_module(transitions).
+:- use_module(progression).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
 
 %!  offline(+Prog, +S0, -Sf, +Ctx) is nondet.
 %
@@ -47,4 +65,82 @@ mode_trans(brave, Prog, S, Prog1, S1, Ctx) :-
     trans(Prog, S, Prog1, S1, Ctx).
 mode_trans(cautious, Prog, S, Prog1, S1, Ctx) :-
     trans(Prog, S, Prog1, S1, Ctx),
-    offline(Prog1, S1, _, Ctx).                   % the rest terminates
+    terminates(Prog1, S1, Ctx).                   % the rest terminates
+
+% ---------------------------------------------------------------------------
+% Can a program still terminate?
+
+%!  terminates(+Prog, +S, +Ctx) is semidet.
+%
+%   Do(Prog, S, _) has a solution: the paper's depth-first search (the
+%   lookahead reference), or the complete check.
+terminates(Prog, S, Ctx) :-
+    ctx_lookahead(Ctx, How),
+    terminates(How, Prog, S, Ctx).
+
+terminates(reference, Prog, S, Ctx) :-
+    once(offline(Prog, S, _, Ctx)).
+terminates(complete, Prog, S, Ctx) :-
+    listing_inferences(Limit),
+    call_with_inference_limit(once(offline(Prog, S, _, Ctx)), Limit, Result),
+    (   Result == inference_limit_exceeded
+    ->  complete_terminates(Prog, S, Ctx)
+    ;   true
+    ).
+
+%   How long the listing's search may run before the complete search takes
+%   over (inferences; about half a second here).
+listing_inferences(20000000).
+
+%   Breadth-first over configurations, each (program, world) once.
+complete_terminates(Prog, S, Ctx) :-
+    (   native_available,
+        native_context(S, Ctx, NS, NCtx)
+    ->  setup_call_cleanup(
+            golem_native:golem_native_search_begin([], Search),
+            configurations([Prog-NS], [], Search, NCtx),
+            golem_native:golem_native_search_end(Search))
+    ;   once(offline(Prog, S, _, Ctx))   % plain swipl: the listing's search
+    ).
+
+configurations([], [], _, _) :- !, fail.
+configurations([], Next, Search, Ctx) :- !,
+    reverse(Next, Level),
+    configurations(Level, [], Search, Ctx).
+configurations([P-S|Rest], Next, Search, Ctx) :-
+    (   final(P, S, Ctx)
+    ->  true
+    ;   findall(P1-S1, trans(P, S, P1, S1, Ctx), Steps),
+        foldl(new_configuration(Search), Steps, Next, Next1),
+        configurations(Rest, Next1, Search, Ctx)
+    ).
+
+new_configuration(Search, P-'$golem_sit'(N), Next0, Next) :-
+    format(string(Key), "~q", [P]),
+    golem_native:golem_native_search_visit_keyed(Search, N, Key, New),
+    (   New == true
+    ->  Next = [P-'$golem_sit'(N)|Next0]
+    ;   Next = Next0
+    ).
+
+%!  native_available is semidet.
+%
+%   The native store is there (golem runs embedded, not in plain swipl).
+native_available :-
+    current_predicate(golem_native:golem_native_root/2).
+
+%!  native_context(+S, +Ctx, -NS, -NCtx) is semidet.
+%
+%   NS is S as a native situation and NCtx a native context, for searches
+%   that identify worlds; fails when the domain cannot be progressed.
+native_context('$golem_sit'(N), Ctx, '$golem_sit'(N), Ctx) :- !.
+native_context(S, Ctx, NS, NCtx) :-
+    ctx_domain(Ctx, D),
+    \+ progression_problem(D, _),
+    ctx_with_evaluator(Ctx, golem_native, NCtx),
+    situation_actions(S, Actions, Ctx),
+    initial_situation(S0, NCtx),
+    foldl(advance(NCtx), Actions, S0, NS).
+
+advance(Ctx, A, S0, S) :-
+    successor(A, S0, S, Ctx).

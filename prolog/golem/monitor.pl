@@ -68,8 +68,11 @@ monitor(Prog, S, Prog1, S1, Ctx) :-
 %   happens in S while Prog remains to be done.  Outcome is one of
 %     - no_exogenous                   nothing happened
 %     - irrelevant(S1)                 Prog still terminates from S1
-%     - recovered(S1, Plan, Prog1)     Prog1 = plan : Prog terminates
-%     - unrecoverable(S1)              no plan within the bound
+%     - recovered(S1, Plan, Prog1, Shortest)
+%                                      Prog1 = plan : Prog terminates;
+%                                      Shortest is false for an undo plan
+%     - unrecoverable(S1, Why)         no plan: Why is bound(N) or
+%                                      budget(nodes|seconds, Limit)
 %     - impossible                     Exo cannot happen in S
 %   where S1 is the situation Exo leads to.
 monitor_exogenous(noOp, _, _, no_exogenous, _).
@@ -87,9 +90,11 @@ discrepancy_outcome(Prog, S, S1, Outcome, Ctx) :-
     ).
 
 recovery_outcome(Prog, S, S1, Outcome, Ctx) :-
-    (   recover(Prog, S, S1, Prog1, Plan, Ctx)
-    ->  Outcome = recovered(S1, Plan, Prog1)
-    ;   Outcome = unrecoverable(S1)
+    recover(Prog, S, S1, Result, Ctx),
+    (   Result = recovered(Plan, Prog1, Shortest)
+    ->  Outcome = recovered(S1, Plan, Prog1, Shortest)
+    ;   Result = none(Why),
+        Outcome = unrecoverable(S1, Why)
     ).
 
 %!  relevant(+Prog, +S, +S1, +Ctx) is semidet.
@@ -97,7 +102,7 @@ recovery_outcome(Prog, S, S1, Outcome, Ctx) :-
 %   Relevant(Prog, S, S1) of Section 4.2: Prog has no terminating
 %   off-line execution from S1.
 relevant(Prog, _S, S1, Ctx) :-
-    \+ offline(Prog, S1, _, Ctx).
+    \+ terminates(Prog, S1, Ctx).
 
 %!  outcome_configuration(+Outcome, +Prog, +S, -Prog1, -S1) is semidet.
 %
@@ -107,7 +112,7 @@ relevant(Prog, _S, S1, Ctx) :-
 outcome_configuration(no_exogenous, Prog, S, Prog, S).
 outcome_configuration(impossible, Prog, S, Prog, S).
 outcome_configuration(irrelevant(S1), Prog, _, Prog, S1).
-outcome_configuration(recovered(S1, _, Prog1), _, _, Prog1, S1).
+outcome_configuration(recovered(S1, _, Prog1, _), _, _, Prog1, S1).
 
 %!  notify(+Event, +Ctx) is det.
 notify(Event, Ctx) :-

@@ -12,27 +12,55 @@
     sequences that could never be executed.
 */
 :- module(golem_recovery,
-          [ recover/6,                % +Prog, +S, +S1, -Prog1, -Plan, +Ctx
+          [ recover/5,                % +Prog, +S, +S1, -Result, +Ctx
             plan_program/2            % +Actions, -Prog
           ]).
 
 :- use_module(context).
 :- use_module(evaluator).
 :- use_module(interpreters).
+:- use_module(search, [search_plan/5]).
 
-%!  recover(+Prog, +S, +S1, -Prog1, -Plan, +Ctx) is semidet.
+%!  recover(+Prog, +S, +S1, -Result, +Ctx) is det.
 %
-%   Plan is the first shortest list of primitive actions after which
-%   Prog terminates off-line from S1, and Prog1 is Plan : Prog.  Fails
-%   when no plan of at most the context's bound exists.
-recover(Prog, _S, S1, PlanProg : Prog, Plan, Ctx) :-
-    ctx_max_recovery(Ctx, Bound),
-    once(( between(1, Bound, Length),
-           length(Plan, Length),
-           possible_actions(Plan, S1, S2, Ctx),
-           offline(Prog, S2, _, Ctx)
-         )),
+%   Result is recovered(Plan, Prog1, Shortest): Plan is a list of
+%   primitive actions after which Prog terminates off-line from S1 (the
+%   first shortest one in declaration order, unless Shortest is false:
+%   an undo plan), and Prog1 is Plan : Prog.  Otherwise Result is
+%   none(Why): Why is bound(N) (no plan of at most N actions) or
+%   budget(nodes|seconds, Limit) (the search stopped there).  The search
+%   is the listing's (recovery reference) or golem_search's.
+recover(Prog, S, S1, Result, Ctx) :-
+    ctx_recovery(Ctx, How),
+    (   How == reference
+    ->  Found = reference
+    ;   search_plan(Prog, S1, exo(S, S1), Found, Ctx)
+    ),
+    (   Found == reference
+    ->  reference_plan(Prog, S1, Found1, Ctx)
+    ;   Found1 = Found
+    ),
+    recovery_result(Found1, Prog, Result, Ctx).
+
+recovery_result(plan(Plan, Shortest), Prog, recovered(Plan, PlanProg : Prog, Shortest), _) :-
     plan_program(Plan, PlanProg).
+recovery_result(none, _, none(bound(Bound)), Ctx) :-
+    ctx_max_recovery(Ctx, Bound).
+recovery_result(budget(Which, Limit), _, none(budget(Which, Limit)), _).
+
+%!  reference_plan(+Prog, +S1, -Result, +Ctx) is det.
+%
+%   The paper's iterative deepening over action sequences.
+reference_plan(Prog, S1, Result, Ctx) :-
+    ctx_max_recovery(Ctx, Bound),
+    (   once(( between(1, Bound, Length),
+               length(Plan, Length),
+               possible_actions(Plan, S1, S2, Ctx),
+               offline(Prog, S2, _, Ctx)
+             ))
+    ->  Result = plan(Plan, true)
+    ;   Result = none
+    ).
 
 %!  possible_actions(?Actions, +S, -Sn, +Ctx) is nondet.
 %

@@ -23,6 +23,10 @@ struct MonitorOptions {
     Mode mode = Mode::Cautious;                ///< the paper's Section 5 uses cautious
     Evaluator evaluator = Evaluator::Native;   ///< see Domain::native_problem()
     std::size_t max_recovery = 3;              ///< longest recovery plan tried
+    Recovery recovery = Recovery::Fast;
+    Lookahead lookahead = Lookahead::Complete;
+    std::size_t recovery_nodes = 1000000;      ///< most world states one recovery visits (0: no limit)
+    double recovery_seconds = 0;               ///< most seconds one recovery takes (0: no limit)
 };
 
 /// One monitored execution of a program from s0.

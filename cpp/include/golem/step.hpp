@@ -21,6 +21,20 @@ enum class Mode { Brave, Cautious };
 /// paper's (each query regresses down the whole history).
 enum class Evaluator { Native, Regression };
 
+/// How recovery finds its plan.  Fast and Reference find the same plan
+/// (the paper's: the first shortest in declaration order).
+enum class Recovery {
+    Fast,       ///< breadth-first over distinct world states
+    Reference,  ///< the paper's iterative deepening over action sequences
+    UndoFirst   ///< the domain's undo/3 plan when it works (not necessarily shortest), else Fast
+};
+
+/// How "can the rest still terminate off-line?" is answered.
+enum class Lookahead {
+    Complete,   ///< the paper's depth-first search, then a complete search where it does not answer
+    Reference   ///< the paper's depth-first search only (may never return)
+};
+
 /// What kind of program step Trans took.
 enum class StepKind { Action, Test };
 
@@ -60,6 +74,8 @@ struct ExogenousReport {
     std::vector<Term> plan;           ///< the recovery plan, when Recovered
     Program next_program;             ///< what execution resumes with
     Situation next_situation;         ///< where execution resumes
+    bool shortest = true;             ///< false for an undo plan (Recovery::UndoFirst)
+    std::string unrecoverable_reason; ///< which bound stopped the search, when Unrecoverable
     /// True when the disturbance mattered (Relevant of Section 4.2).
     bool relevant() const noexcept {
         return outcome == ExogenousOutcome::Recovered || outcome == ExogenousOutcome::Unrecoverable;
@@ -88,5 +104,7 @@ const char* to_string(Status status) noexcept;
 const char* to_string(Mode mode) noexcept;
 const char* to_string(Evaluator evaluator) noexcept;
 const char* to_string(ExogenousOutcome outcome) noexcept;
+const char* to_string(Recovery recovery) noexcept;
+const char* to_string(Lookahead lookahead) noexcept;
 
 }  // namespace golem

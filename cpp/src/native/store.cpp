@@ -1,4 +1,5 @@
 #include "native/store.hpp"
+#include "native/store_internal.hpp"
 
 #include <SWI-Stream.h>
 #include <SWI-Prolog.h>
@@ -14,104 +15,7 @@
 #include <vector>
 
 namespace golem::native {
-namespace {
-
-// ---------------------------------------------------------------------------
-// Values and atom lists
-
-/// One argument of a ground fluent atom.
-struct Value {
-    enum class Kind : std::uint8_t { Atom, Integer, Compound };
-    Kind kind = Kind::Atom;
-    std::uintptr_t word = 0;  // atom_t or int64 bits
-    std::shared_ptr<const std::string> text;  // Compound: canonical writeq text
-    record_t record = nullptr;                // Compound: for unification
-
-    bool operator==(const Value& o) const {
-        if (kind != o.kind) return false;
-        if (kind == Kind::Compound) return *text == *o.text;
-        return word == o.word;
-    }
-    std::size_t hash() const {
-        if (kind == Kind::Compound) return std::hash<std::string>()(*text) ^ 0x9e3779b97f4a7c15ULL;
-        return std::hash<std::uintptr_t>()(word) * 31u + static_cast<std::size_t>(kind);
-    }
-};
-
-std::size_t combine(std::size_t h, std::size_t v) { return h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2)); }
-
-/// The true atoms of one fluent at a node, in the axioms' order (with
-/// repetitions, as the axioms give them), and a set for ground lookups.
-class AtomList {
-public:
-    AtomList(std::size_t arity, std::vector<Value> values) : arity_(arity), values_(std::move(values)) {
-        hash_ = combine(arity_, count());
-        for (const auto& v : values_) hash_ = combine(hash_, v.hash());
-        index_.reserve(count());
-        for (std::size_t i = 0; i < count(); ++i) index_.emplace(tuple_hash(&values_[i * arity_]), i);
-    }
-    ~AtomList() {
-        for (auto& v : values_) {
-            if (v.kind == Value::Kind::Atom) PL_unregister_atom(static_cast<atom_t>(v.word));
-            if (v.kind == Value::Kind::Compound) PL_erase(v.record);
-        }
-    }
-    AtomList(const AtomList&) = delete;
-    AtomList& operator=(const AtomList&) = delete;
-
-    std::size_t arity() const { return arity_; }
-    std::size_t count() const { return arity_ == 0 ? (values_.empty() ? zero_arity_count_ : 0) : values_.size() / arity_; }
-    const Value* tuple(std::size_t i) const { return &values_[i * arity_]; }
-    std::size_t hash() const { return hash_; }
-    bool same(const AtomList& o) const { return arity_ == o.arity_ && count() == o.count() && values_ == o.values_; }
-
-    /// Whether the ground tuple is in the list.
-    bool contains(const Value* tuple) const {
-        auto range = index_.equal_range(tuple_hash(tuple));
-        for (auto it = range.first; it != range.second; ++it)
-            if (std::equal(tuple, tuple + arity_, this->tuple(it->second))) return true;
-        return false;
-    }
-
-    void set_zero_arity_count(std::size_t n) { zero_arity_count_ = n; hash_ = combine(hash_, n); }
-
-private:
-    std::size_t tuple_hash(const Value* t) const {
-        std::size_t h = 17;
-        for (std::size_t a = 0; a < arity_; ++a) h = combine(h, t[a].hash());
-        return h;
-    }
-    std::size_t arity_;
-    std::vector<Value> values_;
-    std::size_t zero_arity_count_ = 0;  // for fluents without arguments: how often they hold
-    std::size_t hash_ = 0;
-    std::unordered_multimap<std::size_t, std::size_t> index_;
-};
-
-using ListPtr = std::shared_ptr<const AtomList>;
-
-// ---------------------------------------------------------------------------
-// Nodes
-
-struct DomainStore;
-
-/// A situation: the root s0 of a domain, or do(action, parent).
-struct Node {
-    DomainStore* domain = nullptr;
-    Node* parent = nullptr;          // retained
-    record_t action = nullptr;       // null at the root
-    std::uint64_t id = 0;
-    std::size_t depth = 0;
-    std::atomic<long> refs{0};       // the blob, children, and the root's domain
-    std::unique_ptr<ListPtr[]> lists;  // per fluent, computed on first use
-};
-
-struct DomainStore {
-    atom_t module = 0;
-    std::vector<functor_t> fluents;  // F/N without the situation
-    std::unordered_map<functor_t, std::size_t> index;
-    Node* root = nullptr;
-};
+namespace internal {
 
 struct Store {
     std::mutex mutex;  // guards everything below
@@ -584,7 +488,11 @@ foreign_t pl_reclaim() {
     return TRUE;
 }
 
-}  // namespace
+}  // namespace internal
+
+using namespace internal;
+
+void register_predicates_of_search();
 
 void register_predicates() {
     PL_register_foreign_in_module("golem_native", "golem_native_root", 2, reinterpret_cast<pl_function_t>(pl_root), 0);
@@ -597,6 +505,7 @@ void register_predicates() {
     PL_register_foreign_in_module("golem_native", "golem_native_depth", 2, reinterpret_cast<pl_function_t>(pl_depth), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_reclaim", 0,
                                   reinterpret_cast<pl_function_t>(pl_reclaim), 0);
+    register_predicates_of_search();
 }
 
 StoreStatistics statistics() {

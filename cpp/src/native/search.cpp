@@ -1,0 +1,299 @@
+// Internal: canonical world states, for searches that must not look at
+// the same world twice (golem_search: recovery, complete lookahead).
+//
+// Two situations are the same world when their primitive fluents have the
+// same true atoms, whatever the order the axioms listed them in and the
+// history that led there.  With symmetry classes (objects that nothing in
+// the domain's axioms, static predicates or the program tells apart), two
+// worlds that differ only by permuting the members of a class are the
+// same too.  The canonical form renames each class's members in an order
+// computed from the world itself (a member's signature: the atoms it is
+// in, itself and other members blanked), ties broken by name.  Any such
+// renaming is sound: equal canonical forms mean the worlds are images of
+// each other under a permutation within classes.  A renaming that misses
+// a symmetry only costs a repeated look.
+#include <SWI-Prolog.h>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "native/store_internal.hpp"
+
+namespace golem::native {
+namespace {
+
+using internal::AtomList;
+using internal::ListPtr;
+using internal::Node;
+using internal::Value;
+
+/// One encoded argument: a kind and a payload.
+struct Code {
+    enum Kind : std::uint8_t { Atom, Integer, Compound, Member, Self, Class };
+    std::uint8_t kind;
+    std::uint64_t payload;
+    bool operator<(const Code& o) const { return kind != o.kind ? kind < o.kind : payload < o.payload; }
+    bool operator==(const Code& o) const { return kind == o.kind && payload == o.payload; }
+};
+
+/// An atom of the world: its fluent and arguments.
+struct Fact {
+    std::uint32_t fluent;
+    std::vector<Code> args;
+    bool operator<(const Fact& o) const { return fluent != o.fluent ? fluent < o.fluent : args < o.args; }
+    bool operator==(const Fact& o) const { return fluent == o.fluent && args == o.args; }
+};
+
+class SearchTable {
+public:
+    explicit SearchTable(std::vector<std::vector<atom_t>> classes) : classes_(std::move(classes)) {
+        for (std::uint32_t c = 0; c < classes_.size(); ++c)
+            for (std::uint32_t r = 0; r < classes_[c].size(); ++r) {
+                PL_register_atom(classes_[c][r]);
+                member_of_.emplace(classes_[c][r], std::make_pair(c, r));
+            }
+    }
+    ~SearchTable() {
+        for (auto& c : classes_)
+            for (atom_t a : c) PL_unregister_atom(a);
+    }
+    SearchTable(const SearchTable&) = delete;
+    SearchTable& operator=(const SearchTable&) = delete;
+
+    /// Whether n's world is one this search has not seen (and notes it).
+    /// False with an exception pending when the world cannot be computed.
+    /// With a key (a program's text), the pair (key, world) is what is
+    /// noted.
+    bool visit(Node* n, const std::string& key, bool* is_new) {
+        std::vector<Fact> facts;
+        if (!world(n, &facts)) return false;
+        canonicalize(&facts);
+        std::vector<std::uint64_t> flat;
+        flat.reserve(facts.size() * 4 + key.size() + 1);
+        for (char c : key) flat.push_back(static_cast<unsigned char>(c));
+        flat.push_back(0xfffffffffffffffeULL);
+        std::size_t h = 1469598103934665603ULL;
+        for (const Fact& f : facts) {
+            flat.push_back(0xffffffff00000000ULL | f.fluent);
+            for (const Code& c : f.args) {
+                flat.push_back(c.kind);
+                flat.push_back(c.payload);
+            }
+        }
+        for (std::uint64_t w : flat) h = internal::combine(h, w);
+        auto& bucket = seen_[h];
+        for (const auto& other : bucket)
+            if (other == flat) {
+                *is_new = false;
+                return true;
+            }
+        bucket.push_back(std::move(flat));
+        ++count_;
+        *is_new = true;
+        return true;
+    }
+
+    std::size_t count() const { return count_; }
+
+private:
+    Code encode(const Value& v) {
+        switch (v.kind) {
+            case Value::Kind::Atom: {
+                const auto m = member_of_.find(static_cast<atom_t>(v.word));
+                if (m != member_of_.end()) return {Code::Member, (std::uint64_t{m->second.first} << 32) | m->second.second};
+                return {Code::Atom, v.word};
+            }
+            case Value::Kind::Integer: return {Code::Integer, v.word};
+            case Value::Kind::Compound: {
+                auto [it, inserted] = compounds_.emplace(*v.text, compounds_.size());
+                return {Code::Compound, it->second};
+            }
+        }
+        return {Code::Atom, 0};
+    }
+
+    /// Every true atom of every primitive fluent at n, each once, sorted.
+    bool world(Node* n, std::vector<Fact>* facts) {
+        const std::size_t fluents = n->domain->fluents.size();
+        for (std::size_t f = 0; f < fluents; ++f) {
+            ListPtr list = internal::list_at(n, f);
+            if (!list) return false;
+            const std::size_t arity = list->arity();
+            for (std::size_t i = 0; i < list->count(); ++i) {
+                Fact fact{static_cast<std::uint32_t>(f), {}};
+                fact.args.reserve(arity);
+                if (arity > 0) {
+                    const Value* t = list->tuple(i);
+                    for (std::size_t a = 0; a < arity; ++a) fact.args.push_back(encode(t[a]));
+                }
+                facts->push_back(std::move(fact));
+            }
+        }
+        std::sort(facts->begin(), facts->end());
+        facts->erase(std::unique(facts->begin(), facts->end()), facts->end());
+        return true;
+    }
+
+    /// Renames class members by their signatures in this world.
+    void canonicalize(std::vector<Fact>* facts) {
+        if (classes_.empty()) return;
+        // member code -> its signature
+        std::map<std::uint64_t, std::vector<Fact>> signatures;
+        for (const Fact& f : *facts)
+            for (const Code& c : f.args) {
+                if (c.kind != Code::Member) continue;
+                Fact blanked = f;
+                for (Code& b : blanked.args) {
+                    if (b.kind != Code::Member) continue;
+                    b = b.payload == c.payload ? Code{Code::Self, 0} : Code{Code::Class, b.payload >> 32};
+                }
+                signatures[c.payload].push_back(std::move(blanked));
+            }
+        for (auto& [member, signature] : signatures) std::sort(signature.begin(), signature.end());
+        // new index of each member within its class
+        std::unordered_map<std::uint64_t, std::uint64_t> renamed;
+        for (std::uint32_t c = 0; c < classes_.size(); ++c) {
+            std::vector<std::pair<const std::vector<Fact>*, std::uint32_t>> order;
+            static const std::vector<Fact> none;
+            for (std::uint32_t r = 0; r < classes_[c].size(); ++r) {
+                const std::uint64_t code = (std::uint64_t{c} << 32) | r;
+                const auto found = signatures.find(code);
+                order.emplace_back(found == signatures.end() ? &none : &found->second, r);
+            }
+            std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
+                if (*x.first != *y.first) return *x.first < *y.first;
+                return x.second < y.second;
+            });
+            for (std::uint32_t i = 0; i < order.size(); ++i)
+                renamed[(std::uint64_t{c} << 32) | order[i].second] = (std::uint64_t{c} << 32) | i;
+        }
+        for (Fact& f : *facts)
+            for (Code& c : f.args)
+                if (c.kind == Code::Member) c.payload = renamed.at(c.payload);
+        std::sort(facts->begin(), facts->end());
+    }
+
+    std::vector<std::vector<atom_t>> classes_;
+    std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
+    std::unordered_map<std::string, std::uint64_t> compounds_;
+    std::unordered_map<std::size_t, std::vector<std::vector<std::uint64_t>>> seen_;
+    std::size_t count_ = 0;
+};
+
+struct Searches {
+    std::mutex mutex;
+    std::unordered_map<std::int64_t, std::unique_ptr<SearchTable>> open;
+    std::int64_t next = 1;
+};
+
+Searches& searches() {
+    static Searches s;
+    return s;
+}
+
+SearchTable* table(term_t handle) {
+    int64_t id = 0;
+    if (!PL_get_int64(handle, &id)) return nullptr;
+    std::lock_guard<std::mutex> lock(searches().mutex);
+    const auto found = searches().open.find(id);
+    return found == searches().open.end() ? nullptr : found->second.get();
+}
+
+/// golem_native_search_begin(+Classes, -Search): Classes is a list of
+/// lists of atoms (interchangeable objects).
+foreign_t pl_search_begin(term_t classes, term_t search) {
+    std::vector<std::vector<atom_t>> parsed;
+    term_t tail = PL_copy_term_ref(classes);
+    term_t head = PL_new_term_ref();
+    term_t inner = PL_new_term_ref();
+    term_t member = PL_new_term_ref();
+    while (PL_get_list(tail, head, tail)) {
+        std::vector<atom_t> cls;
+        if (!PL_put_term(inner, head)) return FALSE;
+        while (PL_get_list(inner, member, inner)) {
+            atom_t a = 0;
+            if (!PL_get_atom(member, &a)) return internal::raise("symmetry classes are lists of atoms");
+            cls.push_back(a);
+        }
+        if (cls.size() >= 2) parsed.push_back(std::move(cls));
+    }
+    std::int64_t id = 0;
+    {
+        std::lock_guard<std::mutex> lock(searches().mutex);
+        id = searches().next++;
+        searches().open.emplace(id, std::make_unique<SearchTable>(std::move(parsed)));
+    }
+    return PL_unify_int64(search, id);
+}
+
+/// golem_native_search_visit(+Search, +Node, -New): New is true when the
+/// world of Node is new to the search (and it is noted), false otherwise.
+foreign_t pl_search_visit(term_t search, term_t node, term_t fresh) {
+    SearchTable* t = table(search);
+    if (t == nullptr) return internal::raise("no such search");
+    Node* n = nullptr;
+    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
+    bool is_new = false;
+    if (!t->visit(n, std::string(), &is_new)) return FALSE;
+    return PL_unify_atom_chars(fresh, is_new ? "true" : "false");
+}
+
+/// golem_native_search_visit_keyed(+Search, +Node, +Key, -New): as
+/// golem_native_search_visit, for the pair of Key (text) and Node's world.
+foreign_t pl_search_visit_keyed(term_t search, term_t node, term_t key, term_t fresh) {
+    SearchTable* t = table(search);
+    if (t == nullptr) return internal::raise("no such search");
+    Node* n = nullptr;
+    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
+    char* text = nullptr;
+    size_t len = 0;
+    if (!PL_get_nchars(key, &len, &text, CVT_ATOM | CVT_STRING | BUF_STACK | REP_UTF8))
+        return internal::raise("search keys are text");
+    bool is_new = false;
+    if (!t->visit(n, std::string(text, len), &is_new)) return FALSE;
+    return PL_unify_atom_chars(fresh, is_new ? "true" : "false");
+}
+
+/// golem_native_search_count(+Search, -Count): distinct worlds seen.
+foreign_t pl_search_count(term_t search, term_t count) {
+    SearchTable* t = table(search);
+    if (t == nullptr) return internal::raise("no such search");
+    return PL_unify_int64(count, static_cast<int64_t>(t->count()));
+}
+
+/// golem_native_search_end(+Search): forgets the search.
+foreign_t pl_search_end(term_t search) {
+    int64_t id = 0;
+    if (!PL_get_int64(search, &id)) return FALSE;
+    std::unique_ptr<SearchTable> gone;
+    {
+        std::lock_guard<std::mutex> lock(searches().mutex);
+        const auto found = searches().open.find(id);
+        if (found == searches().open.end()) return TRUE;
+        gone = std::move(found->second);
+        searches().open.erase(found);
+    }
+    return TRUE;
+}
+
+}  // namespace
+
+void register_predicates_of_search() {
+    PL_register_foreign_in_module("golem_native", "golem_native_search_begin", 2,
+                                  reinterpret_cast<pl_function_t>(pl_search_begin), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_search_visit", 3,
+                                  reinterpret_cast<pl_function_t>(pl_search_visit), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_search_visit_keyed", 4,
+                                  reinterpret_cast<pl_function_t>(pl_search_visit_keyed), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_search_count", 2,
+                                  reinterpret_cast<pl_function_t>(pl_search_count), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_search_end", 1,
+                                  reinterpret_cast<pl_function_t>(pl_search_end), 0);
+}
+
+}  // namespace golem::native

@@ -1,0 +1,155 @@
+/*  golem_search: fast, exact recovery and complete lookahead.
+
+    Recovery (Section 4.2): the paper's listing tries every action
+    sequence of length 1, 2, ... in declaration order and returns the
+    first one after which the program terminates off-line.  Which actions
+    are possible, and whether the program terminates, depend only on the
+    world the sequence leads to (the true atoms of the fluents), not on
+    how it got there.  So a breadth-first search over worlds, level by
+    level, expanding each level's worlds in the order they were found and
+    their actions in declaration order, meets the sequences of each length
+    in the listing's order; and when a world was already met, the first
+    path to it is lexicographically smaller than the later one and no
+    longer, so every continuation of the later path is matched by an
+    earlier continuation of the first.  The first sequence whose world
+    passes the test is then exactly the listing's plan, and each world is
+    tested once.  Worlds that differ only by permuting interchangeable
+    objects (golem_symmetry) are the same world here, by the same
+    argument.  Worlds are identified by the native store
+    (cpp/src/native/search.cpp), whatever the monitor's evaluator.
+
+    The complete lookahead (terminates/3) is in golem_interpreters.
+*/
+:- module(golem_search,
+          [ search_plan/5             % +Prog, +S1, +Exo, -Result, +Ctx
+          ]).
+
+:- use_module(context).
+:- use_module(evaluator).
+:- use_module(transitions).
+:- use_module(interpreters).
+:- use_module(symmetry).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+% ---------------------------------------------------------------------------
+% Recovery
+
+%!  search_plan(+Prog, +S1, +Exo, -Result, +Ctx) is det.
+%
+%   Result is plan(Actions, Shortest), none (no plan within the length
+%   bound), budget(Which, Limit) (the search stopped at a budget), or
+%   reference (the fast search cannot run: use the listing's).  Exo is
+%   exo(S, Actions): the situation before the disturbance and what it did
+%   (for undo plans).
+search_plan(Prog, S1, Exo, Result, Ctx) :-
+    ctx_recovery(Ctx, How),
+    (   native_available,
+        native_context(S1, Ctx, NS1, NCtx)
+    ->  (   How == undo_first,
+            undo_plan(Exo, Prog, S1, Plan, Ctx)
+        ->  Result = plan(Plan, false)
+        ;   breadth_first_plan(Prog, NS1, Result, NCtx)
+        )
+    ;   Result = reference
+    ).
+
+breadth_first_plan(Prog, S1, Result, Ctx) :-
+    ctx_domain(Ctx, D),
+    ctx_max_recovery(Ctx, Bound),
+    ctx_budget(Ctx, budget(Nodes, Seconds)),
+    program_classes(D, Prog, Classes),
+    get_time(Start),
+    setup_call_cleanup(
+        golem_native:golem_native_search_begin(Classes, Search),
+        (   S1 = '$golem_sit'(N1),
+            golem_native:golem_native_search_visit(Search, N1, _),
+            levels(1, Bound, [S1-[]], Prog, limits(Nodes, Seconds, Start), Search, Ctx, Result)
+        ),
+        golem_native:golem_native_search_end(Search)).
+
+levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
+    (   Level > Bound
+    ->  Result = none
+    ;   Frontier == []
+    ->  Result = none
+    ;   expand(Frontier, Prog, Limits, Search, Ctx, [], Next, Found),
+        (   Found \== continue
+        ->  Result = Found
+        ;   reverse(Next, Level1Frontier),
+            Level1 is Level + 1,
+            levels(Level1, Bound, Level1Frontier, Prog, Limits, Search, Ctx, Result)
+        )
+    ).
+
+%   Expands a level's worlds in order; Found is continue, or the result.
+expand([], _, _, _, _, Next, Next, continue).
+expand([S-Path|Rest], Prog, Limits, Search, Ctx, Next0, Next, Found) :-
+    successors(S, Ctx, Actions),
+    try_actions(Actions, S, Path, Prog, Limits, Search, Ctx, Next0, Next1, Found0),
+    (   Found0 == continue
+    ->  expand(Rest, Prog, Limits, Search, Ctx, Next1, Next, Found)
+    ;   Next = Next1, Found = Found0
+    ).
+
+try_actions([], _, _, _, _, _, _, Next, Next, continue).
+try_actions([A|As], S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found) :-
+    successor(A, S, S2, Ctx),
+    S2 = '$golem_sit'(N2),
+    golem_native:golem_native_search_visit(Search, N2, New),
+    (   New == false
+    ->  try_actions(As, S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found)
+    ;   over_budget(Limits, Search, Over)
+    ->  Found = Over, Next = Next0
+    ;   terminates(Prog, S2, Ctx)
+    ->  reverse([A|Path], Plan),
+        Found = plan(Plan, true), Next = Next0
+    ;   try_actions(As, S, Path, Prog, Limits, Search, Ctx, [S2-[A|Path]|Next0], Next, Found)
+    ).
+
+over_budget(limits(Nodes, Seconds, Start), Search, Over) :-
+    (   Nodes > 0,
+        golem_native:golem_native_search_count(Search, Count),
+        Count > Nodes
+    ->  Over = budget(nodes, Nodes)
+    ;   Seconds > 0,
+        get_time(Now),
+        Now - Start > Seconds
+    ->  Over = budget(seconds, Seconds)
+    ).
+
+%   The primitive actions possible in S, in declaration order, each once
+%   for each way it is possible (as the listing meets them).
+successors(S, Ctx, Actions) :-
+    ctx_domain(Ctx, D),
+    findall(A, ( D:primitive_action(A), possible(A, S, Ctx) ), Actions).
+
+% ---------------------------------------------------------------------------
+% Undo plans (footnote 8)
+
+%   When the domain declares undo(Action, S, Undo) (the actions that take
+%   the world back from do(Action, S) to S), the disturbance is undone by
+%   undoing its actions in reverse order.  Used when it is possible and
+%   the program terminates after it.
+undo_plan(exo(S, S1), Prog, S1, Plan, Ctx) :-
+    ctx_domain(Ctx, D),
+    current_predicate(D:undo/3),
+    situation_actions(S, Before, Ctx),
+    situation_actions(S1, After, Ctx),
+    append(Before, ExoActions, After),
+    ExoActions \== [],
+    undo_steps(ExoActions, S, D, Ctx, [], Plan),
+    Plan \== [],
+    foldl(advance_possible(Ctx), Plan, S1, S2),
+    terminates(Prog, S2, Ctx).
+
+undo_steps([], _, _, _, Plan, Plan).
+undo_steps([A|As], S, D, Ctx, Acc, Plan) :-
+    once(D:undo(A, S, Undo)),
+    successor(A, S, S1, Ctx),
+    append(Undo, Acc, Acc1),
+    undo_steps(As, S1, D, Ctx, Acc1, Plan).
+
+advance_possible(Ctx, A, S0, S) :-
+    once(possible(A, S0, Ctx)),
+    successor(A, S0, S, Ctx).
