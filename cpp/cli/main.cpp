@@ -25,6 +25,11 @@ struct RunOptions {
     std::string evaluator;  // empty: native when the domain allows it
     std::string trace = "text";
     std::size_t max_recovery = golem::MonitorOptions{}.max_recovery;
+    std::string recovery = "fast";
+    std::string lookahead = "complete";
+    std::size_t recovery_nodes = golem::MonitorOptions{}.recovery_nodes;
+    double recovery_seconds = 0;
+    std::size_t lookahead_inferences = golem::MonitorOptions{}.lookahead_inferences;
     std::optional<std::uint64_t> adversary_seed;
     double adversary_rate = 0.25;
     std::size_t adversary_length = 3;
@@ -71,6 +76,13 @@ int run(const RunOptions& o) {
     else
         options.evaluator = o.evaluator == "native" ? golem::Evaluator::Native : golem::Evaluator::Regression;
     options.max_recovery = o.max_recovery;
+    options.recovery = o.recovery == "reference"    ? golem::Recovery::Reference
+                       : o.recovery == "undo-first" ? golem::Recovery::UndoFirst
+                                                    : golem::Recovery::Fast;
+    options.lookahead = o.lookahead == "reference" ? golem::Lookahead::Reference : golem::Lookahead::Complete;
+    options.recovery_nodes = o.recovery_nodes;
+    options.recovery_seconds = o.recovery_seconds;
+    options.lookahead_inferences = o.lookahead_inferences;
 
     golem::Monitor monitor(program, options);
     const bool jsonl = o.trace == "jsonl";
@@ -153,6 +165,31 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"text", "jsonl"}))
         ->capture_default_str();
     run_command->add_option("--max-recovery", o.max_recovery, "Longest recovery plan to search for")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    run_command->add_option("--recovery", o.recovery,
+                            "Recovery search: fast (breadth-first over distinct world states), reference (the "
+                            "paper's iterative deepening; the same plans), or undo-first (undo the disturbance "
+                            "when the domain declares undo/3: not necessarily shortest)")
+        ->check(CLI::IsMember({"fast", "reference", "undo-first"}))
+        ->capture_default_str();
+    run_command->add_option("--lookahead", o.lookahead,
+                            "Termination check of the cautious interpreter and the monitor: complete (the paper's "
+                            "depth-first search, then a complete one where that does not answer) or reference "
+                            "(depth-first only; may never return)")
+        ->check(CLI::IsMember({"complete", "reference"}))
+        ->capture_default_str();
+    run_command->add_option("--recovery-nodes", o.recovery_nodes,
+                            "Most world states one recovery may visit (0: no limit)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    run_command->add_option("--lookahead-inferences", o.lookahead_inferences,
+                            "Prolog inferences the paper's depth-first lookahead may use before the complete "
+                            "check takes over")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    run_command->add_option("--recovery-seconds", o.recovery_seconds,
+                            "Most seconds one recovery may take (0: no limit)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
 

@@ -35,6 +35,8 @@ Term make_context(const Domain& domain, const MonitorOptions& options) {
     };
     integer_option("max_recovery", options.max_recovery);
     integer_option("recovery_nodes", options.recovery_nodes);
+    if (options.lookahead_inferences == 0) throw UsageError("lookahead_inferences must be positive");
+    integer_option("lookahead_inferences", options.lookahead_inferences);
     {
         term_t v = PL_new_term_ref();
         if (options.recovery_seconds < 0 || !PL_put_float(v, options.recovery_seconds))

@@ -47,6 +47,7 @@ void TextTrace::on_exogenous(const Step&, const ExogenousReport& report) {
         case ExogenousOutcome::Recovered:
             out_ << "Start recovering...\n"
                  << "New program = " << report.next_program.paper_text() << '\n';
+            if (!report.shortest) out_ << "(an undo plan: not necessarily the shortest)\n";
             break;
         case ExogenousOutcome::Unrecoverable: out_ << "Start recovering...\n"; break;
         case ExogenousOutcome::Impossible:
@@ -78,7 +79,9 @@ void JsonlTrace::on_start(const Monitor& monitor) {
                {"mode", to_string(monitor.options().mode)},
                {"evaluator", to_string(monitor.options().evaluator)},
                {"program", monitor.initial_program().to_string()},
-               {"max_recovery", monitor.options().max_recovery}};
+               {"max_recovery", monitor.options().max_recovery},
+               {"recovery", to_string(monitor.options().recovery)},
+               {"lookahead", to_string(monitor.options().lookahead)}};
     if (!source_.empty()) event["exogenous_source"] = source_;
     emit(out_, event);
 }
@@ -105,7 +108,8 @@ void JsonlTrace::on_recovery(const Step& step, const ExogenousReport& report) {
     emit(out_, {{"event", "recovery"},
                 {"n", step.number},
                 {"plan", strings(report.plan)},
-                {"program", report.next_program.to_string()}});
+                {"program", report.next_program.to_string()},
+                {"shortest", report.shortest}});
 }
 
 void JsonlTrace::on_end(const Outcome& outcome) {

@@ -93,6 +93,15 @@ spellsParis(S) :-
     on(B4, B3, S), clear(B4, S).
 
 % ---------------------------------------------------------------------------
+% How to undo an action (footnote 8): undo(A, S, Undo) when Undo takes the
+% world from do(A, S) back to S.  Optional; golem's undo-first recovery
+% uses it.
+
+undo(move(X, _), S, [moveToTable(X)]) :- ontable(X, S).
+undo(move(X, _), S, [move(X, Z)]) :- on(X, Z, S).
+undo(moveToTable(X), S, [move(X, Z)]) :- on(X, Z, S).
+
+% ---------------------------------------------------------------------------
 % The procedures of Example 2.1.
 
 proc(tower, (makeParis | makeRome)).

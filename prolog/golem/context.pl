@@ -19,7 +19,7 @@
             ctx_observer/2,           % +Context, -Closure
             ctx_recovery/2,           % +Context, -reference|fast|undo_first
             ctx_lookahead/2,          % +Context, -reference|complete
-            ctx_budget/2,             % +Context, -budget(Nodes, Seconds)
+            ctx_budget/2,             % +Context, -budget(Nodes, Seconds, Inferences)
             ctx_with_evaluator/3      % +Context, +EvaluatorModule, -Context1
           ]).
 
@@ -49,12 +49,17 @@
 %                             complete (the same answers, and an answer
 %                             also where depth-first search never returns;
 %                             the default)
-%     - recovery_nodes(N)     most world states one recovery may visit
-%                             (0: no limit; default 1000000)
+%     - recovery_nodes(N)     most world states one recovery, or
+%                             configurations one complete termination
+%                             check, may visit (0: no limit; default
+%                             1000000)
 %     - recovery_seconds(T)   most seconds one recovery may take (0: no
 %                             limit; the default)
+%     - lookahead_inferences(N)  inferences the listing's depth-first
+%                             search may use before the complete check
+%                             takes over (default 5000000)
 golem_context(Options, ctx(Domain, Mode, Evaluator, Bound, Exo, Observer,
-                           search(Recovery, Lookahead, budget(Nodes, Seconds)))) :-
+                           search(Recovery, Lookahead, budget(Nodes, Seconds, Inferences)))) :-
     option(domain(Domain), Options, user),
     must_be(atom, Domain),
     option(mode(Mode), Options, cautious),
@@ -73,6 +78,8 @@ golem_context(Options, ctx(Domain, Mode, Evaluator, Bound, Exo, Observer,
     must_be(nonneg, Nodes),
     option(recovery_seconds(Seconds), Options, 0),
     must_be(number, Seconds),
+    option(lookahead_inferences(Inferences), Options, 5000000),
+    must_be(positive_integer, Inferences),
     (   Seconds >= 0
     ->  true
     ;   domain_error(non_negative, Seconds)

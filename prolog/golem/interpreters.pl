@@ -64,8 +64,27 @@ online_trans(Prog, S, Prog1, S1, Ctx) :-
 mode_trans(brave, Prog, S, Prog1, S1, Ctx) :-
     trans(Prog, S, Prog1, S1, Ctx).
 mode_trans(cautious, Prog, S, Prog1, S1, Ctx) :-
+    ctx_lookahead(Ctx, How),
+    cautious_trans(How, Prog, S, Prog1, S1, Ctx).
+
+%   The paper's cautious step: every Trans step whose rest terminates, in
+%   order.  The complete one commits to the same first step when the
+%   listing finds it within the inference budget; when it does not (a
+%   depth-first search that never returns), to the first step of the
+%   shortest terminating execution.
+cautious_trans(reference, Prog, S, Prog1, S1, Ctx) :-
     trans(Prog, S, Prog1, S1, Ctx),
-    terminates(Prog1, S1, Ctx).                   % the rest terminates
+    offline(Prog1, S1, _, Ctx).                   % the rest terminates
+cautious_trans(complete, Prog, S, Prog1, S1, Ctx) :-
+    within_listing_budget(first_cautious_step(Prog, S, Step, Ctx), Ctx, Answered),
+    (   Answered == true
+    ->  true
+    ;   shortest_completion(Prog, S, first(Step), Ctx)
+    ),
+    Step = Prog1-S1.
+
+first_cautious_step(Prog, S, Prog1-S1, Ctx) :-
+    once(cautious_trans(reference, Prog, S, Prog1, S1, Ctx)).
 
 % ---------------------------------------------------------------------------
 % Can a program still terminate?
@@ -73,7 +92,9 @@ mode_trans(cautious, Prog, S, Prog1, S1, Ctx) :-
 %!  terminates(+Prog, +S, +Ctx) is semidet.
 %
 %   Do(Prog, S, _) has a solution: the paper's depth-first search (the
-%   lookahead reference), or the complete check.
+%   lookahead reference), or the complete check.  The complete check
+%   throws error(golem_error(budget, Message), _) when its search budget
+%   runs out before it has an answer.
 terminates(Prog, S, Ctx) :-
     ctx_lookahead(Ctx, How),
     terminates(How, Prog, S, Ctx).
@@ -81,46 +102,92 @@ terminates(Prog, S, Ctx) :-
 terminates(reference, Prog, S, Ctx) :-
     once(offline(Prog, S, _, Ctx)).
 terminates(complete, Prog, S, Ctx) :-
-    listing_inferences(Limit),
-    call_with_inference_limit(once(offline(Prog, S, _, Ctx)), Limit, Result),
-    (   Result == inference_limit_exceeded
-    ->  complete_terminates(Prog, S, Ctx)
-    ;   true
+    within_listing_budget(once(offline(Prog, S, _, Ctx)), Ctx, Answered),
+    (   Answered == true
+    ->  true
+    ;   shortest_completion(Prog, S, exists, Ctx)
     ).
 
-%   How long the listing's search may run before the complete search takes
-%   over (inferences; about half a second here).
-listing_inferences(20000000).
+%!  within_listing_budget(:Goal, +Ctx, -Answered) is semidet.
+%
+%   Runs Goal (the listing's search) for at most the context's inference
+%   budget: fails when Goal fails, Answered is true when it succeeds, and
+%   unknown when the budget ran out first.
+within_listing_budget(Goal, Ctx, Answered) :-
+    ctx_budget(Ctx, budget(_, _, Inferences)),
+    call_with_inference_limit(Goal, Inferences, Result),
+    (   Result == inference_limit_exceeded
+    ->  Answered = unknown
+    ;   Answered = true
+    ).
 
-%   Breadth-first over configurations, each (program, world) once.
-complete_terminates(Prog, S, Ctx) :-
+%!  shortest_completion(+Prog, +S, ?What, +Ctx) is semidet.
+%
+%   Breadth-first over configurations (program, world), each once, in
+%   Trans order: succeeds when Prog has a terminating execution from S,
+%   What being exists, or first(Prog1-S1) with the first step of the
+%   shortest one.  Fails when the configurations reachable are finite and
+%   none is final; throws a budget error when there are more of them than
+%   the context's node budget allows.
+shortest_completion(Prog, S, What, Ctx) :-
     (   native_available,
         native_context(S, Ctx, NS, NCtx)
-    ->  setup_call_cleanup(
+    ->  ctx_budget(Ctx, budget(Nodes, _, _)),
+        setup_call_cleanup(
             golem_native:golem_native_search_begin([], Search),
-            configurations([Prog-NS], [], Search, NCtx),
-            golem_native:golem_native_search_end(Search))
-    ;   once(offline(Prog, S, _, Ctx))   % plain swipl: the listing's search
+            configurations([Prog-NS-none], [], Nodes, Search, NCtx, First),
+            golem_native:golem_native_search_end(Search)),
+        native_step(First, S, Ctx, What)
+    ;   once(offline(Prog, S, _, Ctx)),   % plain swipl: only the listing's search
+        What = exists
     ).
 
-configurations([], [], _, _) :- !, fail.
-configurations([], Next, Search, Ctx) :- !,
+%   The first step back in the monitor's own evaluator.
+native_step(_, _, _, exists) :- !.
+native_step(P1-NS1, S, Ctx, first(P1-S1)) :-
+    (   ctx_evaluator(Ctx, golem_native)
+    ->  S1 = NS1
+    ;   NS1 = '$golem_sit'(N1),
+        (   golem_native:golem_native_parent(N1, _, A)
+        ->  successor(A, S, S1, Ctx)              % an action step
+        ;   S1 = S
+        )
+    ).
+
+configurations([], [], _, _, _, _) :- !, fail.
+configurations([], Next, Nodes, Search, Ctx, First) :- !,
     reverse(Next, Level),
-    configurations(Level, [], Search, Ctx).
-configurations([P-S|Rest], Next, Search, Ctx) :-
+    configurations(Level, [], Nodes, Search, Ctx, First).
+configurations([P-S-First0|Rest], Next, Nodes, Search, Ctx, First) :-
     (   final(P, S, Ctx)
-    ->  true
+    ->  First = First0
     ;   findall(P1-S1, trans(P, S, P1, S1, Ctx), Steps),
-        foldl(new_configuration(Search), Steps, Next, Next1),
-        configurations(Rest, Next1, Search, Ctx)
+        foldl(new_configuration(Search, Nodes, First0), Steps, Next, Next1),
+        configurations(Rest, Next1, Nodes, Search, Ctx, First)
     ).
 
-new_configuration(Search, P-'$golem_sit'(N), Next0, Next) :-
+new_configuration(Search, Nodes, First0, P-'$golem_sit'(N), Next0, Next) :-
     format(string(Key), "~q", [P]),
     golem_native:golem_native_search_visit_keyed(Search, N, Key, New),
     (   New == true
-    ->  Next = [P-'$golem_sit'(N)|Next0]
+    ->  (   First0 == none
+        ->  First = P-'$golem_sit'(N)
+        ;   First = First0
+        ),
+        Next = [P-'$golem_sit'(N)-First|Next0],
+        budget_left(Search, Nodes)
     ;   Next = Next0
+    ).
+
+budget_left(Search, Nodes) :-
+    (   Nodes > 0,
+        golem_native:golem_native_search_count(Search, Count),
+        Count > Nodes
+    ->  format(string(Message),
+               "the complete termination check stopped at its node budget of ~d configurations (the program's off-line search does not end within it)",
+               [Nodes]),
+        throw(error(golem_error(budget, Message), _))
+    ;   true
     ).
 
 %!  native_available is semidet.

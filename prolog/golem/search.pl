@@ -57,7 +57,7 @@ search_plan(Prog, S1, Exo, Result, Ctx) :-
 breadth_first_plan(Prog, S1, Result, Ctx) :-
     ctx_domain(Ctx, D),
     ctx_max_recovery(Ctx, Bound),
-    ctx_budget(Ctx, budget(Nodes, Seconds)),
+    ctx_budget(Ctx, budget(Nodes, Seconds, _)),
     program_classes(D, Prog, Classes),
     get_time(Start),
     setup_call_cleanup(

@@ -1,0 +1,141 @@
+// Fast recovery finds exactly the paper's plan (the first shortest in
+// declaration order) by searching world states; budgets stop it with a
+// message; undo-first undoes the disturbance (footnote 8); the complete
+// lookahead answers where the paper's depth-first Do never returns.
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <sstream>
+
+#include "golem/golem.hpp"
+#include "support/prolog_test.hpp"
+
+namespace {
+
+std::shared_ptr<golem::ScriptedExogenous> paper_exogenous(const golem::Domain& blocks) {
+    return std::make_shared<golem::ScriptedExogenous>(
+        golem::ScriptedExogenous::from_file(blocks, golem_test::source_path("domains/blocks/paper-5.2.exo")));
+}
+
+struct Recoveries : golem::Observer {
+    std::vector<std::vector<std::string>> plans;
+    std::vector<bool> shortest;
+    void on_recovery(const golem::Step&, const golem::ExogenousReport& r) override {
+        plans.emplace_back();
+        for (const auto& a : r.plan) plans.back().push_back(a.to_string());
+        shortest.push_back(r.shortest);
+    }
+};
+
+/// A run's JSONL trace without its start event (which names the options).
+std::string trace(const golem::Program& program, golem::MonitorOptions options,
+                  std::shared_ptr<golem::ExogenousSource> source) {
+    golem::Monitor monitor(program, options);
+    monitor.set_exogenous_source(std::move(source));
+    std::ostringstream out;
+    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, "d"));
+    monitor.run();
+    const std::string all = out.str();
+    return all.substr(all.find('\n') + 1);
+}
+
+}  // namespace
+
+TEST_CASE("fast and reference recovery give the paper's two plans", "[recovery]") {
+    const auto blocks = golem_test::blocks();
+    for (auto how : {golem::Recovery::Fast, golem::Recovery::Reference}) {
+        INFO(golem::to_string(how));
+        golem::MonitorOptions options;
+        options.recovery = how;
+        golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
+        monitor.set_exogenous_source(paper_exogenous(blocks));
+        auto seen = std::make_shared<Recoveries>();
+        monitor.add_observer(seen);
+        CHECK(monitor.run().status == golem::Status::Completed);
+        REQUIRE(seen->plans.size() == 2);
+        CHECK_TERMS(blocks, seen->plans[0], {"moveToTable(r2)"});
+        CHECK_TERMS(blocks, seen->plans[1], {"moveToTable(r2)", "moveToTable(r1)", "moveToTable(a1)"});
+        CHECK(seen->shortest == std::vector<bool>{true, true});
+    }
+}
+
+TEST_CASE("a node budget stops the recovery search with a message naming it", "[recovery][budget]") {
+    const auto blocks = golem_test::blocks();
+    golem::MonitorOptions options;
+    options.recovery_nodes = 5;
+    golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
+    monitor.set_exogenous_source(paper_exogenous(blocks));
+    const golem::Outcome outcome = monitor.run();
+    CHECK(outcome.status == golem::Status::Unrecoverable);
+    CHECK(outcome.message.find("node budget of 5 world states") != std::string::npos);
+}
+
+TEST_CASE("a time budget stops the recovery search with a message naming it", "[recovery][budget]") {
+    const auto blocks = golem_test::blocks();
+    golem::MonitorOptions options;
+    options.recovery_seconds = 1e-9;
+    golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
+    monitor.set_exogenous_source(paper_exogenous(blocks));
+    const golem::Outcome outcome = monitor.run();
+    CHECK(outcome.status == golem::Status::Unrecoverable);
+    CHECK(outcome.message.find("time budget") != std::string::npos);
+}
+
+TEST_CASE("undo-first undoes the disturbance when the domain says how, not necessarily shortest", "[recovery][undo]") {
+    const auto blocks = golem_test::blocks();
+    golem::MonitorOptions options;
+    options.recovery = golem::Recovery::UndoFirst;
+    golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
+    monitor.set_exogenous_source(paper_exogenous(blocks));
+    auto seen = std::make_shared<Recoveries>();
+    monitor.add_observer(seen);
+    CHECK(monitor.run().status == golem::Status::Completed);
+    REQUIRE_FALSE(seen->plans.empty());
+    // the second disturbance, move(i1,o1) : move(r2,o2), undone last move first
+    CHECK_TERMS(blocks, seen->plans[0], {"moveToTable(r2)", "moveToTable(i1)"});
+    CHECK_FALSE(seen->shortest[0]);
+}
+
+TEST_CASE("without undo/3 undo-first searches as fast does", "[recovery][undo]") {
+    const auto toy = golem_test::toy();
+    golem::MonitorOptions fast, undo;
+    undo.recovery = golem::Recovery::UndoFirst;
+    const auto program = golem::Program::parse(toy, "put(x1) : put(x2) : ?(has(x1) & has(x2))");
+    auto drops = [&] {
+        return std::make_shared<golem::ScriptedExogenous>(
+            std::vector<golem::Program>{golem::Program::parse_exogenous(toy, "noOp"),
+                                        golem::Program::parse_exogenous(toy, "drop(x1)")});
+    };
+    const std::string with_fast = trace(program, fast, drops());
+    CHECK(with_fast == trace(program, undo, drops()));
+    CHECK(with_fast.find("\"plan\":[\"put(x1)\"]") != std::string::npos);
+}
+
+TEST_CASE("the complete lookahead answers where depth-first search never returns", "[lookahead]") {
+    const auto toy = golem_test::toy();
+    // star(a) first tries another a, forever; count(2) needs exactly two
+    const golem::Program program = golem::Program::parse(toy, "star(a) : ?(count(2))");
+    golem::MonitorOptions quick;
+    quick.lookahead_inferences = 100000;  // give up on depth-first search early
+    golem::Monitor monitor(program, quick);
+    const golem::Outcome outcome = monitor.run();
+    CHECK(outcome.status == golem::Status::Completed);
+    CHECK(outcome.situation.actions() == std::vector<std::string>{"a", "a"});
+    // and it is still the listing's answer where the listing answers
+    golem::MonitorOptions reference;
+    reference.lookahead = golem::Lookahead::Reference;
+    const auto finite = golem::Program::parse(toy, "(a | put(x1)) : (b | put(x2)) : ?(has(x2))");
+    CHECK(trace(finite, reference, std::make_shared<golem::NoExogenous>()) ==
+          trace(finite, golem::MonitorOptions{}, std::make_shared<golem::NoExogenous>()));
+}
+
+TEST_CASE("a lookahead with no end is stopped by its budget with a message naming it", "[lookahead][budget]") {
+    const auto toy = golem_test::toy();
+    golem::MonitorOptions options;
+    options.lookahead_inferences = 100000;
+    options.recovery_nodes = 2000;
+    // the counter grows without end: neither search can finish
+    golem::Monitor monitor(golem::Program::parse(toy, "while(true, a)"), options);
+    CHECK_THROWS_WITH(monitor.run(), Catch::Contains("node budget of 2000 configurations"));
+    CHECK(monitor.status() == golem::Status::Failed);
+}
