@@ -19,6 +19,7 @@ add_executable(golem_tests
   test_programs.cpp
   test_progression.cpp
   test_queue_exogenous.cpp
+  test_recovery_differential.cpp
   test_recovery_search.cpp
   test_random_adversary.cpp
   test_stepping.cpp

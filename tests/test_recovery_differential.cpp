@@ -1,0 +1,95 @@
+// Fast recovery and the complete lookahead against the paper's listing:
+// on 500 seeded random disturbance scenarios of the blocks world, and on
+// the other domains, the same recovery plans, the same steps, the same
+// final situation (the whole JSONL trace is the same).
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "golem/golem.hpp"
+#include "support/prolog_test.hpp"
+
+namespace {
+
+std::string trace(const golem::Program& program, golem::Recovery recovery, golem::Lookahead lookahead,
+                  std::uint64_t seed, double rate, std::size_t length) {
+    golem::MonitorOptions options;
+    options.recovery = recovery;
+    options.lookahead = lookahead;
+    golem::Monitor monitor(program, options);
+    monitor.set_exogenous_source(std::make_shared<golem::RandomAdversary>(seed, rate, length));
+    std::ostringstream out;
+    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, "d"));
+    monitor.run();
+    const std::string all = out.str();
+    return all.substr(all.find('\n') + 1);  // the start event names the options
+}
+
+/// How many recoveries of each length a trace shows.
+void count_plans(const std::string& jsonl, std::map<std::size_t, std::size_t>& lengths) {
+    std::size_t at = 0;
+    while ((at = jsonl.find("\"plan\":[", at)) != std::string::npos) {
+        const std::size_t end = jsonl.find(']', at);
+        const std::string plan = jsonl.substr(at, end - at);
+        std::size_t actions = 0;
+        for (char c : plan) actions += c == '"' ? 1 : 0;
+        ++lengths[(actions - 2) / 2];  // "plan" itself is two quotes
+        at = end;
+    }
+}
+
+void same_runs(const golem::Program& program, std::uint64_t first, std::uint64_t last, double rate, std::size_t length,
+               std::map<std::size_t, std::size_t>& lengths) {
+    for (std::uint64_t seed = first; seed <= last; ++seed) {
+        INFO("seed " << seed);
+        const std::string listing =
+            trace(program, golem::Recovery::Reference, golem::Lookahead::Reference, seed, rate, length);
+        const std::string fast = trace(program, golem::Recovery::Fast, golem::Lookahead::Complete, seed, rate, length);
+        REQUIRE(fast == listing);
+        count_plans(fast, lengths);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("fast recovery equals the listing on 500 blocks scenarios: seeds 1-125", "[recovery][differential]") {
+    std::map<std::size_t, std::size_t> lengths;
+    same_runs(golem::Program::parse(golem_test::blocks(), "tower : ?(goal)"), 1, 125, 0.45, 3, lengths);
+    INFO("recoveries by length: 1: " << lengths[1] << ", 2: " << lengths[2] << ", 3: " << lengths[3]);
+    // the scenarios need recoveries of every length up to 3
+    CHECK(lengths[1] > 0);
+    CHECK(lengths[2] > 0);
+    CHECK(lengths[3] > 0);
+}
+TEST_CASE("fast recovery equals the listing on 500 blocks scenarios: seeds 126-250", "[recovery][differential]") {
+    std::map<std::size_t, std::size_t> lengths;
+    same_runs(golem::Program::parse(golem_test::blocks(), "tower : ?(goal)"), 126, 250, 0.45, 3, lengths);
+    CHECK(lengths[1] + lengths[2] + lengths[3] > 0);
+}
+TEST_CASE("fast recovery equals the listing on 500 blocks scenarios: seeds 251-375", "[recovery][differential]") {
+    std::map<std::size_t, std::size_t> lengths;
+    same_runs(golem::Program::parse(golem_test::blocks(), "tower : ?(goal)"), 251, 375, 0.45, 3, lengths);
+    CHECK(lengths[1] + lengths[2] + lengths[3] > 0);
+}
+TEST_CASE("fast recovery equals the listing on 500 blocks scenarios: seeds 376-500", "[recovery][differential]") {
+    std::map<std::size_t, std::size_t> lengths;
+    same_runs(golem::Program::parse(golem_test::blocks(), "tower : ?(goal)"), 376, 500, 0.45, 3, lengths);
+    CHECK(lengths[1] + lengths[2] + lengths[3] > 0);
+}
+
+TEST_CASE("fast recovery equals the listing on the coffee domain", "[recovery][differential]") {
+    const auto coffee = golem::Domain::load(golem_test::source_path("examples/04_your_domain/coffee.pl"));
+    std::map<std::size_t, std::size_t> lengths;
+    same_runs(*coffee.default_program(), 1, 100, 0.4, 2, lengths);
+    CHECK(lengths[1] > 0);
+}
+
+TEST_CASE("fast recovery equals the listing on the toy domain", "[recovery][differential]") {
+    const auto toy = golem_test::toy();
+    std::map<std::size_t, std::size_t> lengths;
+    same_runs(golem::Program::parse(toy, "put_two(x1, x2) : put(x3) : ?(all_down)"), 1, 100, 0.5, 2,
+              lengths);
+    CHECK(lengths[1] + lengths[2] > 0);
+}
