@@ -62,11 +62,24 @@ breadth_first_plan(Prog, S1, Result, Ctx) :-
     get_time(Start),
     setup_call_cleanup(
         golem_native:golem_native_search_begin(Classes, Search),
-        (   S1 = '$golem_sit'(N1),
+        (   search_actions(Classes, D, Search, Symmetric),
+            S1 = '$golem_sit'(N1),
             golem_native:golem_native_search_visit(Search, N1, _),
-            levels(1, Bound, [S1-[]], Prog, limits(Nodes, Seconds, Start), Search, Ctx, Result)
+            levels(1, Bound, [S1-[]], Prog, limits(Nodes, Seconds, Start),
+                   search(Search, Symmetric), Ctx, Result)
         ),
         golem_native:golem_native_search_end(Search)).
+
+%   With interchangeable objects, and only ground primitive actions, the
+%   store filters the actions (see successors/4).
+search_actions(Classes, D, Search, Symmetric) :-
+    (   Classes \== [],
+        findall(A, D:primitive_action(A), Actions),
+        ground(Actions)
+    ->  golem_native:golem_native_search_actions(Search, Actions),
+        Symmetric = true
+    ;   Symmetric = false
+    ).
 
 levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
     (   Level > Bound
@@ -85,7 +98,7 @@ levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
 %   Expands a level's worlds in order; Found is continue, or the result.
 expand([], _, _, _, _, Next, Next, continue).
 expand([S-Path|Rest], Prog, Limits, Search, Ctx, Next0, Next, Found) :-
-    successors(S, Ctx, Actions),
+    successors(S, Search, Ctx, Actions),
     try_actions(Actions, S, Path, Prog, Limits, Search, Ctx, Next0, Next1, Found0),
     (   Found0 == continue
     ->  expand(Rest, Prog, Limits, Search, Ctx, Next1, Next, Found)
@@ -96,7 +109,8 @@ try_actions([], _, _, _, _, _, _, Next, Next, continue).
 try_actions([A|As], S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found) :-
     successor(A, S, S2, Ctx),
     S2 = '$golem_sit'(N2),
-    golem_native:golem_native_search_visit(Search, N2, New),
+    Search = search(Table, _),
+    golem_native:golem_native_search_visit(Table, N2, New),
     (   New == false
     ->  try_actions(As, S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found)
     ;   over_budget(Limits, Search, Over)
@@ -107,9 +121,9 @@ try_actions([A|As], S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found) :-
     ;   try_actions(As, S, Path, Prog, Limits, Search, Ctx, [S2-[A|Path]|Next0], Next, Found)
     ).
 
-over_budget(limits(Nodes, Seconds, Start), Search, Over) :-
+over_budget(limits(Nodes, Seconds, Start), search(Table, _), Over) :-
     (   Nodes > 0,
-        golem_native:golem_native_search_count(Search, Count),
+        golem_native:golem_native_search_count(Table, Count),
         Count > Nodes
     ->  Over = budget(nodes, Nodes)
     ;   Seconds > 0,
@@ -119,10 +133,22 @@ over_budget(limits(Nodes, Seconds, Start), Search, Over) :-
     ).
 
 %   The primitive actions possible in S, in declaration order, each once
-%   for each way it is possible (as the listing meets them).
-successors(S, Ctx, Actions) :-
-    ctx_domain(Ctx, D),
-    findall(A, ( D:primitive_action(A), possible(A, S, Ctx) ), Actions).
+%   for each way it is possible (as the listing meets them), except those
+%   that name an interchangeable object where an earlier action names
+%   another one of its group: swapping the two leaves the world as it is,
+%   so the earlier action leads to the same world up to the swap, and it
+%   is met first.
+successors(S, search(Table, Symmetric), Ctx, Actions) :-
+    (   Symmetric == true
+    ->  S = '$golem_sit'(N),
+        golem_native:golem_native_search_candidates(Table, N, Candidates),
+        include(possible_in(S, Ctx), Candidates, Actions)
+    ;   ctx_domain(Ctx, D),
+        findall(A, ( D:primitive_action(A), possible(A, S, Ctx) ), Actions)
+    ).
+
+possible_in(S, Ctx, A) :-
+    once(possible(A, S, Ctx)).
 
 % ---------------------------------------------------------------------------
 % Undo plans (footnote 8)

@@ -3,11 +3,12 @@
     Timing loops run inside Prolog so that what is measured is the
     evaluator, not the C++ to Prolog call.
 */
-:- module(golem_bench, [bench_history/4, bench_situation/4, bench_query/5]).
+:- module(golem_bench, [bench_history/4, bench_situation/4, bench_query/5, bench_recovery/7]).
 
 :- use_module(library(random)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(time)).
 
 %!  bench_history(+Domain, +Seed, +Length, -Actions) is det.
 %
@@ -56,3 +57,24 @@ bench_query(enumerate, S-Ctx, Reps, Seconds, Answer) :-
     get_time(T1),
     Seconds is T1 - T0,
     findall(X-Y, golem_conditions:holds(on(X, Y), S, Ctx), Answer).
+
+%!  bench_recovery(+Domain, +Disturbance, +Prog, +How, +Bound, -Seconds, -Result) is det.
+%
+%   Times one recovery (golem_recovery:recover/5, recovery How) of Prog
+%   from the world the Disturbance actions lead to from s0.  Result is the
+%   plan, none, or timeout (more than 60 s).
+bench_recovery(Domain, Disturbance, Prog, How, Bound, Seconds, Result) :-
+    golem_context:golem_context([domain(Domain), evaluator(native), recovery(How), max_recovery(Bound),
+                                 recovery_nodes(0)], Ctx),
+    golem_evaluator:initial_situation(S0, Ctx),
+    foldl(advance(Ctx), Disturbance, S0, S1),
+    get_time(T0),
+    catch(call_with_time_limit(60, golem_recovery:recover(Prog, S0, S1, R, Ctx)), time_limit_exceeded, R = timeout),
+    get_time(T1),
+    Seconds is T1 - T0,
+    (   R = recovered(Plan, _, _)
+    ->  Result = Plan
+    ;   R == timeout
+    ->  Result = timeout
+    ;   Result = none
+    ).

@@ -2,7 +2,7 @@
 // side by side in one run (issue 4's benchmarks).  Prints medians and the
 // machine they ran on; asserts nothing.
 //
-//   golem-bench [--smoke] [--only paper|queries|long]
+//   golem-bench [--smoke] [--only paper|queries|long|recovery]
 //   (--smoke: tiny sizes, to check it runs; its numbers mean nothing)
 //
 // 1. The Section 5.2 trace in-process (Prolog already started).
@@ -12,10 +12,14 @@
 //    (tests/bench/cycles.pl) from one situation to the next, cautious,
 //    against a seeded adversary, for 10,000 steps: the step latency at the
 //    start and at the end, and memory.
+// 4. Recovery from a disturbance needing k = 1..5 actions, with N = 14, 30
+//    and 60 blocks: the fast search against the paper's listing.
 #include <SWI-Prolog.h>
 #include <pthread.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
@@ -216,6 +220,106 @@ void long_runs(const golem::Domain& cycles, bool smoke) {
               << "x faster than regression's\n";
 }
 
+/// The blocks world with `n` blocks: the paper's 14 and clear distractors
+/// on the table, written next to the benchmark's other files.
+golem::Domain blocks_with(std::size_t n) {
+    std::ifstream in(GOLEM_SOURCE_DIR "/domains/blocks/blocks.pl");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string domain = text.str();
+    std::string extra;
+    for (std::size_t i = 1; i + 14 <= n; ++i) extra += "block(d" + std::to_string(i) + ").\n";
+    const std::string marker = "block(f).\n";
+    domain.insert(domain.find(marker) + marker.size(), extra);
+    const std::string file = std::string("/tmp/golem-bench-blocks-") + std::to_string(n) + ".pl";
+    std::ofstream(file) << domain;
+    return golem::Domain::load(file);
+}
+
+struct RecoveryTime {
+    double seconds = 0;
+    std::size_t situations = 0;  ///< situations the search made
+    std::string plan;
+};
+
+RecoveryTime time_recovery(const golem::Domain& d, std::size_t k, const char* how) {
+    static const char* tower[] = {"move(a1,o2)", "move(r1,a1)", "move(r2,r1)", "move(i1,r2)", "move(i2,i1)"};
+    std::string disturbance = "[";
+    for (std::size_t i = 0; i < k; ++i) disturbance += (i ? "," : "") + std::string(tower[i]);
+    disturbance += "]";
+    const std::string goal = "golem_bench:bench_recovery(" + d.module() + ", " + disturbance +
+                             ", (move(o2,m2) : pi(b3, ?(r(b3)) : move(b3, o2))), " + how + ", 5, T, P)";
+    const auto before = golem::native_store_statistics(true);
+    Frame frame;
+    term_t t = PL_new_term_ref();
+    term_t vars = PL_new_term_ref();
+    check(PL_chars_to_term(("(" + goal + ", V = T-P)").c_str(), t) != 0, "recovery goal");
+    (void)vars;
+    predicate_t call1 = PL_predicate("call", 1, "user");
+    qid_t q = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_NODEBUG, call1, t);
+    check(PL_next_solution(q) != 0, "bench_recovery");
+    // T-P is the last argument of the conjunction's second goal
+    term_t second = PL_new_term_ref();
+    term_t eq = PL_new_term_ref();
+    term_t pair = PL_new_term_ref();
+    term_t seconds_t = PL_new_term_ref();
+    term_t plan_t = PL_new_term_ref();
+    check(PL_get_arg(2, t, second) && PL_get_arg(2, second, pair) && PL_get_arg(1, pair, seconds_t) &&
+              PL_get_arg(2, pair, plan_t),
+          "result");
+    (void)eq;
+    RecoveryTime r;
+    check(PL_get_float(seconds_t, &r.seconds) != 0, "seconds");
+    char* plan = nullptr;
+    check(PL_get_chars(plan_t, &plan, CVT_WRITEQ | BUF_STACK) != 0, "plan");
+    r.plan = plan;
+    PL_close_query(q);
+    r.situations = golem::native_store_statistics(false).created_nodes - before.created_nodes;
+    return r;
+}
+
+void recoveries(bool smoke) {
+    std::cout << "\n4. Recovery: a tower of k blocks put on o2, which the program needs clear\n"
+              << "   (N blocks: the paper's 14 and clear distractors on the table; fast: median of 3 runs;\n"
+              << "    reference only where it ends within 60 s; situations: how many the search made)\n"
+              << std::setw(4) << "N" << std::setw(3) << "k" << std::setw(12) << "fast ms" << std::setw(12)
+              << "situations" << std::setw(14) << "reference ms" << std::setw(12) << "situations" << std::setw(10)
+              << "ratio" << "  plan\n";
+    const std::vector<std::size_t> sizes = smoke ? std::vector<std::size_t>{14} : std::vector<std::size_t>{14, 30, 60};
+    const std::size_t deepest = smoke ? 2 : 5;
+    for (std::size_t n : sizes) {
+        const golem::Domain d = blocks_with(n);
+        bool reference_too_slow = false;
+        for (std::size_t k = 1; k <= deepest; ++k) {
+            std::vector<double> fast_times;
+            RecoveryTime fast;
+            for (int i = 0; i < 3; ++i) {
+                fast = time_recovery(d, k, "fast");
+                fast_times.push_back(fast.seconds);
+            }
+            fast.seconds = median(fast_times);
+            std::cout << std::fixed << std::setw(4) << n << std::setw(3) << k << std::setprecision(2) << std::setw(12)
+                      << fast.seconds * 1e3 << std::setw(12) << fast.situations;
+            if (reference_too_slow) {
+                std::cout << std::setw(14) << "(> 60 s)" << std::setw(12) << "" << std::setw(10) << "";
+            } else {
+                const RecoveryTime ref = time_recovery(d, k, "reference");
+                if (ref.plan == "timeout") {
+                    reference_too_slow = true;
+                    std::cout << std::setw(14) << "> 60000" << std::setw(12) << ref.situations << std::setw(9)
+                              << std::setprecision(0) << ">" << 60.0 / fast.seconds << "x";
+                } else {
+                    std::cout << std::setw(14) << std::setprecision(2) << ref.seconds * 1e3 << std::setw(12)
+                              << ref.situations << std::setw(9) << std::setprecision(0) << ref.seconds / fast.seconds
+                              << "x";
+                    if (ref.plan != fast.plan) std::cout << " PLANS DIFFER: " << ref.plan;
+                }
+            }
+            std::cout << "  " << fast.plan << std::endl;
+        }
+    }
+}
+
 int run(bool smoke, const std::string& only) {
     try {
         golem_bench::print_machine(std::cout);
@@ -226,6 +330,7 @@ int run(bool smoke, const std::string& only) {
         if (only.empty() || only == "paper") paper_trace(blocks, smoke);
         if (only.empty() || only == "queries") queries(blocks, smoke);
         if (only.empty() || only == "long") long_runs(cycles, smoke);
+        if (only.empty() || only == "recovery") recoveries(smoke);
         return 0;
     } catch (const golem::Error& e) {
         std::cerr << "golem-bench: " << e.what() << '\n';
@@ -244,7 +349,7 @@ int main(int argc, char** argv) {
         } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
             only = argv[++i];
         } else {
-            std::cerr << "usage: golem-bench [--smoke] [--only paper|queries|long]\n";
+            std::cerr << "usage: golem-bench [--smoke] [--only paper|queries|long|recovery]\n";
             return 2;
         }
     }

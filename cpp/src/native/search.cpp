@@ -61,6 +61,7 @@ public:
     ~SearchTable() {
         for (auto& c : classes_)
             for (atom_t a : c) PL_unregister_atom(a);
+        for (auto& a : actions_) PL_erase(a.record);
     }
     SearchTable(const SearchTable&) = delete;
     SearchTable& operator=(const SearchTable&) = delete;
@@ -100,7 +101,158 @@ public:
 
     std::size_t count() const { return count_; }
 
+    /// The ground primitive actions in declaration order (their ranks).
+    bool set_actions(term_t list) {
+        term_t tail = PL_copy_term_ref(list);
+        term_t head = PL_new_term_ref();
+        term_t arg = PL_new_term_ref();
+        while (PL_get_list(tail, head, tail)) {
+            Action a;
+            size_t arity = 0;
+            if (!PL_get_name_arity(head, &a.name, &arity)) return false;
+            for (size_t i = 1; i <= arity; ++i) {
+                Value v;
+                _PL_get_arg(i, head, arg);
+                if (!internal::to_value(arg, &v)) return false;
+                a.args.push_back(encode(v));
+            }
+            a.record = PL_record(head);
+            ranks_.emplace(key(a.name, a.args), actions_.size());
+            actions_.push_back(std::move(a));
+        }
+        return true;
+    }
+
+    /// The actions no earlier action dominates in n's world (see
+    /// golem_search:successors/4), as a Prolog list in rank order.
+    bool candidates(Node* n, term_t out) {
+        std::vector<std::vector<atom_t>> found;
+        if (!groups(n, &found)) return false;
+        // member code -> the codes of its group
+        std::unordered_map<std::uint64_t, const std::vector<std::uint64_t>*> group_of;
+        std::vector<std::vector<std::uint64_t>> codes(found.size());
+        for (std::size_t g = 0; g < found.size(); ++g) {
+            for (atom_t m : found[g]) {
+                const auto& cr = member_of_.at(m);
+                codes[g].push_back((std::uint64_t{cr.first} << 32) | cr.second);
+            }
+            for (std::uint64_t c : codes[g]) group_of.emplace(c, &codes[g]);
+        }
+        term_t list = PL_new_term_ref();
+        term_t action = PL_new_term_ref();
+        PL_put_nil(list);
+        for (std::size_t i = actions_.size(); i-- > 0;) {
+            if (!group_of.empty() && dominated(actions_[i], i, group_of)) continue;
+            if (!PL_recorded(actions_[i].record, action) || !PL_cons_list(list, action, list)) return false;
+        }
+        return PL_unify(out, list);
+    }
+
+
+    /// The class members that are interchangeable in n's world itself:
+    /// groups (in class order) of members such that swapping any two
+    /// leaves the world as it is.  An action that names a member can then
+    /// be replaced by the same action naming an earlier member of its
+    /// group: it leads to the same world up to that swap.
+    bool groups(Node* n, std::vector<std::vector<atom_t>>* out) {
+        std::vector<Fact> facts;
+        if (!world(n, &facts)) return false;
+        std::map<std::uint64_t, std::vector<Fact>> signatures = member_signatures(facts);
+        for (std::uint32_t c = 0; c < classes_.size(); ++c) {
+            // members with equal signatures, in class order
+            std::vector<std::vector<std::uint32_t>> by_signature;
+            std::vector<const std::vector<Fact>*> keys;
+            static const std::vector<Fact> none;
+            for (std::uint32_t r = 0; r < classes_[c].size(); ++r) {
+                const auto found = signatures.find((std::uint64_t{c} << 32) | r);
+                const std::vector<Fact>* sig = found == signatures.end() ? &none : &found->second;
+                std::size_t g = 0;
+                while (g < keys.size() && *keys[g] != *sig) ++g;
+                if (g == keys.size()) {
+                    keys.push_back(sig);
+                    by_signature.emplace_back();
+                }
+                by_signature[g].push_back(r);
+            }
+            for (const auto& candidates : by_signature) {
+                if (candidates.size() < 2) continue;
+                // keep the members whose swap with the first leaves the world as it is
+                std::vector<atom_t> group{classes_[c][candidates[0]]};
+                for (std::size_t i = 1; i < candidates.size(); ++i)
+                    if (swap_invariant(facts, c, candidates[0], candidates[i])) group.push_back(classes_[c][candidates[i]]);
+                if (group.size() >= 2) out->push_back(std::move(group));
+            }
+        }
+        return true;
+    }
+
 private:
+    struct Action {
+        atom_t name = 0;
+        std::vector<Code> args;
+        record_t record = nullptr;
+    };
+
+    static std::string key(atom_t name, const std::vector<Code>& args) {
+        std::string k(reinterpret_cast<const char*>(&name), sizeof name);
+        for (const Code& c : args) {
+            k.push_back(static_cast<char>(c.kind));
+            k.append(reinterpret_cast<const char*>(&c.payload), sizeof c.payload);
+        }
+        return k;
+    }
+
+    /// Whether swapping one of the action's members with another of its
+    /// group gives an earlier action.
+    bool dominated(const Action& a, std::size_t rank,
+                   const std::unordered_map<std::uint64_t, const std::vector<std::uint64_t>*>& group_of) const {
+        for (const Code& arg : a.args) {
+            if (arg.kind != Code::Member) continue;
+            const auto g = group_of.find(arg.payload);
+            if (g == group_of.end()) continue;
+            for (std::uint64_t other : *g->second) {
+                if (other == arg.payload) continue;
+                std::vector<Code> swapped = a.args;
+                for (Code& c : swapped)
+                    if (c.kind == Code::Member)
+                        c.payload = c.payload == arg.payload ? other : c.payload == other ? arg.payload : c.payload;
+                const auto r = ranks_.find(key(a.name, swapped));
+                if (r != ranks_.end() && r->second < rank) return true;
+            }
+        }
+        return false;
+    }
+
+    /// Whether swapping members a and b of class c maps the (sorted,
+    /// unique) facts onto themselves.
+    static bool swap_invariant(const std::vector<Fact>& facts, std::uint32_t c, std::uint32_t a, std::uint32_t b) {
+        const std::uint64_t x = (std::uint64_t{c} << 32) | a, y = (std::uint64_t{c} << 32) | b;
+        std::vector<Fact> swapped = facts;
+        for (Fact& f : swapped)
+            for (Code& code : f.args)
+                if (code.kind == Code::Member) code.payload = code.payload == x ? y : code.payload == y ? x : code.payload;
+        std::sort(swapped.begin(), swapped.end());
+        return swapped == facts;
+    }
+
+    /// Each member's signature: the facts it is in, itself and other
+    /// members blanked (sorted).
+    static std::map<std::uint64_t, std::vector<Fact>> member_signatures(const std::vector<Fact>& facts) {
+        std::map<std::uint64_t, std::vector<Fact>> signatures;
+        for (const Fact& f : facts)
+            for (const Code& c : f.args) {
+                if (c.kind != Code::Member) continue;
+                Fact blanked = f;
+                for (Code& b : blanked.args) {
+                    if (b.kind != Code::Member) continue;
+                    b = b.payload == c.payload ? Code{Code::Self, 0} : Code{Code::Class, b.payload >> 32};
+                }
+                signatures[c.payload].push_back(std::move(blanked));
+            }
+        for (auto& [member, signature] : signatures) std::sort(signature.begin(), signature.end());
+        return signatures;
+    }
+
     Code encode(const Value& v) {
         switch (v.kind) {
             case Value::Kind::Atom: {
@@ -142,19 +294,7 @@ private:
     /// Renames class members by their signatures in this world.
     void canonicalize(std::vector<Fact>* facts) {
         if (classes_.empty()) return;
-        // member code -> its signature
-        std::map<std::uint64_t, std::vector<Fact>> signatures;
-        for (const Fact& f : *facts)
-            for (const Code& c : f.args) {
-                if (c.kind != Code::Member) continue;
-                Fact blanked = f;
-                for (Code& b : blanked.args) {
-                    if (b.kind != Code::Member) continue;
-                    b = b.payload == c.payload ? Code{Code::Self, 0} : Code{Code::Class, b.payload >> 32};
-                }
-                signatures[c.payload].push_back(std::move(blanked));
-            }
-        for (auto& [member, signature] : signatures) std::sort(signature.begin(), signature.end());
+        const std::map<std::uint64_t, std::vector<Fact>> signatures = member_signatures(*facts);
         // new index of each member within its class
         std::unordered_map<std::uint64_t, std::uint64_t> renamed;
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
@@ -183,6 +323,8 @@ private:
     std::unordered_map<std::string, std::uint64_t> compounds_;
     std::unordered_map<std::size_t, std::vector<std::vector<std::uint64_t>>> seen_;
     std::size_t count_ = 0;
+    std::vector<Action> actions_;
+    std::unordered_map<std::string, std::size_t> ranks_;
 };
 
 struct Searches {
@@ -259,6 +401,47 @@ foreign_t pl_search_visit_keyed(term_t search, term_t node, term_t key, term_t f
     return PL_unify_atom_chars(fresh, is_new ? "true" : "false");
 }
 
+/// golem_native_search_groups(+Search, +Node, -Groups): members of the
+/// search's classes interchangeable in Node's world (lists of atoms).
+foreign_t pl_search_groups(term_t search, term_t node, term_t groups) {
+    SearchTable* t = table(search);
+    if (t == nullptr) return internal::raise("no such search");
+    Node* n = nullptr;
+    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
+    std::vector<std::vector<atom_t>> found;
+    if (!t->groups(n, &found)) return FALSE;
+    term_t list = PL_new_term_ref();
+    term_t inner = PL_new_term_ref();
+    term_t member = PL_new_term_ref();
+    PL_put_nil(list);
+    for (auto g = found.rbegin(); g != found.rend(); ++g) {
+        PL_put_nil(inner);
+        for (auto m = g->rbegin(); m != g->rend(); ++m)
+            if (!PL_put_atom(member, *m) || !PL_cons_list(inner, member, inner)) return FALSE;
+        if (!PL_cons_list(list, inner, list)) return FALSE;
+    }
+    return PL_unify(groups, list);
+}
+
+/// golem_native_search_actions(+Search, +Actions): the ground primitive
+/// actions, in declaration order.
+foreign_t pl_search_actions(term_t search, term_t actions) {
+    SearchTable* t = table(search);
+    if (t == nullptr) return internal::raise("no such search");
+    if (!t->set_actions(actions)) return internal::raise("search actions must be ground");
+    return TRUE;
+}
+
+/// golem_native_search_candidates(+Search, +Node, -Actions): the actions,
+/// in declaration order, that no earlier action dominates in Node's world.
+foreign_t pl_search_candidates(term_t search, term_t node, term_t actions) {
+    SearchTable* t = table(search);
+    if (t == nullptr) return internal::raise("no such search");
+    Node* n = nullptr;
+    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
+    return t->candidates(n, actions);
+}
+
 /// golem_native_search_count(+Search, -Count): distinct worlds seen.
 foreign_t pl_search_count(term_t search, term_t count) {
     SearchTable* t = table(search);
@@ -290,6 +473,12 @@ void register_predicates_of_search() {
                                   reinterpret_cast<pl_function_t>(pl_search_visit), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_search_visit_keyed", 4,
                                   reinterpret_cast<pl_function_t>(pl_search_visit_keyed), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_search_groups", 3,
+                                  reinterpret_cast<pl_function_t>(pl_search_groups), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_search_actions", 2,
+                                  reinterpret_cast<pl_function_t>(pl_search_actions), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_search_candidates", 3,
+                                  reinterpret_cast<pl_function_t>(pl_search_candidates), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_search_count", 2,
                                   reinterpret_cast<pl_function_t>(pl_search_count), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_search_end", 1,
