@@ -62,10 +62,11 @@ bench_query(enumerate, S-Ctx, Reps, Seconds, Answer) :-
 %
 %   Times one recovery (golem_recovery:recover/5, recovery How) of Prog
 %   from the world the Disturbance actions lead to from s0.  Result is the
-%   plan, none, or timeout (more than 60 s).
+%   plan, none, or timeout (more than 60 s: the reference is stopped by a
+%   time limit, the fast search by its time budget).
 bench_recovery(Domain, Disturbance, Prog, How, Bound, Seconds, Result) :-
     golem_context:golem_context([domain(Domain), evaluator(native), recovery(How), max_recovery(Bound),
-                                 recovery_nodes(0)], Ctx),
+                                 recovery_nodes(0), recovery_seconds(60)], Ctx),
     golem_evaluator:initial_situation(S0, Ctx),
     foldl(advance(Ctx), Disturbance, S0, S1),
     get_time(T0),
@@ -74,7 +75,7 @@ bench_recovery(Domain, Disturbance, Prog, How, Bound, Seconds, Result) :-
     Seconds is T1 - T0,
     (   R = recovered(Plan, _, _)
     ->  Result = Plan
-    ;   R == timeout
+    ;   ( R == timeout ; R = none(budget(seconds, _)) )
     ->  Result = timeout
     ;   Result = none
     ).

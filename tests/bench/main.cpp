@@ -123,9 +123,13 @@ void queries(const golem::Domain& blocks, bool smoke) {
     }
 }
 
-double paper_trace_seconds(const golem::Domain& blocks, golem::Evaluator evaluator) {
+double paper_trace_seconds(const golem::Domain& blocks, golem::Evaluator evaluator, bool listing_search) {
     golem::MonitorOptions options;
     options.evaluator = evaluator;
+    if (listing_search) {
+        options.recovery = golem::Recovery::Reference;
+        options.lookahead = golem::Lookahead::Reference;
+    }
     const auto program = golem::Program::parse(blocks, "tower : ?(goal)");
     const auto exo = golem::ScriptedExogenous::from_file(blocks, GOLEM_SOURCE_DIR "/domains/blocks/paper-5.2.exo");
     golem::Monitor monitor(program, options);
@@ -138,15 +142,21 @@ double paper_trace_seconds(const golem::Domain& blocks, golem::Evaluator evaluat
 
 void paper_trace(const golem::Domain& blocks, bool smoke) {
     const int runs = smoke ? 1 : 11;
-    std::vector<double> native, regression;
+    std::vector<double> fast, native, regression;
     for (int i = 0; i < runs; ++i) {
-        native.push_back(paper_trace_seconds(blocks, golem::Evaluator::Native));
-        regression.push_back(paper_trace_seconds(blocks, golem::Evaluator::Regression));
+        fast.push_back(paper_trace_seconds(blocks, golem::Evaluator::Native, false));
+        native.push_back(paper_trace_seconds(blocks, golem::Evaluator::Native, true));
+        regression.push_back(paper_trace_seconds(blocks, golem::Evaluator::Regression, true));
     }
-    const double n = median(native), r = median(regression);
+    const double f = median(fast), n = median(native), r = median(regression);
     std::cout << "\n1. The Section 5.2 trace in-process (median of " << runs << " runs)\n"
-              << std::fixed << std::setprecision(2) << "   native " << n * 1e3 << " ms, regression " << r * 1e3
-              << " ms: native " << std::setprecision(1) << r / n << "x faster\n";
+              << std::fixed << std::setprecision(2)
+              << "   native evaluator, fast recovery and complete lookahead (the defaults): " << f * 1e3 << " ms\n"
+              << "   native evaluator, the listing's searches (--recovery/--lookahead reference): " << n * 1e3
+              << " ms\n"
+              << "   regression evaluator, the listing's searches (the paper's implementation): " << r * 1e3 << " ms\n"
+              << std::setprecision(1) << "   evaluator: native " << r / n << "x faster than regression; search: fast "
+              << n / f << "x faster than the listing's; together " << r / f << "x\n";
 }
 
 /// Rounds of work from one situation to the next, for `steps` steps.
@@ -280,8 +290,8 @@ RecoveryTime time_recovery(const golem::Domain& d, std::size_t k, const char* ho
 
 void recoveries(bool smoke) {
     std::cout << "\n4. Recovery: a tower of k blocks put on o2, which the program needs clear\n"
-              << "   (N blocks: the paper's 14 and clear distractors on the table; fast: median of 3 runs;\n"
-              << "    reference only where it ends within 60 s; situations: how many the search made)\n"
+              << "   (N blocks: the paper's 14 and clear distractors on the table; fast: median of 3 runs, or one\n"
+              << "    where a run takes seconds; both stopped at 60 s; situations: how many the search made)\n"
               << std::setw(4) << "N" << std::setw(3) << "k" << std::setw(12) << "fast ms" << std::setw(12)
               << "situations" << std::setw(14) << "reference ms" << std::setw(12) << "situations" << std::setw(10)
               << "ratio" << "  plan\n";
@@ -290,16 +300,22 @@ void recoveries(bool smoke) {
     for (std::size_t n : sizes) {
         const golem::Domain d = blocks_with(n);
         bool reference_too_slow = false;
-        for (std::size_t k = 1; k <= deepest; ++k) {
+        bool fast_too_slow = false;
+        for (std::size_t k = 1; k <= deepest && !fast_too_slow; ++k) {
             std::vector<double> fast_times;
             RecoveryTime fast;
-            for (int i = 0; i < 3; ++i) {
+            for (int i = 0; i < (k >= 4 ? 1 : 3); ++i) {  // one run where a run takes seconds
                 fast = time_recovery(d, k, "fast");
                 fast_times.push_back(fast.seconds);
             }
             fast.seconds = median(fast_times);
-            std::cout << std::fixed << std::setw(4) << n << std::setw(3) << k << std::setprecision(2) << std::setw(12)
-                      << fast.seconds * 1e3 << std::setw(12) << fast.situations;
+            fast_too_slow = fast.plan == "timeout";
+            std::cout << std::fixed << std::setw(4) << n << std::setw(3) << k << std::setprecision(2) << std::setw(12);
+            if (fast_too_slow)
+                std::cout << "> 60000";
+            else
+                std::cout << fast.seconds * 1e3;
+            std::cout << std::setw(12) << fast.situations;
             if (reference_too_slow) {
                 std::cout << std::setw(14) << "(> 60 s)" << std::setw(12) << "" << std::setw(10) << "";
             } else {
