@@ -32,6 +32,7 @@ set_property(CACHE GOLEM_SANITIZE PROPERTY STRINGS "" address thread)
 find_package(SWIPL 9 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 if(GOLEM_SANITIZE STREQUAL "address")
   # Its runtime options live in cpp/src/sanitizer_options.cpp.

@@ -41,9 +41,9 @@ set_target_properties(golem PROPERTIES POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 golem_strict_warnings(golem)
 
-add_executable(golem-cli cli/main.cpp)
+add_executable(golem-cli cli/main.cpp cli/commands.cpp cli/interrupt.cpp)
 set_target_properties(golem-cli PROPERTIES OUTPUT_NAME golem)
-target_link_libraries(golem-cli PRIVATE golem::golem CLI11::CLI11)
+target_link_libraries(golem-cli PRIVATE golem::golem CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 golem_strict_warnings(golem-cli)
 
 install(TARGETS golem EXPORT golemTargets

@@ -125,5 +125,5 @@ print_event(exogenous(_, recovered(_, _, Prog, _))) :-
     format("Start recovering...~nNew program = ~w~n", [Text]).
 print_event(exogenous(_, unrecoverable(_, Why))) :-
     format("Start recovering...~nNo recovery plan (~w): the program cannot be completed.~n", [Why]).
-print_event(exogenous(Exo, impossible)) :-
-    format("The exogenous program ~q cannot happen in the current situation; ignored.~n", [Exo]).
+print_event(exogenous(_, impossible(Why))) :-
+    format("Refused: ~w; the model is left as it was.~n", [Why]).

@@ -10,115 +10,11 @@
 #include <string>
 
 #include "golem/golem.hpp"
+#include "options.hpp"
 
 namespace {
 
-/// Exit statuses of the run contract.
-enum ExitStatus : int { kCompleted = 0, kNotCompleted = 1, kBadInput = 2 };
-
-struct RunOptions {
-    std::string domain;
-    std::string program;
-    std::string mode = "cautious";
-    std::string exo_file;
-    bool interactive = false;
-    std::string evaluator;  // empty: native when the domain allows it
-    std::string trace = "text";
-    std::size_t max_recovery = golem::MonitorOptions{}.max_recovery;
-    std::string recovery = "fast";
-    std::string lookahead = "complete";
-    std::size_t recovery_nodes = golem::MonitorOptions{}.recovery_nodes;
-    double recovery_seconds = 0;
-    std::size_t lookahead_inferences = golem::MonitorOptions{}.lookahead_inferences;
-    std::optional<std::uint64_t> adversary_seed;
-    double adversary_rate = 0.25;
-    std::size_t adversary_length = 3;
-};
-
-void print_warnings(const golem::Domain& domain) {
-    for (const auto& warning : domain.warnings()) std::cerr << "warning: " << warning << '\n';
-}
-
-golem::Program program_of(const golem::Domain& domain, const std::string& text) {
-    if (!text.empty()) return golem::Program::parse(domain, text);
-    if (auto program = domain.default_program()) return *program;
-    throw golem::ProgramError(domain.file().string() +
-                              ": no --program given and the domain declares no default_program/1");
-}
-
-int exit_status(golem::Status status) {
-    switch (status) {
-        case golem::Status::Completed: return kCompleted;
-        case golem::Status::Stuck:
-        case golem::Status::Unrecoverable:
-        case golem::Status::Stopped: return kNotCompleted;
-        case golem::Status::Failed:
-        case golem::Status::Running: return kBadInput;
-    }
-    return kBadInput;
-}
-
-int run(const RunOptions& o) {
-    const golem::Domain domain = golem::Domain::load(o.domain);
-    print_warnings(domain);
-    const golem::Program program = [&] {
-        try {
-            return program_of(domain, o.program);
-        } catch (const golem::ProgramError& e) {
-            throw golem::ProgramError(std::string("--program: ") + e.what());
-        }
-    }();
-
-    golem::MonitorOptions options;
-    options.mode = o.mode == "brave" ? golem::Mode::Brave : golem::Mode::Cautious;
-    if (o.evaluator.empty())
-        options.evaluator = domain.native_problem() ? golem::Evaluator::Regression : golem::Evaluator::Native;
-    else
-        options.evaluator = o.evaluator == "native" ? golem::Evaluator::Native : golem::Evaluator::Regression;
-    options.max_recovery = o.max_recovery;
-    options.recovery = o.recovery == "reference"    ? golem::Recovery::Reference
-                       : o.recovery == "undo-first" ? golem::Recovery::UndoFirst
-                                                    : golem::Recovery::Fast;
-    options.lookahead = o.lookahead == "reference" ? golem::Lookahead::Reference : golem::Lookahead::Complete;
-    options.recovery_nodes = o.recovery_nodes;
-    options.recovery_seconds = o.recovery_seconds;
-    options.lookahead_inferences = o.lookahead_inferences;
-
-    golem::Monitor monitor(program, options);
-    const bool jsonl = o.trace == "jsonl";
-    std::string source = "none";
-    if (o.adversary_seed) {
-        monitor.set_exogenous_source(
-            std::make_shared<golem::RandomAdversary>(*o.adversary_seed, o.adversary_rate, o.adversary_length));
-        std::ostringstream description;
-        description << "adversary(seed=" << *o.adversary_seed << ",rate=" << o.adversary_rate
-                    << ",length=" << o.adversary_length << ")";
-        source = description.str();
-    } else if (!o.exo_file.empty()) {
-        source = "exo(" + o.exo_file + ")";
-        monitor.set_exogenous_source(
-            std::make_shared<golem::ScriptedExogenous>(golem::ScriptedExogenous::from_file(domain, o.exo_file)));
-    } else if (o.interactive) {
-        // With a JSONL trace on stdout, the prompt goes to stderr.
-        monitor.set_exogenous_source(
-            std::make_shared<golem::InteractiveExogenous>(std::cin, jsonl ? std::cerr : std::cout));
-        source = "interactive";
-    }
-    if (jsonl)
-        monitor.add_observer(std::make_shared<golem::JsonlTrace>(std::cout, o.domain, source));
-    else
-        monitor.add_observer(std::make_shared<golem::TextTrace>(std::cout, !o.interactive));
-    return exit_status(monitor.run().status);
-}
-
-int check(const RunOptions& o) {
-    const golem::Domain domain = golem::Domain::load(o.domain);
-    print_warnings(domain);
-    if (!o.program.empty()) golem::Program::parse(domain, o.program);
-    if (!o.exo_file.empty()) golem::ScriptedExogenous::from_file(domain, o.exo_file);
-    std::cout << domain.file().string() << ": ok\n";
-    return kCompleted;
-}
+using golem_cli::RunOptions;
 
 void add_common_options(CLI::App& command, RunOptions& o) {
     command.add_option("DOMAIN", o.domain, "Domain file (Prolog, see DESIGN.md)")->required();
@@ -193,6 +89,10 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
 
+    CLI::App* replay_command = app.add_subcommand(
+        "replay", "Re-run a recorded JSONL trace with its exogenous programs and options, and compare every event");
+    replay_command->add_option("TRACE", o.trace_file, "A trace written by golem run --trace jsonl")->required();
+
     CLI::App* check_command =
         app.add_subcommand("check", "Load a domain (and a program and exogenous file) and report problems");
     add_common_options(*check_command, o);
@@ -206,17 +106,18 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         app.exit(e);
-        return kBadInput;
+        return golem_cli::kBadInput;
     }
 
     try {
-        if (*run_command) return run(o);
-        return check(o);
+        if (*run_command) return golem_cli::run(o);
+        if (*replay_command) return golem_cli::replay(o);
+        return golem_cli::check(o);
     } catch (const golem::Error& e) {
         std::cerr << "golem: error: " << e.what() << '\n';
-        return kBadInput;
+        return golem_cli::kBadInput;
     } catch (const std::exception& e) {
         std::cerr << "golem: internal error: " << e.what() << '\n';
-        return kBadInput;
+        return golem_cli::kBadInput;
     }
 }

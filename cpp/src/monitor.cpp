@@ -1,5 +1,7 @@
 #include "golem/monitor.hpp"
 
+#include <csignal>
+
 #include "golem/error.hpp"
 #include "golem/runtime.hpp"
 #include "prolog.hpp"
@@ -94,7 +96,7 @@ ExogenousOutcome outcome_of(term_t outcome) {
     if (functor_is(outcome, "irrelevant", 1)) return ExogenousOutcome::Irrelevant;
     if (functor_is(outcome, "recovered", 4)) return ExogenousOutcome::Recovered;
     if (functor_is(outcome, "unrecoverable", 2)) return ExogenousOutcome::Unrecoverable;
-    if (functor_is(outcome, "impossible", 0)) return ExogenousOutcome::Impossible;
+    if (functor_is(outcome, "impossible", 1)) return ExogenousOutcome::Impossible;
     throw PrologError("internal error: unknown monitor outcome " + detail::writeq(outcome));
 }
 
@@ -139,6 +141,54 @@ void Monitor::add_observer(std::shared_ptr<Observer> observer) {
     if (observer) observers_.push_back(std::move(observer));
 }
 
+namespace {
+
+/// The Prolog signal by which request_stop() interrupts a step in
+/// progress (delivered with PL_thread_raise, handled at Prolog's next safe
+/// point in the stepping thread).
+constexpr int kStopSignal = SIGUSR2;
+
+/// The monitor whose step this thread is running, if any.
+thread_local Monitor* stepping_monitor = nullptr;
+
+/// Marks this thread as running a step of `m` for as long as it lives.
+struct SteppingScope {
+    explicit SteppingScope(Monitor* m) { stepping_monitor = m; }
+    ~SteppingScope() { stepping_monitor = nullptr; }
+    SteppingScope(const SteppingScope&) = delete;
+    SteppingScope& operator=(const SteppingScope&) = delete;
+};
+
+}  // namespace
+
+/// Runs in the stepping thread at a safe point: turns the stop request
+/// into a Prolog exception that unwinds the step's search.
+void interrupt_handler(int) {
+    Monitor* m = stepping_monitor;
+    if (m == nullptr || !m->stop_requested_.load()) return;
+    term_t ex = PL_new_term_ref();
+    if (PL_unify_term(ex, PL_FUNCTOR_CHARS, "error", 2, PL_FUNCTOR_CHARS, "golem_error", 2, PL_ATOM,
+                      PL_new_atom("interrupted"), PL_CHARS, "stopped on request", PL_VARIABLE))
+        PL_raise_exception(ex);
+}
+
+namespace detail {
+void install_interrupt_handler() {
+    pl_sigaction_t action{};
+    action.sa_cfunction = interrupt_handler;
+    action.sa_flags = PLSIG_SYNC;
+    PL_sigaction(kStopSignal, &action, nullptr);
+}
+}  // namespace detail
+
+void Monitor::request_stop(const std::string& reason) {
+    std::lock_guard<std::mutex> lock(stop_mutex_);
+    stop_reason_ = reason;
+    stop_requested_.store(true);
+    const int thread = stepping_thread_.load();
+    if (thread > 0) PL_thread_raise(thread, kStopSignal);
+}
+
 void Monitor::assign(Program next) {
     if (status_ == Status::Running && started_)
         throw UsageError("Monitor::assign: the current program is still running");
@@ -162,17 +212,35 @@ StepResult Monitor::finish(Status status, std::string message, StepResult result
     return result;
 }
 
+std::string Monitor::stop_reason() {
+    std::lock_guard<std::mutex> lock(stop_mutex_);
+    return stop_reason_.empty() ? "stopped on request" : stop_reason_;
+}
+
 StepResult Monitor::step() {
     if (status_ != Status::Running) return StepResult{status_, std::nullopt, std::nullopt, message_};
-    if (stop_requested_.load()) return finish(Status::Stopped, "stopped on request", {});
+    if (stop_requested_.load()) return finish(Status::Stopped, stop_reason(), {});
     Runtime::instance();
     if (!started_) {
         started_ = true;
         for (const auto& observer : observers_) observer->on_start(*this);
     }
+    SteppingScope scope(this);
+    stepping_thread_.store(PL_thread_self());
+    struct Done {
+        std::atomic<int>& thread;
+        std::mutex& mutex;
+        ~Done() {
+            std::lock_guard<std::mutex> lock(mutex);  // no interruption is raised after this
+            thread.store(-1);
+        }
+    } done{stepping_thread_, stop_mutex_};
     try {
         return take_step();
+    } catch (const Interrupted&) {
+        return finish(Status::Stopped, stop_reason(), {});
     } catch (const Error& e) {
+        if (stop_requested_.load()) return finish(Status::Stopped, stop_reason(), {});
         finish(Status::Failed, e.what(), {});
         throw;
     }
@@ -238,9 +306,10 @@ StepResult Monitor::take_step() {
         report.plan = record_list(arg(2, outcome_term));
         report.shortest = functor_is(arg(4, outcome_term), "true", 0);
     }
+    if (outcome == ExogenousOutcome::Impossible) report.reason = detail::text_of(arg(1, outcome_term));
     if (outcome == ExogenousOutcome::Unrecoverable) {
         report.next_situation = Situation(detail::record(arg(1, outcome_term)), context_);
-        report.unrecoverable_reason = unrecoverable_reason(arg(2, outcome_term));
+        report.reason = unrecoverable_reason(arg(2, outcome_term));
     } else {
         report.next_program = Program(domain, detail::record(arg(2, monitored)), ProgramRole::Robot);
         report.next_situation = Situation(detail::record(arg(3, monitored)), context_);
@@ -255,7 +324,7 @@ StepResult Monitor::take_step() {
     if (outcome == ExogenousOutcome::Unrecoverable) {
         return finish(Status::Unrecoverable,
                       "after the exogenous program " + exogenous.to_string() +
-                          " the program can no longer terminate, and " + report.unrecoverable_reason,
+                          " the program can no longer terminate, and " + report.reason,
                       out);
     }
     return out;

@@ -62,6 +62,8 @@ std::size_t fetch_size(term_t t) {
     if (kind == "load") throw LoadError(file, line, message);
     if (kind == "program") throw ProgramError(message);
     if (kind == "exogenous") throw ExogenousError(message);
+    if (kind == "budget") throw BudgetError(message);
+    if (kind == "interrupted") throw Interrupted(message);
     throw PrologError(message);
 }
 

@@ -27,6 +27,10 @@ namespace detail {
 /// (Runtime::instance() does this too, after starting Prolog).
 void attach_engine_to_this_thread();
 
+/// Lets Monitor::request_stop() interrupt a step (called once, when the
+/// runtime starts).
+void install_interrupt_handler();
+
 /// A foreign frame: term references made inside it, and the bindings
 /// queries made, are discarded when it goes out of scope.
 class Frame {

@@ -89,6 +89,7 @@ Runtime::Runtime() : prolog_dir_(find_prolog_dir()) {
     argv[6] = nullptr;
     if (!PL_initialise(6, argv.data())) throw Error("cannot start SWI-Prolog");
     native::register_predicates();
+    detail::install_interrupt_handler();
     load_semantics(prolog_dir_);
 }
 

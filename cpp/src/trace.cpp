@@ -51,8 +51,7 @@ void TextTrace::on_exogenous(const Step&, const ExogenousReport& report) {
             break;
         case ExogenousOutcome::Unrecoverable: out_ << "Start recovering...\n"; break;
         case ExogenousOutcome::Impossible:
-            out_ << "The exogenous program " << report.program.paper_text()
-                 << " cannot happen in the current situation; ignored.\n";
+            out_ << "Refused: " << report.reason << "; the model is left as it was.\n";
             break;
     }
     out_.flush();
@@ -81,7 +80,11 @@ void JsonlTrace::on_start(const Monitor& monitor) {
                {"program", monitor.initial_program().to_string()},
                {"max_recovery", monitor.options().max_recovery},
                {"recovery", to_string(monitor.options().recovery)},
-               {"lookahead", to_string(monitor.options().lookahead)}};
+               {"lookahead", to_string(monitor.options().lookahead)},
+               {"recovery_nodes", monitor.options().recovery_nodes},
+               {"recovery_seconds", monitor.options().recovery_seconds},
+               {"lookahead_inferences", monitor.options().lookahead_inferences},
+               {"domain_file", monitor.domain().file().string()}};
     if (!source_.empty()) event["exogenous_source"] = source_;
     emit(out_, event);
 }
@@ -96,12 +99,14 @@ void JsonlTrace::on_step(const Step& step) {
 }
 
 void JsonlTrace::on_exogenous(const Step& step, const ExogenousReport& report) {
-    emit(out_, {{"event", "exogenous"},
-                {"n", step.number},
-                {"program", report.program.to_string()},
-                {"actions", strings(report.actions)},
-                {"relevant", report.relevant()},
-                {"outcome", to_string(report.outcome)}});
+    json event{{"event", "exogenous"},
+               {"n", step.number},
+               {"program", report.program.to_string()},
+               {"actions", strings(report.actions)},
+               {"relevant", report.relevant()},
+               {"outcome", to_string(report.outcome)}};
+    if (!report.reason.empty()) event["reason"] = report.reason;
+    emit(out_, event);
 }
 
 void JsonlTrace::on_recovery(const Step& step, const ExogenousReport& report) {

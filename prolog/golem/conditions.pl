@@ -8,7 +8,9 @@
     (such as the letter predicates m(B)), called as it stands.  Negation
     is Prolog's negation as failure, applied after pushing neg inwards
     as Reiter's Golog does, so the closed-world assumption of the paper's
-    implementation (end of Section 3) holds here too.
+    implementation (end of Section 3) holds here too; a negation that
+    would flounder (unbound variables left in it) is an error, not a
+    wrong answer.
 */
 :- module(golem_conditions,
           [ holds/3,                  % +Condition, +S, +Ctx
@@ -71,10 +73,27 @@ holds_negation(neg(P), S, Ctx) :-
 holds_negation(all(V, P), S, Ctx) :-
     holds(some(V, neg(P)), S, Ctx).
 holds_negation(some(V, P), S, Ctx) :-
+    substitute(V, '$bound', P, Closed),
+    not_floundering(Closed, neg(some(V, P))),
     \+ holds(some(V, P), S, Ctx).
 holds_negation(Atom, S, Ctx) :-
     \+ connective(Atom),
+    not_floundering(Atom, neg(Atom)),
     \+ holds_atom(Atom, S, Ctx).
+
+%!  not_floundering(+Negated, +Condition) is det.
+%
+%   Negation as failure answers "is there no way at all?" when the negated
+%   condition still has unbound variables, which is not what neg means
+%   (it flounders).  golem refuses to answer then, naming the condition.
+not_floundering(Negated, Condition) :-
+    (   ground(Negated)
+    ->  true
+    ;   format(string(Message),
+               "the condition ~q negates an atom with unbound variables, so negation as failure cannot answer it; bind them first (for example some(x, generator(x) & neg(...)))",
+               [Condition]),
+        throw(error(golem_error(floundering, Message), _))
+    ).
 
 %!  connective(?Condition) is nondet.
 %

@@ -150,6 +150,8 @@ error_kind(error(golem_error(load(File, Line), _), _), load, File, Line) :- !.
 error_kind(error(golem_error(program, _), _), program, '', 0) :- !.
 error_kind(error(golem_error(syntax, _), _), program, '', 0) :- !.
 error_kind(error(golem_error(budget, _), _), budget, '', 0) :- !.
+error_kind(error(golem_error(floundering, _), _), program, '', 0) :- !.
+error_kind(error(golem_error(interrupted, _), _), interrupted, '', 0) :- !.
 error_kind(_, prolog, '', 0).
 
 %!  golem_holds_text(+Text, +S, +Ctx) is semidet.

@@ -28,6 +28,7 @@
 :- use_module(transitions).
 :- use_module(interpreters).
 :- use_module(recovery).
+:- use_module(explanation).
 
 %!  transEM(+Prog, +S, -Prog1, -S1, +Ctx) is nondet.
 %
@@ -73,14 +74,16 @@ monitor(Prog, S, Prog1, S1, Ctx) :-
 %                                      Shortest is false for an undo plan
 %     - unrecoverable(S1, Why)         no plan: Why is bound(N) or
 %                                      budget(nodes|seconds, Limit)
-%     - impossible                     Exo cannot happen in S
+%     - impossible(Why)                Exo cannot happen in S; Why says
+%                                      which action and which precondition
 %   where S1 is the situation Exo leads to.
 monitor_exogenous(noOp, _, _, no_exogenous, _).
 monitor_exogenous(Exo, Prog, S, Outcome, Ctx) :-
     Exo \== noOp,
     (   once(offline(Exo, S, S1, Ctx))
     ->  discrepancy_outcome(Prog, S, S1, Outcome, Ctx)
-    ;   Outcome = impossible
+    ;   impossibility(Exo, S, Why, Ctx),
+        Outcome = impossible(Why)
     ).
 
 discrepancy_outcome(Prog, S, S1, Outcome, Ctx) :-
@@ -110,7 +113,7 @@ relevant(Prog, _S, S1, Ctx) :-
 %   An exogenous program that cannot happen is ignored: the robot's
 %   model stays as it was.
 outcome_configuration(no_exogenous, Prog, S, Prog, S).
-outcome_configuration(impossible, Prog, S, Prog, S).
+outcome_configuration(impossible(_), Prog, S, Prog, S).
 outcome_configuration(irrelevant(S1), Prog, _, Prog, S1).
 outcome_configuration(recovered(S1, _, Prog1, _), _, _, Prog1, S1).
 

@@ -62,6 +62,18 @@ public:
     using Error::Error;
 };
 
+/// A search that ran out of its budget (the message names the budget).
+class BudgetError : public Error {
+public:
+    using Error::Error;
+};
+
+/// A step interrupted by Monitor::request_stop().
+class Interrupted : public Error {
+public:
+    using Error::Error;
+};
+
 /// Misuse of the API, such as stepping a monitor that has ended.
 class UsageError : public Error {
 public:

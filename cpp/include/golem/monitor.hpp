@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cstddef>
 #include <memory>
+#include <mutex>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -62,9 +64,11 @@ public:
     /// Only between runs: throws UsageError while the status is Running.
     void assign(Program next);
 
-    /// Asks the run to stop; honoured before the next step begins.  Safe
-    /// to call from any thread.
-    void request_stop() noexcept { stop_requested_.store(true); }
+    /// Asks the run to stop, from any thread: a step in progress is
+    /// interrupted (even inside a long search) and ends the run with status
+    /// Stopped; otherwise the next step does not begin.  `reason` becomes
+    /// the outcome's message.
+    void request_stop(const std::string& reason = "stopped on request");
 
     const Domain& domain() const noexcept { return program_.domain(); }
     const MonitorOptions& options() const noexcept { return options_; }
@@ -81,6 +85,7 @@ public:
 
 private:
     StepResult finish(Status status, std::string message, StepResult result);
+    std::string stop_reason();
     StepResult take_step();
 
     Program initial_program_;
@@ -96,6 +101,10 @@ private:
     std::size_t steps_ = 0;
     bool started_ = false;
     std::atomic<bool> stop_requested_{false};
+    std::atomic<int> stepping_thread_{-1};  // Prolog thread of a step in progress
+    std::mutex stop_mutex_;                  // guards stop_reason_ and the interruption
+    std::string stop_reason_;
+    friend void interrupt_handler(int);
 };
 
 }  // namespace golem

@@ -75,7 +75,8 @@ struct ExogenousReport {
     Program next_program;             ///< what execution resumes with
     Situation next_situation;         ///< where execution resumes
     bool shortest = true;             ///< false for an undo plan (Recovery::UndoFirst)
-    std::string unrecoverable_reason; ///< which bound stopped the search, when Unrecoverable
+    std::string reason;               ///< when Unrecoverable, which bound stopped the search;
+                                      ///< when Impossible, which action and precondition failed
     /// True when the disturbance mattered (Relevant of Section 4.2).
     bool relevant() const noexcept {
         return outcome == ExogenousOutcome::Recovered || outcome == ExogenousOutcome::Unrecoverable;

@@ -1,0 +1,205 @@
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "interrupt.hpp"
+#include "options.hpp"
+
+namespace golem_cli {
+
+namespace {
+
+void print_warnings(const golem::Domain& domain) {
+    for (const auto& warning : domain.warnings()) std::cerr << "warning: " << warning << '\n';
+}
+
+golem::Program program_of(const golem::Domain& domain, const std::string& text) {
+    try {
+        if (!text.empty()) return golem::Program::parse(domain, text);
+    } catch (const golem::ProgramError& e) {
+        throw golem::ProgramError(std::string("--program: ") + e.what());
+    }
+    if (auto program = domain.default_program()) return *program;
+    throw golem::ProgramError(domain.file().string() +
+                              ": no --program given and the domain declares no default_program/1");
+}
+
+int exit_status(golem::Status status) {
+    switch (status) {
+        case golem::Status::Completed: return kCompleted;
+        case golem::Status::Stuck:
+        case golem::Status::Unrecoverable:
+        case golem::Status::Stopped: return kNotCompleted;
+        case golem::Status::Failed:
+        case golem::Status::Running: return kBadInput;
+    }
+    return kBadInput;
+}
+
+/// Runs the monitor to its end, SIGINT/SIGTERM stopping it cleanly.
+int run_monitor(golem::Monitor& monitor) {
+    StopOnSignal guard(monitor);
+    const golem::Status status = monitor.run().status;
+    if (status == golem::Status::Stopped && guard.signalled()) return kInterrupted;
+    return exit_status(status);
+}
+
+}  // namespace
+
+golem::MonitorOptions monitor_options(const RunOptions& o, const golem::Domain& domain) {
+    golem::MonitorOptions options;
+    options.mode = o.mode == "brave" ? golem::Mode::Brave : golem::Mode::Cautious;
+    if (o.evaluator.empty())
+        options.evaluator = domain.native_problem() ? golem::Evaluator::Regression : golem::Evaluator::Native;
+    else
+        options.evaluator = o.evaluator == "native" ? golem::Evaluator::Native : golem::Evaluator::Regression;
+    options.max_recovery = o.max_recovery;
+    options.recovery = o.recovery == "reference"    ? golem::Recovery::Reference
+                       : o.recovery == "undo-first" ? golem::Recovery::UndoFirst
+                                                    : golem::Recovery::Fast;
+    options.lookahead = o.lookahead == "reference" ? golem::Lookahead::Reference : golem::Lookahead::Complete;
+    options.recovery_nodes = o.recovery_nodes;
+    options.recovery_seconds = o.recovery_seconds;
+    options.lookahead_inferences = o.lookahead_inferences;
+    return options;
+}
+
+int run(const RunOptions& o) {
+    const golem::Domain domain = golem::Domain::load(o.domain);
+    print_warnings(domain);
+    golem::Monitor monitor(program_of(domain, o.program), monitor_options(o, domain));
+    const bool jsonl = o.trace == "jsonl";
+    std::string source = "none";
+    if (o.adversary_seed) {
+        monitor.set_exogenous_source(
+            std::make_shared<golem::RandomAdversary>(*o.adversary_seed, o.adversary_rate, o.adversary_length));
+        std::ostringstream description;
+        description << "adversary(seed=" << *o.adversary_seed << ",rate=" << o.adversary_rate
+                    << ",length=" << o.adversary_length << ")";
+        source = description.str();
+    } else if (!o.exo_file.empty()) {
+        source = "exo(" + o.exo_file + ")";
+        monitor.set_exogenous_source(
+            std::make_shared<golem::ScriptedExogenous>(golem::ScriptedExogenous::from_file(domain, o.exo_file)));
+    } else if (o.interactive) {
+        // With a JSONL trace on stdout, the prompt goes to stderr.
+        monitor.set_exogenous_source(
+            std::make_shared<golem::InteractiveExogenous>(std::cin, jsonl ? std::cerr : std::cout));
+        source = "interactive";
+    }
+    if (jsonl)
+        monitor.add_observer(std::make_shared<golem::JsonlTrace>(std::cout, o.domain, source));
+    else
+        monitor.add_observer(std::make_shared<golem::TextTrace>(std::cout, !o.interactive));
+    return run_monitor(monitor);
+}
+
+int check(const RunOptions& o) {
+    const golem::Domain domain = golem::Domain::load(o.domain);
+    print_warnings(domain);
+    if (!o.program.empty()) program_of(domain, o.program);
+    if (!o.exo_file.empty()) golem::ScriptedExogenous::from_file(domain, o.exo_file);
+    std::cout << domain.file().string() << ": ok";
+    if (domain.native_problem()) std::cout << " (regression evaluator only)";
+    std::cout << '\n';
+    return kCompleted;
+}
+
+namespace {
+
+using json = nlohmann::json;
+
+std::string field(const json& start, const char* name, const std::string& fallback = "") {
+    const auto it = start.find(name);
+    if (it == start.end()) return fallback;
+    return it->is_string() ? it->get<std::string>() : it->dump();
+}
+
+/// The recorded run's options, from its start event.
+RunOptions recorded_options(const json& start, const std::string& trace_file) {
+    RunOptions o;
+    o.domain = field(start, "domain_file", field(start, "domain"));
+    o.program = field(start, "program");
+    o.mode = field(start, "mode", "cautious");
+    o.evaluator = field(start, "evaluator", "native");
+    o.recovery = field(start, "recovery", "fast");
+    o.lookahead = field(start, "lookahead", "complete");
+    o.max_recovery = start.value("max_recovery", o.max_recovery);
+    o.recovery_nodes = start.value("recovery_nodes", o.recovery_nodes);
+    o.recovery_seconds = start.value("recovery_seconds", o.recovery_seconds);
+    o.lookahead_inferences = start.value("lookahead_inferences", o.lookahead_inferences);
+    if (o.domain.empty() || o.program.empty())
+        throw golem::Error(trace_file + ":1: the start event does not say which domain and program were run");
+    return o;
+}
+
+}  // namespace
+
+int replay(const RunOptions& r) {
+    std::ifstream in(r.trace_file);
+    if (!in) throw golem::Error(r.trace_file + ": cannot read the trace");
+    std::vector<std::string> recorded;  // every event but the start
+    std::vector<std::string> exogenous;
+    json start;
+    std::string line;
+    std::size_t number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (line.empty()) continue;
+        json event;
+        try {
+            event = json::parse(line);
+        } catch (const json::exception& e) {
+            // a run killed mid-write leaves a partial last line
+            if (in.peek() == EOF) break;
+            throw golem::Error(r.trace_file + ":" + std::to_string(number) + ": not a JSON event: " + e.what());
+        }
+        const std::string kind = event.value("event", "");
+        if (kind == "start") {
+            start = event;
+            continue;
+        }
+        if (start.is_null())
+            throw golem::Error(r.trace_file + ":" + std::to_string(number) + ": events before the start event");
+        if (kind == "exogenous") exogenous.push_back(event.value("program", "noOp"));
+        recorded.push_back(event.dump());
+    }
+    if (start.is_null()) throw golem::Error(r.trace_file + ": no start event");
+
+    const RunOptions o = recorded_options(start, r.trace_file);
+    const golem::Domain domain = golem::Domain::load(o.domain);
+    std::vector<golem::Program> programs;
+    for (const auto& text : exogenous) programs.push_back(golem::Program::parse_exogenous(domain, text));
+    golem::Monitor monitor(program_of(domain, o.program), monitor_options(o, domain));
+    monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(std::move(programs)));
+    std::ostringstream out;
+    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, field(start, "domain")));
+    monitor.run();
+
+    std::istringstream replayed_lines(out.str());
+    std::size_t compared = 0;
+    while (std::getline(replayed_lines, line)) {
+        const json event = json::parse(line);
+        if (event.value("event", "") == "start") continue;
+        if (compared == recorded.size()) break;  // the recording was cut short
+        if (event.dump() != recorded[compared]) {
+            std::cout << "event " << compared + 1 << " differs\n  recorded: " << recorded[compared]
+                      << "\n  replayed: " << event.dump() << '\n';
+            return kNotCompleted;
+        }
+        ++compared;
+    }
+    if (compared < recorded.size()) {
+        std::cout << "the replay ended after " << compared << " of the " << recorded.size()
+                  << " recorded events\n  next recorded: " << recorded[compared] << '\n';
+        return kNotCompleted;
+    }
+    std::cout << "replayed " << compared << " events: all the same\n";
+    return kCompleted;
+}
+
+}  // namespace golem_cli
