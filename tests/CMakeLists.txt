@@ -4,6 +4,7 @@ include(Catch)
 add_executable(golem_tests
   main.cpp
   support/prolog_test.cpp
+  test_bad_input.cpp
   test_build.cpp
   test_cli.cpp
   test_conditions.cpp

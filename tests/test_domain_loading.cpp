@@ -48,7 +48,7 @@ TEST_CASE("a syntax error is a LoadError with its file and line", "[domain][erro
 TEST_CASE("a directive that raises is a LoadError with its line", "[domain][errors]") {
     const auto e = load_error("tests/domains/bad/raising_directive.pl");
     CHECK(e.line() == 3);
-    CHECK(e.problem().find("no_such_predicate") != std::string::npos);
+    CHECK(e.problem().find("op/3") != std::string::npos);
 }
 
 TEST_CASE("a domain without primitive actions is a LoadError", "[domain][errors]") {

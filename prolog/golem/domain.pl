@@ -116,6 +116,15 @@ note_fluent_declaration(Term, Module) :-
 %   against sensed/2, and the first brings along the clause that answers
 %   for native situations (golem_native) and the effect clauses of
 %   sensed/2 for that fluent (golem_observation).
+user:term_expansion((:- Directive), Expanded) :-
+    collecting(Module),
+    prolog_load_context(module, Module),
+    \+ allowed_directive(Directive),
+    source_location(File, Line),
+    format(string(Message), "the directive ~q is not allowed in a domain file (allowed: dynamic, discontiguous, multifile, include, ensure_loaded, use_module of a library, op, style_check, table)",
+           [Directive]),
+    assertz(collected(error, File, Line, Message)),
+    Expanded = [].
 user:term_expansion(Term, Expanded) :-
     collecting(Module),
     prolog_load_context(module, Module),
@@ -132,11 +141,35 @@ user:term_expansion(Term, Expanded) :-
         append([Native|Sensing], [Guarded], Expanded)
     ).
 
+%!  allowed_directive(+Directive) is semidet.
+%
+%   Directives a domain file may use: declarations and loading its own
+%   parts or libraries.  Anything else would run code when the domain
+%   loads (domain files are data about the world, as far as golem knows).
+allowed_directive(Directive) :-
+    callable(Directive),
+    functor(Directive, Name, Arity),
+    allowed_directive(Name, Arity, Directive).
+
+allowed_directive(dynamic, 1, _).
+allowed_directive(discontiguous, 1, _).
+allowed_directive(multifile, 1, _).
+allowed_directive(include, 1, _).
+allowed_directive(ensure_loaded, 1, _).
+allowed_directive(op, 3, _).
+allowed_directive(style_check, 1, _).
+allowed_directive(table, 1, _).
+allowed_directive(module, 2, _).
+allowed_directive(use_module, 1, use_module(library(_))).
+allowed_directive(use_module, 2, use_module(library(_), _)).
+
 fluent_clause_head((Head :- _), Head) :- !, callable(Head).
 fluent_clause_head(Head, Head) :- callable(Head).
 
 readable_domain_file(File, Path) :-
-    (   absolute_file_name(File, Path0, [access(read), file_errors(fail)]),
+    (   exists_directory(File)
+    ->  load_error(File, 0, "is a directory, not a domain file")
+    ;   absolute_file_name(File, Path0, [access(read), file_errors(fail)]),
         exists_file(Path0)
     ->  Path = Path0
     ;   exists_file(File)
@@ -235,6 +268,8 @@ check_domain(File, Module) :-
            check_fluent_defined(File, Module, Kind, Pattern)),
     forall(declared_fluent(Module, fluent, Pattern),
            check_fluent_scanned(File, Module, Pattern)),
+    forall(domain_rule(Module, Head, Body, Ref),
+           check_defined_calls(Module, Head, Body, Ref)),
     forall(clause(Module:proc(Head, Body), true, Ref),
            check_procedure(Module, Head, Body, Ref)),
     forall(clause(Module:default_program(Prog), true, Ref),
@@ -267,6 +302,49 @@ check_fluent_scanned(File, Module, Pattern) :-
     ;   format(string(Msg), "fluent ~w/~d must be declared by a fluent/1 fact (in the domain file or a file it includes), not by a rule",
                [Name, Arity0]),
         load_error(File, 0, Msg)
+    ).
+
+%   The domain's own clauses with bodies (poss/2, axioms, helpers).
+domain_rule(Module, Head, Body, Ref) :-
+    current_predicate(Module:Name/Arity),
+    functor(Head, Name, Arity),
+    \+ predicate_property(Module:Head, imported_from(_)),
+    clause(Module:Head, Body, Ref),
+    Body \== true.
+
+%   Every goal a clause calls must exist: a predicate of the domain, a
+%   built-in or a library predicate.  Otherwise the first run that reaches
+%   it raises instead of the domain failing to load.
+check_defined_calls(Module, Head, Body, Ref) :-
+    (   called_goal(Body, Goal),
+        \+ defined_goal(Module, Goal)
+    ->  clause_location(Ref, File, Line),
+        functor(Head, HName, HArity),
+        functor(Goal, GName, GArity),
+        format(string(Msg), "~w/~d calls ~w/~d, which is not defined", [HName, HArity, GName, GArity]),
+        load_error(File, Line, Msg)
+    ;   true
+    ).
+
+called_goal(G, _) :- var(G), !, fail.
+called_goal((A, B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
+called_goal((A ; B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
+called_goal((A -> B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
+called_goal((A *-> B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
+called_goal(\+ A, G) :- !, called_goal(A, G).
+called_goal(once(A), G) :- !, called_goal(A, G).
+called_goal(ignore(A), G) :- !, called_goal(A, G).
+called_goal(forall(A, B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
+called_goal(findall(_, A, _), G) :- !, called_goal(A, G).
+called_goal(findall(_, A, _, _), G) :- !, called_goal(A, G).
+called_goal(aggregate_all(_, A, _), G) :- !, called_goal(A, G).
+called_goal(_:_, _) :- !, fail.                 % another module's business
+called_goal(G, G) :- callable(G).
+
+defined_goal(Module, Goal) :-
+    (   predicate_property(Module:Goal, defined)
+    ->  true
+    ;   predicate_property(Module:Goal, autoload(_))
     ).
 
 check_procedure(Module, Head, Body, Ref) :-

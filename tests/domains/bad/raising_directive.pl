@@ -1,3 +1,3 @@
 primitive_action(a).
 poss(a, _).
-:- no_such_predicate(1).
+:- op(foo, xfx, bar).

@@ -1,0 +1,3 @@
+primitive_action(a).
+poss(a, _).
+:- initialization(shell(date)).

@@ -1,0 +1,194 @@
+// The bad-input matrix (docs/robustness.md): each bad input gets a typed
+// error or an exit status, a message naming the file, line and problem,
+// and the process goes on working.
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <vector>
+#include <sstream>
+#include <thread>
+
+#include "golem/golem.hpp"
+#include "support/prolog_test.hpp"
+
+namespace {
+
+golem::LoadError load_error(const std::string& relative) {
+    try {
+        golem::Domain::load(golem_test::source_path(relative));
+    } catch (const golem::LoadError& e) {
+        return e;
+    }
+    FAIL("loading " << relative << " did not throw LoadError");
+    throw;
+}
+
+golem_test::CommandResult golem_cli(const std::string& arguments) {
+    return golem_test::run_command(std::string(GOLEM_CLI) + " " + arguments + " 2>&1");
+}
+
+const std::string kBlocks = golem_test::source_path("domains/blocks/blocks.pl");
+
+}  // namespace
+
+TEST_CASE("a directory given as the domain is refused", "[bad-input][domain]") {
+    const auto e = load_error("tests/domains");
+    CHECK(e.problem() == "is a directory, not a domain file");
+}
+
+TEST_CASE("an unreadable domain file is refused", "[bad-input][domain]") {
+    const std::string file = std::string(GOLEM_TEST_WORK_DIR) + "/unreadable.pl";
+    std::ofstream(file) << "primitive_action(a).\nposs(a, _).\n";
+    REQUIRE(chmod(file.c_str(), 0) == 0);
+    if (geteuid() == 0) {
+        WARN("running as root: every file is readable, so this case cannot be checked here");
+        CHECK_NOTHROW(golem::Domain::load(file));
+    } else {
+        try {
+            golem::Domain::load(file);
+            FAIL("no LoadError");
+        } catch (const golem::LoadError& e) {
+            CHECK(e.problem().find("permission denied") != std::string::npos);
+        }
+    }
+}
+
+TEST_CASE("a clause that calls an undefined predicate is refused when the domain loads", "[bad-input][domain]") {
+    const auto e = load_error("tests/domains/bad/undefined_call.pl");
+    CHECK(e.line() == 5);
+    CHECK(e.problem().find("checked_twice/1") != std::string::npos);
+    CHECK(e.problem().find("not defined") != std::string::npos);
+}
+
+TEST_CASE("a directive that would run code is refused when the domain loads", "[bad-input][domain]") {
+    const auto e = load_error("tests/domains/bad/forbidden_directive.pl");
+    CHECK(e.line() == 3);
+    CHECK(e.problem().find("not allowed in a domain file") != std::string::npos);
+}
+
+TEST_CASE("an exogenous program that cannot happen is refused with the action and precondition", "[bad-input][exogenous]") {
+    const auto blocks = golem_test::blocks();
+    auto queue = std::make_shared<golem::QueueExogenous>();
+    golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), golem::MonitorOptions{});
+    monitor.set_exogenous_source(queue);
+    queue->push(blocks, "move(a1,r1) : move(e1,e1)");
+    const golem::StepResult first = monitor.step();
+    REQUIRE(first.exogenous);
+    CHECK(first.exogenous->outcome == golem::ExogenousOutcome::Impossible);
+    CHECK(first.exogenous->reason == "move(e1,e1) is not possible: e1\\=e1 fails");
+    CHECK(first.exogenous->next_situation == first.step->situation);  // the model is left as it was
+    queue->push(blocks, "move(a1,o2) : move(o2,m1)");
+    const golem::StepResult second = monitor.step();
+    CHECK(second.exogenous->reason == "move(o2,m1) is not possible: clear(o2) does not hold");
+    CHECK(second.status == golem::Status::Running);  // and the run goes on
+    CHECK(monitor.run().status == golem::Status::Completed);
+}
+
+TEST_CASE("a negation with unbound variables (floundering) is an error naming the condition", "[bad-input][program]") {
+    const auto toy = golem_test::toy();
+    golem::Monitor monitor(golem::Program::parse(toy, "?(some(p, neg(has(p))))"));
+    try {
+        monitor.run();
+        FAIL("no error");
+    } catch (const golem::ProgramError& e) {
+        CHECK(std::string(e.what()).find("neg(has(_") != std::string::npos);
+        CHECK(std::string(e.what()).find("unbound variables") != std::string::npos);
+    }
+    // with a generator the same question has an answer
+    golem::Monitor bound(golem::Program::parse(toy, "?(some(p, item(p) & neg(has(p))))"));
+    CHECK(bound.run().status == golem::Status::Completed);
+    const auto cli = golem_cli(golem_test::source_path("tests/domains/toy.pl") + " --program '?(some(p, neg(has(p))))'");
+    CHECK(cli.status != 0);
+}
+
+TEST_CASE("programs cannot run code: shell, halt, assertz, other modules", "[bad-input][injection]") {
+    const auto blocks = golem_test::blocks();
+    const std::string marker = std::string(GOLEM_TEST_WORK_DIR) + "/golem-injected";
+    std::remove(marker.c_str());
+    const std::vector<std::string> programs{"?(shell('touch " + marker + "'))",
+                                            "?(halt)",
+                                            "?(assertz(block(z)))",
+                                            "?(goal & system:shell('touch " + marker + "'))",
+                                            "?(call(shell, 'touch " + marker + "'))",
+                                            "pi(x, ?(x) : nil)"};
+    for (const std::string& program : programs) {
+        INFO(program);
+        CHECK_THROWS_AS(golem::Program::parse(blocks, program), golem::ProgramError);
+        const auto cli = golem_cli("run " + kBlocks + " --program \"" + program + "\"");
+        CHECK(cli.status == 2);
+        CHECK(cli.out.find("--program:") != std::string::npos);
+    }
+    // as exogenous programs, from a queue and from the prompt
+    golem::QueueExogenous queue;
+    CHECK_THROWS_AS(queue.push(blocks, "shell('touch " + marker + "')"), golem::ExogenousError);
+    CHECK_THROWS_AS(queue.push(blocks, "?(halt) : move(r1,r2)"), golem::ExogenousError);
+    std::istringstream in("?(shell('touch " + marker + "'))\nmove(r1,r2)\n");
+    std::ostringstream out;
+    golem::InteractiveExogenous prompt(in, out);
+    golem::Monitor probe(golem::Program::parse(blocks, "nil"));
+    CHECK_TERM(blocks, prompt.next(blocks, probe.situation(), 1).to_string(), "move(r1,r2)");
+    CHECK(out.str().find("Refused:") != std::string::npos);
+    std::ifstream injected(marker);
+    CHECK_FALSE(injected.good());  // nothing ran
+}
+
+TEST_CASE("a stack overflow is caught and the next monitor runs normally", "[bad-input][runaway]") {
+    const auto toy = golem_test::toy();
+    golem::MonitorOptions listing;
+    listing.lookahead = golem::Lookahead::Reference;  // the paper's Do: depth-first without end
+    golem::Monitor runaway(golem::Program::parse(toy, "while(true, a)"), listing);
+    CHECK_THROWS_WITH(runaway.run(), Catch::Contains("Stack limit"));
+    CHECK(runaway.status() == golem::Status::Failed);
+    golem::Monitor next(golem::Program::parse(golem_test::blocks(), "tower : ?(goal)"));
+    CHECK(next.run().status == golem::Status::Completed);
+}
+
+TEST_CASE("request_stop interrupts a long search within a second", "[bad-input][stop]") {
+    const auto toy = golem_test::toy();
+    golem::MonitorOptions endless;
+    endless.lookahead_inferences = 1000000000;  // the depth-first lookahead runs on ...
+    endless.recovery_nodes = 0;
+    golem::Monitor monitor(golem::Program::parse(toy, "while(true, a)"), endless);
+    std::optional<golem::Outcome> outcome;
+    std::thread runner([&] { outcome = monitor.run(); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const auto asked = std::chrono::steady_clock::now();
+    monitor.request_stop("enough");
+    runner.join();
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+    REQUIRE(outcome);
+    CHECK(outcome->status == golem::Status::Stopped);
+    CHECK(outcome->message == "enough");
+    CHECK(took < 1.0);
+    golem::Monitor next(golem::Program::parse(golem_test::blocks(), "tower : ?(goal)"));
+    CHECK(next.run().status == golem::Status::Completed);
+}
+
+TEST_CASE("SIGINT stops the CLI within a second with the trace complete and exit status 130", "[bad-input][stop][cli]") {
+    const std::string trace = std::string(GOLEM_TEST_WORK_DIR) + "/interrupted.jsonl";
+    const std::string command = std::string(GOLEM_CLI) + " run " + golem_test::source_path("tests/domains/toy.pl") +
+                                " --program 'while(true, a)' --trace jsonl --recovery-nodes 0"
+                                " --lookahead-inferences 1000000000 > " + trace + " 2>/dev/null & pid=$!; sleep 1;"
+                                " start=$(date +%s%N); kill -INT $pid; wait $pid; status=$?;"
+                                " echo $status $(( ($(date +%s%N) - start) / 1000000 ))";
+    const auto r = golem_test::run_command(command);
+    std::istringstream result(r.out);
+    int status = 0;
+    long milliseconds = 0;
+    result >> status >> milliseconds;
+    CHECK(status == 130);
+    CHECK(milliseconds < 1000);
+    std::ifstream in(trace);
+    std::string line, last;
+    while (std::getline(in, line)) last = line;
+    CHECK(last.find("\"event\":\"end\"") != std::string::npos);
+    CHECK(last.find("\"status\":\"stopped\"") != std::string::npos);
+    CHECK(last.find("interrupted by a signal") != std::string::npos);
+}
