@@ -26,6 +26,7 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/prolog ${PROJECT_BINARY_DIR}/share/golem/
 option(GOLEM_BUILD_TESTS "Build golem's tests" ON)
 option(GOLEM_BUILD_EXAMPLES "Build the numbered examples" ON)
 option(GOLEM_SHARED "Build libgolem as a shared library (it finds its Prolog sources relative to itself)" ON)
+option(GOLEM_FUZZ "Build the libFuzzer targets (needs clang; see docs/robustness.md)" OFF)
 set(GOLEM_SANITIZE "" CACHE STRING "Build with sanitizers: address (ASan + UBSan) or thread (TSan)")
 set_property(CACHE GOLEM_SANITIZE PROPERTY STRINGS "" address thread)
 
@@ -34,6 +35,16 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+if(GOLEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GOLEM_FUZZ needs clang: cmake -DCMAKE_CXX_COMPILER=clang++ -DGOLEM_FUZZ=ON ...")
+  endif()
+  # Everything is instrumented for coverage; the targets link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(GOLEM_SANITIZE STREQUAL "")
+    set(GOLEM_SANITIZE address)
+  endif()
+endif()
 if(GOLEM_SANITIZE STREQUAL "address")
   # Its runtime options live in cpp/src/sanitizer_options.cpp.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -48,7 +59,7 @@ endif()
 # Our own code builds without warnings.
 function(golem_strict_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
-  if(GOLEM_SANITIZE)
+  if(GOLEM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12's flow analysis gives false maybe-uninitialized warnings in
     # libstdc++ (std::function inside std::regex) under sanitizers.
     target_compile_options(${target} PRIVATE -Wno-error=maybe-uninitialized)
@@ -63,6 +74,9 @@ add_subdirectory(cpp)
 if(GOLEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GOLEM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(GOLEM_BUILD_EXAMPLES)
   add_subdirectory(examples)

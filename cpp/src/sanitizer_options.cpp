@@ -9,7 +9,7 @@ const char* __asan_default_options() { return "use_sigaltstack=0:detect_leaks=1"
 const char* __ubsan_default_options() { return "print_stacktrace=1:halt_on_error=1"; }
 
 // golem never calls PL_cleanup() (anything still alive when it runs would
-// crash), so SWI-Prolog's own allocations are still there at exit; they
-// are libswipl's, not golem's.
-const char* __lsan_default_suppressions() { return "leak:libswipl.so\n"; }
+// crash), so SWI-Prolog's own allocations, and those of the GMP library it
+// keeps big integers in, are still there at exit; they are not golem's.
+const char* __lsan_default_suppressions() { return "leak:libswipl.so\nleak:libgmp.so\n"; }
 }

@@ -129,6 +129,15 @@ user:term_expansion(Term, Expanded) :-
     collecting(Module),
     prolog_load_context(module, Module),
     \+ Term = (:- _),
+    clause_problem(Term, Problem),
+    !,
+    source_location(File, Line),
+    assertz(collected(error, File, Line, Problem)),
+    Expanded = [].
+user:term_expansion(Term, Expanded) :-
+    collecting(Module),
+    prolog_load_context(module, Module),
+    \+ Term = (:- _),
     fluent_clause_head(Term, Head),
     functor(Head, Name, Arity),
     scanned_fluent(Module, Name, Arity),
@@ -139,6 +148,23 @@ user:term_expansion(Term, Expanded) :-
         native_clause(Name, Arity, Native),
         sensing_clauses(Name, Arity, Sensing),
         append([Native|Sensing], [Guarded], Expanded)
+    ).
+
+%!  clause_problem(+Clause, -Problem) is semidet.
+%
+%   Clauses a domain file may not have: clauses for another module (such
+%   as user:message_hook/3) and hooks that would run code while files
+%   load (term_expansion/2, goal_expansion/2).
+clause_problem(Clause, Problem) :-
+    (   Clause = (Head :- _) -> true ; Head = Clause ),
+    (   Head = Module:Inner, nonvar(Module)
+    ->  functor(Inner, Name, Arity),
+        format(string(Problem), "a clause for ~w:~w/~d: a domain file may only define its own predicates",
+               [Module, Name, Arity])
+    ;   callable(Head),
+        functor(Head, Name, Arity),
+        memberchk(Name/Arity, [term_expansion/2, term_expansion/4, goal_expansion/2, goal_expansion/4])
+    ->  format(string(Problem), "a clause for ~w/~d: a domain file may not hook into loading", [Name, Arity])
     ).
 
 %!  allowed_directive(+Directive) is semidet.
