@@ -20,16 +20,6 @@
 
 namespace {
 
-golem::LoadError load_error(const std::string& relative) {
-    try {
-        golem::Domain::load(golem_test::source_path(relative));
-    } catch (const golem::LoadError& e) {
-        return e;
-    }
-    FAIL("loading " << relative << " did not throw LoadError");
-    throw;
-}
-
 golem_test::CommandResult golem_cli(const std::string& arguments) {
     return golem_test::run_command(std::string(GOLEM_CLI) + " " + arguments + " 2>&1");
 }
@@ -39,7 +29,7 @@ const std::string kBlocks = golem_test::source_path("domains/blocks/blocks.pl");
 }  // namespace
 
 TEST_CASE("a directory given as the domain is refused", "[bad-input][domain]") {
-    const auto e = load_error("tests/domains");
+    const auto e = golem_test::load_error("tests/domains");
     CHECK(e.problem() == "is a directory, not a domain file");
 }
 
@@ -61,14 +51,14 @@ TEST_CASE("an unreadable domain file is refused", "[bad-input][domain]") {
 }
 
 TEST_CASE("a clause that calls an undefined predicate is refused when the domain loads", "[bad-input][domain]") {
-    const auto e = load_error("tests/domains/bad/undefined_call.pl");
+    const auto e = golem_test::load_error("tests/domains/bad/undefined_call.pl");
     CHECK(e.line() == 5);
     CHECK(e.problem().find("checked_twice/1") != std::string::npos);
     CHECK(e.problem().find("not defined") != std::string::npos);
 }
 
 TEST_CASE("a directive that would run code is refused when the domain loads", "[bad-input][domain]") {
-    const auto e = load_error("tests/domains/bad/forbidden_directive.pl");
+    const auto e = golem_test::load_error("tests/domains/bad/forbidden_directive.pl");
     CHECK(e.line() == 3);
     CHECK(e.problem().find("not allowed in a domain file") != std::string::npos);
 }

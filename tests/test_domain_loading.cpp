@@ -6,17 +6,6 @@
 #include "golem/program.hpp"
 #include "support/prolog_test.hpp"
 
-namespace {
-golem::LoadError load_error(const std::string& relative) {
-    try {
-        golem::Domain::load(golem_test::source_path(relative));
-    } catch (const golem::LoadError& e) {
-        return e;
-    }
-    FAIL("loading " << relative << " did not throw LoadError");
-    throw;  // not reached
-}
-}  // namespace
 
 TEST_CASE("the blocks world loads without warnings and declares its default program", "[domain]") {
     const auto blocks = golem_test::blocks();
@@ -32,13 +21,13 @@ TEST_CASE("loading the same file twice gives the same domain", "[domain]") {
 }
 
 TEST_CASE("a missing domain file is a LoadError naming it", "[domain][errors]") {
-    const auto e = load_error("tests/domains/bad/does_not_exist.pl");
+    const auto e = golem_test::load_error("tests/domains/bad/does_not_exist.pl");
     CHECK(e.file().find("does_not_exist.pl") != std::string::npos);
     CHECK(e.problem() == "no such domain file");
 }
 
 TEST_CASE("a syntax error is a LoadError with its file and line", "[domain][errors]") {
-    const auto e = load_error("tests/domains/bad/syntax_error.pl");
+    const auto e = golem_test::load_error("tests/domains/bad/syntax_error.pl");
     CHECK(e.file().find("syntax_error.pl") != std::string::npos);
     CHECK(e.line() == 3);
     CHECK(e.problem().find("Syntax error") != std::string::npos);
@@ -46,25 +35,25 @@ TEST_CASE("a syntax error is a LoadError with its file and line", "[domain][erro
 }
 
 TEST_CASE("a directive that raises is a LoadError with its line", "[domain][errors]") {
-    const auto e = load_error("tests/domains/bad/raising_directive.pl");
+    const auto e = golem_test::load_error("tests/domains/bad/raising_directive.pl");
     CHECK(e.line() == 3);
     CHECK(e.problem().find("op/3") != std::string::npos);
 }
 
 TEST_CASE("a domain without primitive actions is a LoadError", "[domain][errors]") {
-    const auto e = load_error("tests/domains/bad/no_actions.pl");
+    const auto e = golem_test::load_error("tests/domains/bad/no_actions.pl");
     CHECK(e.problem().find("no primitive actions") != std::string::npos);
 }
 
 TEST_CASE("a procedure body with an unknown action is a LoadError at the procedure", "[domain][errors]") {
-    const auto e = load_error("tests/domains/bad/unknown_action_in_proc.pl");
+    const auto e = golem_test::load_error("tests/domains/bad/unknown_action_in_proc.pl");
     CHECK(e.line() == 4);
     CHECK(e.problem().find("procedure p/0") != std::string::npos);
     CHECK(e.problem().find("b") != std::string::npos);
 }
 
 TEST_CASE("a fluent declared without axioms is a LoadError", "[domain][errors]") {
-    const auto e = load_error("tests/domains/bad/fluent_without_axioms.pl");
+    const auto e = golem_test::load_error("tests/domains/bad/fluent_without_axioms.pl");
     CHECK(e.problem().find("on/3") != std::string::npos);
 }
 

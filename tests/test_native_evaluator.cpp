@@ -31,13 +31,7 @@ std::string trace_of(const golem::Program& program, golem::Evaluator evaluator,
     golem::MonitorOptions options;
     options.evaluator = evaluator;
     options.max_recovery = max_recovery;
-    golem::Monitor monitor(program, options);
-    monitor.set_exogenous_source(std::move(source));
-    std::ostringstream out;
-    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, "d"));
-    monitor.run();
-    const std::string all = out.str();
-    return all.substr(all.find('\n') + 1);
+    return golem_test::trace_without_start(program, options, std::move(source));
 }
 
 }  // namespace

@@ -27,18 +27,6 @@ struct Recoveries : golem::Observer {
     }
 };
 
-/// A run's JSONL trace without its start event (which names the options).
-std::string trace(const golem::Program& program, golem::MonitorOptions options,
-                  std::shared_ptr<golem::ExogenousSource> source) {
-    golem::Monitor monitor(program, options);
-    monitor.set_exogenous_source(std::move(source));
-    std::ostringstream out;
-    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, "d"));
-    monitor.run();
-    const std::string all = out.str();
-    return all.substr(all.find('\n') + 1);
-}
-
 }  // namespace
 
 TEST_CASE("fast and reference recovery give the paper's two plans", "[recovery]") {
@@ -106,8 +94,8 @@ TEST_CASE("without undo/3 undo-first searches as fast does", "[recovery][undo]")
             std::vector<golem::Program>{golem::Program::parse_exogenous(toy, "noOp"),
                                         golem::Program::parse_exogenous(toy, "drop(x1)")});
     };
-    const std::string with_fast = trace(program, fast, drops());
-    CHECK(with_fast == trace(program, undo, drops()));
+    const std::string with_fast = golem_test::trace_without_start(program, fast, drops());
+    CHECK(with_fast == golem_test::trace_without_start(program, undo, drops()));
     CHECK(with_fast.find("\"plan\":[\"put(x1)\"]") != std::string::npos);
 }
 
@@ -125,8 +113,8 @@ TEST_CASE("the complete lookahead answers where depth-first search never returns
     golem::MonitorOptions reference;
     reference.lookahead = golem::Lookahead::Reference;
     const auto finite = golem::Program::parse(toy, "(a | put(x1)) : (b | put(x2)) : ?(has(x2))");
-    CHECK(trace(finite, reference, std::make_shared<golem::NoExogenous>()) ==
-          trace(finite, golem::MonitorOptions{}, std::make_shared<golem::NoExogenous>()));
+    CHECK(golem_test::trace_without_start(finite, reference, std::make_shared<golem::NoExogenous>()) ==
+          golem_test::trace_without_start(finite, golem::MonitorOptions{}, std::make_shared<golem::NoExogenous>()));
 }
 
 TEST_CASE("a lookahead with no end is stopped by its budget with a message naming it", "[lookahead][budget]") {

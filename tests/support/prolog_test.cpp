@@ -8,7 +8,10 @@
 #include <memory>
 #include <stdexcept>
 
+#include <sstream>
+
 #include "golem/runtime.hpp"
+#include "golem/trace.hpp"
 
 namespace golem_test {
 
@@ -126,6 +129,27 @@ bool same_terms(const golem::Domain& domain, const std::vector<std::string>& act
     for (std::size_t i = 0; i < actual.size(); ++i)
         if (!same_term(domain, actual[i], expected[i])) return false;
     return true;
+}
+
+golem::LoadError load_error(const std::string& relative) {
+    try {
+        golem::Domain::load(source_path(relative));
+    } catch (const golem::LoadError& e) {
+        return e;
+    }
+    FAIL("loading " << relative << " did not throw LoadError");
+    throw std::logic_error("not reached");
+}
+
+std::string trace_without_start(const golem::Program& program, const golem::MonitorOptions& options,
+                                std::shared_ptr<golem::ExogenousSource> source) {
+    golem::Monitor monitor(program, options);
+    monitor.set_exogenous_source(std::move(source));
+    std::ostringstream out;
+    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, "d"));
+    monitor.run();
+    const std::string all = out.str();
+    return all.substr(all.find('\n') + 1);
 }
 
 CommandResult run_command(const std::string& command) {

@@ -7,7 +7,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <memory>
+
 #include "golem/domain.hpp"
+#include "golem/error.hpp"
+#include "golem/exogenous.hpp"
+#include "golem/monitor.hpp"
 
 namespace golem_test {
 
@@ -36,6 +41,15 @@ bool same_terms(const golem::Domain& domain, const std::vector<std::string>& act
 /// random histories (tests/support/differential.pl); true when they
 /// agree, with `report` saying what was compared or the first difference.
 bool evaluators_agree(const golem::Domain& domain, int first_seed, int count, int max_length, std::string& report);
+
+/// The LoadError loading a file of the source tree throws (a test failure
+/// when it throws none).
+golem::LoadError load_error(const std::string& relative);
+
+/// The JSONL trace of a monitored run, without its start event (which
+/// names the options).
+std::string trace_without_start(const golem::Program& program, const golem::MonitorOptions& options,
+                                std::shared_ptr<golem::ExogenousSource> source);
 
 /// Runs a shell command, returning its stdout and exit status.
 struct CommandResult {
