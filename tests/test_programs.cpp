@@ -2,6 +2,9 @@
 // errors, unknown actions and procedures, wrong arities, and conditions
 // that are not the domain's; printing in the paper's layout.
 #include <catch2/catch.hpp>
+#include <malloc.h>
+
+#include <cstddef>
 
 #include "golem/error.hpp"
 #include "golem/program.hpp"
@@ -80,4 +83,31 @@ TEST_CASE("programs print in the paper's layout", "[program]") {
           "tower : (makeParis | makeRome) : nil");
     CHECK(golem::Program::parse(blocks, "pi(b1, ?(m(b1)) : move(b1,e1))").paper_text() ==
           "pi(b1,?(m(b1)) : move(b1,e1))");
+}
+
+// The text golem fetches from Prolog (printed programs, error messages)
+// lives in SWI-Prolog's string buffers, which Prolog frees only when a
+// foreign predicate returns; golem's calls from C++ must free them
+// themselves, or a long-running monitor grows with every program read.
+TEST_CASE("reading and printing programs does not accumulate memory", "[program][memory]") {
+    const auto blocks = golem_test::blocks();
+    const auto read_and_print = [&](int times) {
+        for (int i = 0; i < times; ++i) {
+            const golem::Program p = golem::Program::parse(blocks, "pi(b, ?(r(b)) : moveToTable(b)) : move(r1, r2)");
+            CHECK(!p.paper_text().empty());
+            CHECK(!p.to_string().empty());
+            CHECK_THROWS_AS(golem::Program::parse(blocks, "move(r1,"), golem::ProgramError);
+        }
+    };
+    read_and_print(1000);  // warm-up: caches, first-use tables
+    const std::size_t before = mallinfo2().uordblks;
+    if (before == 0) {
+        WARN("mallinfo2() reports nothing under this build's allocator (a sanitizer?): not measured");
+        return;
+    }
+    read_and_print(10000);
+    const std::size_t after = mallinfo2().uordblks;
+    INFO("heap in use: " << before << " -> " << after << " bytes");
+    // Without the buffers freed this grows by about 2 KB a round (20 MB).
+    CHECK(after < before + 2 * 1024 * 1024);
 }

@@ -33,7 +33,23 @@ predicate_t predicate(const char* module, const char* name, int arity) {
 
 namespace {
 
+/// Releases the text buffers PL_get_nchars(..., BUF_STACK) makes while it
+/// lives.  Prolog frees them when a foreign predicate returns, but golem's
+/// C++ calls are not foreign predicates: without this, every text fetched
+/// would stay allocated for the life of the thread.
+class StringBuffers {
+public:
+    StringBuffers() { PL_mark_string_buffers(&mark_); }
+    ~StringBuffers() { PL_release_string_buffers_from_mark(mark_); }
+    StringBuffers(const StringBuffers&) = delete;
+    StringBuffers& operator=(const StringBuffers&) = delete;
+
+private:
+    buf_mark_t mark_{};
+};
+
 std::string fetch_text(term_t t) {
+    StringBuffers buffers;
     char* s = nullptr;
     size_t len = 0;
     if (!PL_get_nchars(t, &len, &s, CVT_ATOM | CVT_STRING | BUF_STACK | REP_UTF8)) return {};
@@ -105,6 +121,7 @@ void put_term(term_t t, const Term& term) {
 std::string text_of(term_t t) { return fetch_text(t); }
 
 std::string writeq(term_t t) {
+    StringBuffers buffers;
     char* s = nullptr;
     size_t len = 0;
     if (!PL_get_nchars(t, &len, &s, CVT_WRITEQ | BUF_STACK | REP_UTF8))
