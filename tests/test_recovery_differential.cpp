@@ -4,9 +4,11 @@
 // final situation (the whole JSONL trace is the same).
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <string>
 
 #include "golem/golem.hpp"
 #include "support/prolog_test.hpp"
@@ -92,4 +94,23 @@ TEST_CASE("fast recovery equals the listing on the toy domain", "[recovery][diff
     same_runs(golem::Program::parse(toy, "put_two(x1, x2) : put(x3) : ?(all_down)"), 1, 100, 0.5, 2,
               lengths);
     CHECK(lengths[1] + lengths[2] > 0);
+}
+
+// Distractor blocks (no letters) are interchangeable, and the fast search
+// counts worlds that differ only by a permutation of them once.  The plans
+// it returns must still name the very blocks the listing's plans name.
+TEST_CASE("fast recovery equals the listing with four more distractor blocks", "[recovery][differential]") {
+    std::ifstream in(golem_test::source_path("domains/blocks/blocks.pl"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string domain = text.str();
+    const std::string marker = "block(f).\n";
+    domain.insert(domain.find(marker) + marker.size(), "block(d1). block(d2). block(d3). block(d4).\n");
+    const std::string file = std::string(GOLEM_TEST_WORK_DIR) + "/blocks-with-distractors.pl";
+    std::ofstream(file) << domain;
+    const auto blocks18 = golem::Domain::load(file);
+    std::map<std::size_t, std::size_t> lengths;
+    same_runs(golem::Program::parse(blocks18, "tower : ?(goal)"), 1, 100, 0.45, 3, lengths);
+    CHECK(lengths[1] > 0);
+    CHECK(lengths[2] > 0);
 }
