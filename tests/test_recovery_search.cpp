@@ -55,7 +55,7 @@ TEST_CASE("a node budget stops the recovery search with a message naming it", "[
     monitor.set_exogenous_source(paper_exogenous(blocks));
     const golem::Outcome outcome = monitor.run();
     CHECK(outcome.status == golem::Status::Unrecoverable);
-    CHECK(outcome.message.find("node budget of 5 world states") != std::string::npos);
+    CHECK(outcome.message.find("node budget of 5 situations tested") != std::string::npos);
 }
 
 TEST_CASE("a time budget stops the recovery search with a message naming it", "[recovery][budget]") {

@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"complete", "reference"}))
         ->capture_default_str();
     run_command->add_option("--recovery-nodes", o.recovery_nodes,
-                            "Most world states one recovery may visit (0: no limit)")
+                            "Most situations one recovery may test (0: no limit)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     run_command->add_option("--lookahead-inferences", o.lookahead_inferences,

@@ -108,7 +108,7 @@ std::string unrecoverable_reason(term_t why) {
         const std::string which = detail::writeq(arg(1, why));
         const std::string limit = detail::writeq(arg(2, why));
         return "the recovery search stopped at its " +
-               (which == "nodes" ? "node budget of " + limit + " world states" : "time budget of " + limit + " s") +
+               (which == "nodes" ? "node budget of " + limit + " situations tested" : "time budget of " + limit + " s") +
                " before finding a plan";
     }
     return "no recovery plan was found (" + detail::writeq(why) + ")";

@@ -49,9 +49,9 @@
 %                             complete (the same answers, and an answer
 %                             also where depth-first search never returns;
 %                             the default)
-%     - recovery_nodes(N)     most world states one recovery, or
+%     - recovery_nodes(N)     most situations one recovery may test, or
 %                             configurations one complete termination
-%                             check, may visit (0: no limit; default
+%                             check may visit (0: no limit; default
 %                             1000000)
 %     - recovery_seconds(T)   most seconds one recovery may take (0: no
 %                             limit; the default)

@@ -13,7 +13,12 @@
     longer, so every continuation of the later path is matched by an
     earlier continuation of the first.  The first sequence whose world
     passes the test is then exactly the listing's plan, and each world is
-    tested once.  Worlds that differ only by permuting interchangeable
+    expanded once.  A world is identified (which means computing every
+    fluent there) only when its turn to be expanded comes: most worlds a
+    search meets are on its last level, and testing them reads only the
+    few fluents the program asks about.  A world met again on the last
+    level is tested again and fails again, as it did the first time.
+    Worlds that differ only by permuting interchangeable
     objects (golem_symmetry) are the same world here, by the same
     argument.  Worlds are identified by the native store
     (cpp/src/native/search.cpp), whatever the monitor's evaluator.
@@ -63,8 +68,6 @@ breadth_first_plan(Prog, S1, Result, Ctx) :-
     setup_call_cleanup(
         golem_native:golem_native_search_begin(Classes, Search),
         (   search_actions(Classes, D, Search, Symmetric),
-            S1 = '$golem_sit'(N1),
-            golem_native:golem_native_search_visit(Search, N1, _),
             levels(1, Bound, [S1-[]], Prog, limits(Nodes, Seconds, Start),
                    search(Search, Symmetric), Ctx, Result)
         ),
@@ -95,25 +98,28 @@ levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
         )
     ).
 
-%   Expands a level's worlds in order; Found is continue, or the result.
+%   Expands a level's worlds in order, each world once (a world met
+%   before has had, or will have, its continuations met from its first
+%   path); Found is continue, or the result.
 expand([], _, _, _, _, Next, Next, continue).
 expand([S-Path|Rest], Prog, Limits, Search, Ctx, Next0, Next, Found) :-
-    successors(S, Search, Ctx, Actions),
-    try_actions(Actions, S, Path, Prog, Limits, Search, Ctx, Next0, Next1, Found0),
-    (   Found0 == continue
-    ->  expand(Rest, Prog, Limits, Search, Ctx, Next1, Next, Found)
-    ;   Next = Next1, Found = Found0
+    S = '$golem_sit'(N),
+    Search = search(Table, _),
+    golem_native:golem_native_search_visit(Table, N, New),
+    (   New == false
+    ->  expand(Rest, Prog, Limits, Search, Ctx, Next0, Next, Found)
+    ;   successors(S, Search, Ctx, Actions),
+        try_actions(Actions, S, Path, Prog, Limits, Search, Ctx, Next0, Next1, Found0),
+        (   Found0 == continue
+        ->  expand(Rest, Prog, Limits, Search, Ctx, Next1, Next, Found)
+        ;   Next = Next1, Found = Found0
+        )
     ).
 
 try_actions([], _, _, _, _, _, _, Next, Next, continue).
 try_actions([A|As], S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found) :-
     successor(A, S, S2, Ctx),
-    S2 = '$golem_sit'(N2),
-    Search = search(Table, _),
-    golem_native:golem_native_search_visit(Table, N2, New),
-    (   New == false
-    ->  try_actions(As, S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found)
-    ;   over_budget(Limits, Search, Over)
+    (   over_budget(Limits, Search, Over)
     ->  Found = Over, Next = Next0
     ;   terminates(Prog, S2, Ctx)
     ->  reverse([A|Path], Plan),
@@ -121,9 +127,10 @@ try_actions([A|As], S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found) :-
     ;   try_actions(As, S, Path, Prog, Limits, Search, Ctx, [S2-[A|Path]|Next0], Next, Found)
     ).
 
+%   Counts the situation about to be tested against the budgets.
 over_budget(limits(Nodes, Seconds, Start), search(Table, _), Over) :-
+    golem_native:golem_native_search_tick(Table, Count),
     (   Nodes > 0,
-        golem_native:golem_native_search_count(Table, Count),
         Count > Nodes
     ->  Over = budget(nodes, Nodes)
     ;   Seconds > 0,

@@ -27,8 +27,8 @@ struct MonitorOptions {
     std::size_t max_recovery = 3;              ///< longest recovery plan tried
     Recovery recovery = Recovery::Fast;
     Lookahead lookahead = Lookahead::Complete;
-    std::size_t recovery_nodes = 1000000;      ///< most world states one recovery (or configurations one
-                                               ///< complete termination check) visits (0: no limit)
+    std::size_t recovery_nodes = 1000000;      ///< most situations one recovery tests (or configurations one
+                                               ///< complete termination check visits) (0: no limit)
     std::size_t lookahead_inferences = 5000000;  ///< Prolog inferences the paper's depth-first
                                                  ///< lookahead may use before the complete check takes over
     double recovery_seconds = 0;               ///< most seconds one recovery takes (0: no limit)

@@ -101,6 +101,9 @@ public:
 
     std::size_t count() const { return count_; }
 
+    /// Counts one situation tested; how many so far.
+    std::size_t tick() { return ++ticks_; }
+
     /// The ground primitive actions in declaration order (their ranks).
     bool set_actions(term_t list) {
         term_t tail = PL_copy_term_ref(list);
@@ -323,6 +326,7 @@ private:
     std::unordered_map<std::string, std::uint64_t> compounds_;
     std::unordered_map<std::size_t, std::vector<std::vector<std::uint64_t>>> seen_;
     std::size_t count_ = 0;
+    std::size_t ticks_ = 0;
     std::vector<Action> actions_;
     std::unordered_map<std::string, std::size_t> ranks_;
 };
@@ -449,6 +453,14 @@ foreign_t pl_search_count(term_t search, term_t count) {
     return PL_unify_int64(count, static_cast<int64_t>(t->count()));
 }
 
+/// golem_native_search_tick(+Search, -Count): counts one situation tested
+/// (for the node budget); Count is how many so far.
+foreign_t pl_search_tick(term_t search, term_t count) {
+    SearchTable* t = table(search);
+    if (t == nullptr) return internal::raise("no such search");
+    return PL_unify_int64(count, static_cast<int64_t>(t->tick()));
+}
+
 /// golem_native_search_end(+Search): forgets the search.
 foreign_t pl_search_end(term_t search) {
     int64_t id = 0;
@@ -481,6 +493,8 @@ void register_predicates_of_search() {
                                   reinterpret_cast<pl_function_t>(pl_search_candidates), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_search_count", 2,
                                   reinterpret_cast<pl_function_t>(pl_search_count), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_search_tick", 2,
+                                  reinterpret_cast<pl_function_t>(pl_search_tick), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_search_end", 1,
                                   reinterpret_cast<pl_function_t>(pl_search_end), 0);
 }
