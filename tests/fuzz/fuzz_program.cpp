@@ -6,6 +6,7 @@
 #include <string>
 
 #include "golem/golem.hpp"
+#include "outcome_feedback.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const golem::Domain blocks = golem::Domain::load(GOLEM_SOURCE_DIR "/domains/blocks/blocks.pl");
@@ -15,8 +16,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const golem::Program again = golem::Program::parse(blocks, program.paper_text());
         const golem::Program written = golem::Program::parse(blocks, program.to_string());
         if (again.to_string() != program.to_string() || written.to_string() != program.to_string()) __builtin_trap();
-    } catch (const golem::Error&) {
+        golem_fuzz::note_outcome("read", golem_fuzz::shape(program.to_string()));
+    } catch (const golem::Error& e) {
         // refused with a message: what bad input should get
+        golem_fuzz::note_outcome("refused", golem_fuzz::own_words(e.what(), text));
     }
     return 0;
 }
