@@ -74,12 +74,16 @@ breadth_first_plan(Prog, S1, Result, Ctx) :-
         golem_native:golem_native_search_end(Search)).
 
 %   With interchangeable objects, and only ground primitive actions, the
-%   store filters the actions (see successors/4).
+%   store filters the actions (see successors/4).  The store keeps a
+%   domain's actions for its later searches with the same classes.
 search_actions(Classes, D, Search, Symmetric) :-
-    (   Classes \== [],
-        findall(A, D:primitive_action(A), Actions),
+    (   Classes == []
+    ->  Symmetric = false
+    ;   golem_native:golem_native_search_cached_actions(Search, D)
+    ->  Symmetric = true
+    ;   findall(A, D:primitive_action(A), Actions),
         ground(Actions)
-    ->  golem_native:golem_native_search_actions(Search, Actions),
+    ->  golem_native:golem_native_search_actions(Search, D, Actions),
         Symmetric = true
     ;   Symmetric = false
     ).

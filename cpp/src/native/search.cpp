@@ -15,6 +15,7 @@
 #include <SWI-Prolog.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -49,6 +50,84 @@ struct Fact {
     bool operator==(const Fact& o) const { return fluent == o.fluent && args == o.args; }
 };
 
+/// An action's name and encoded arguments, as a hash key (at most
+/// kMaxArity arguments: actions with more are never pruned).
+constexpr std::size_t kMaxArity = 8;
+struct ActionKey {
+    atom_t name = 0;
+    std::size_t arity = 0;
+    std::array<Code, kMaxArity> args{};
+    bool operator==(const ActionKey& o) const {
+        if (name != o.name || arity != o.arity) return false;
+        for (std::size_t i = 0; i < arity; ++i)
+            if (!(args[i] == o.args[i])) return false;
+        return true;
+    }
+};
+struct ActionKeyHash {
+    std::size_t operator()(const ActionKey& k) const {
+        std::size_t h = internal::combine(k.name, k.arity);
+        for (std::size_t i = 0; i < k.arity; ++i) h = internal::combine(internal::combine(h, k.args[i].kind), k.args[i].payload);
+        return h;
+    }
+};
+
+/// A domain's ground primitive actions in declaration order, encoded for
+/// one set of symmetry classes.  Built once and shared by every search
+/// of that domain with those classes (see ActionTables).
+class ActionTable {
+public:
+    struct Action {
+        ActionKey key;
+        bool rankable = true;  ///< arity at most kMaxArity
+        record_t record = nullptr;
+    };
+    ActionTable() = default;
+    ~ActionTable() {
+        for (auto& a : actions) PL_erase(a.record);
+    }
+    ActionTable(const ActionTable&) = delete;
+    ActionTable& operator=(const ActionTable&) = delete;
+
+    std::vector<Action> actions;
+    std::unordered_map<ActionKey, std::size_t, ActionKeyHash> ranks;
+};
+
+/// The action tables built so far, by domain module and classes.  A few
+/// per domain (one per set of classes its programs give); the oldest
+/// are dropped beyond kKept.
+class ActionTables {
+public:
+    using Classes = std::vector<std::vector<atom_t>>;
+    std::shared_ptr<const ActionTable> find(atom_t domain, const Classes& classes) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        for (const auto& e : entries_)
+            if (e.domain == domain && e.classes == classes) return e.table;
+        return nullptr;
+    }
+    void add(atom_t domain, const Classes& classes, std::shared_ptr<const ActionTable> table) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (entries_.size() >= kKept) entries_.erase(entries_.begin());
+        PL_register_atom(domain);
+        entries_.push_back({domain, classes, std::move(table)});
+    }
+
+private:
+    static constexpr std::size_t kKept = 32;
+    struct Entry {
+        atom_t domain;
+        Classes classes;
+        std::shared_ptr<const ActionTable> table;
+    };
+    std::mutex mutex_;
+    std::vector<Entry> entries_;  // a dropped entry's domain atom stays registered: a few words
+};
+
+ActionTables& action_tables() {
+    static ActionTables tables;
+    return tables;
+}
+
 class SearchTable {
 public:
     explicit SearchTable(std::vector<std::vector<atom_t>> classes) : classes_(std::move(classes)) {
@@ -61,7 +140,6 @@ public:
     ~SearchTable() {
         for (auto& c : classes_)
             for (atom_t a : c) PL_unregister_atom(a);
-        for (auto& a : actions_) PL_erase(a.record);
     }
     SearchTable(const SearchTable&) = delete;
     SearchTable& operator=(const SearchTable&) = delete;
@@ -104,25 +182,38 @@ public:
     /// Counts one situation tested; how many so far.
     std::size_t tick() { return ++ticks_; }
 
-    /// The ground primitive actions in declaration order (their ranks).
-    bool set_actions(term_t list) {
+    /// Uses the action table built earlier for this domain and these
+    /// classes, if there is one.
+    bool use_cached_actions(atom_t domain) {
+        actions_ = action_tables().find(domain, classes_);
+        return actions_ != nullptr;
+    }
+
+    /// The domain's ground primitive actions in declaration order (their
+    /// ranks), kept for later searches with the same classes.
+    bool set_actions(atom_t domain, term_t list) {
+        auto table = std::make_shared<ActionTable>();
         term_t tail = PL_copy_term_ref(list);
         term_t head = PL_new_term_ref();
         term_t arg = PL_new_term_ref();
         while (PL_get_list(tail, head, tail)) {
-            Action a;
+            ActionTable::Action a;
             size_t arity = 0;
-            if (!PL_get_name_arity(head, &a.name, &arity)) return false;
+            if (!PL_get_name_arity(head, &a.key.name, &arity)) return false;
+            a.rankable = arity <= kMaxArity;
+            a.key.arity = a.rankable ? arity : 0;
             for (size_t i = 1; i <= arity; ++i) {
                 Value v;
                 _PL_get_arg(i, head, arg);
                 if (!internal::to_value(arg, &v)) return false;
-                a.args.push_back(encode(v));
+                if (a.rankable) a.key.args[i - 1] = encode(v);
             }
             a.record = PL_record(head);
-            ranks_.emplace(key(a.name, a.args), actions_.size());
-            actions_.push_back(std::move(a));
+            if (a.rankable) table->ranks.emplace(a.key, table->actions.size());
+            table->actions.push_back(a);
         }
+        action_tables().add(domain, classes_, table);
+        actions_ = std::move(table);
         return true;
     }
 
@@ -144,9 +235,10 @@ public:
         term_t list = PL_new_term_ref();
         term_t action = PL_new_term_ref();
         PL_put_nil(list);
-        for (std::size_t i = actions_.size(); i-- > 0;) {
-            if (!group_of.empty() && dominated(actions_[i], i, group_of)) continue;
-            if (!PL_recorded(actions_[i].record, action) || !PL_cons_list(list, action, list)) return false;
+        const auto& actions = actions_->actions;
+        for (std::size_t i = actions.size(); i-- > 0;) {
+            if (!group_of.empty() && dominated(actions[i], i, group_of)) continue;
+            if (!PL_recorded(actions[i].record, action) || !PL_cons_list(list, action, list)) return false;
         }
         return PL_unify(out, list);
     }
@@ -190,37 +282,26 @@ public:
     }
 
 private:
-    struct Action {
-        atom_t name = 0;
-        std::vector<Code> args;
-        record_t record = nullptr;
-    };
-
-    static std::string key(atom_t name, const std::vector<Code>& args) {
-        std::string k(reinterpret_cast<const char*>(&name), sizeof name);
-        for (const Code& c : args) {
-            k.push_back(static_cast<char>(c.kind));
-            k.append(reinterpret_cast<const char*>(&c.payload), sizeof c.payload);
-        }
-        return k;
-    }
-
     /// Whether swapping one of the action's members with another of its
     /// group gives an earlier action.
-    bool dominated(const Action& a, std::size_t rank,
+    bool dominated(const ActionTable::Action& a, std::size_t rank,
                    const std::unordered_map<std::uint64_t, const std::vector<std::uint64_t>*>& group_of) const {
-        for (const Code& arg : a.args) {
+        if (!a.rankable) return false;
+        for (std::size_t i = 0; i < a.key.arity; ++i) {
+            const Code& arg = a.key.args[i];
             if (arg.kind != Code::Member) continue;
             const auto g = group_of.find(arg.payload);
             if (g == group_of.end()) continue;
             for (std::uint64_t other : *g->second) {
                 if (other == arg.payload) continue;
-                std::vector<Code> swapped = a.args;
-                for (Code& c : swapped)
+                ActionKey swapped = a.key;
+                for (std::size_t j = 0; j < swapped.arity; ++j) {
+                    Code& c = swapped.args[j];
                     if (c.kind == Code::Member)
                         c.payload = c.payload == arg.payload ? other : c.payload == other ? arg.payload : c.payload;
-                const auto r = ranks_.find(key(a.name, swapped));
-                if (r != ranks_.end() && r->second < rank) return true;
+                }
+                const auto r = actions_->ranks.find(swapped);
+                if (r != actions_->ranks.end() && r->second < rank) return true;
             }
         }
         return false;
@@ -327,8 +408,7 @@ private:
     std::unordered_map<std::size_t, std::vector<std::vector<std::uint64_t>>> seen_;
     std::size_t count_ = 0;
     std::size_t ticks_ = 0;
-    std::vector<Action> actions_;
-    std::unordered_map<std::string, std::size_t> ranks_;
+    std::shared_ptr<const ActionTable> actions_;
 };
 
 struct Searches {
@@ -427,12 +507,25 @@ foreign_t pl_search_groups(term_t search, term_t node, term_t groups) {
     return PL_unify(groups, list);
 }
 
-/// golem_native_search_actions(+Search, +Actions): the ground primitive
-/// actions, in declaration order.
-foreign_t pl_search_actions(term_t search, term_t actions) {
+/// golem_native_search_cached_actions(+Search, +Domain): semidet; the
+/// search uses the actions an earlier search of Domain with the same
+/// classes was given.
+foreign_t pl_search_cached_actions(term_t search, term_t domain) {
     SearchTable* t = table(search);
     if (t == nullptr) return internal::raise("no such search");
-    if (!t->set_actions(actions)) return internal::raise("search actions must be ground");
+    atom_t module = 0;
+    if (!PL_get_atom(domain, &module)) return internal::raise("a domain is a module name");
+    return t->use_cached_actions(module);
+}
+
+/// golem_native_search_actions(+Search, +Domain, +Actions): the ground
+/// primitive actions of Domain, in declaration order.
+foreign_t pl_search_actions(term_t search, term_t domain, term_t actions) {
+    SearchTable* t = table(search);
+    if (t == nullptr) return internal::raise("no such search");
+    atom_t module = 0;
+    if (!PL_get_atom(domain, &module)) return internal::raise("a domain is a module name");
+    if (!t->set_actions(module, actions)) return internal::raise("search actions must be ground");
     return TRUE;
 }
 
@@ -487,7 +580,9 @@ void register_predicates_of_search() {
                                   reinterpret_cast<pl_function_t>(pl_search_visit_keyed), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_search_groups", 3,
                                   reinterpret_cast<pl_function_t>(pl_search_groups), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_search_actions", 2,
+    PL_register_foreign_in_module("golem_native", "golem_native_search_cached_actions", 2,
+                                  reinterpret_cast<pl_function_t>(pl_search_cached_actions), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_search_actions", 3,
                                   reinterpret_cast<pl_function_t>(pl_search_actions), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_search_candidates", 3,
                                   reinterpret_cast<pl_function_t>(pl_search_candidates), 0);
