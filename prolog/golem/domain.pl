@@ -21,6 +21,7 @@
 :- use_module(programs).
 :- use_module(observation).
 :- use_module(native, [native_clause/3]).
+:- use_module(symmetry, [static_classes/2]).
 :- use_module(library(lists)).
 :- use_module(library(error)).
 
@@ -57,7 +58,8 @@ load_domain(File, Module, Warnings) :-
     ),
     prepare_domain(Module),
     catch(check_domain(Path, Module), E2, (unload_file(Path), throw(E2))),
-    retractall(scanned_fluent(Module, _, _)).
+    retractall(scanned_fluent(Module, _, _)),
+    note_static_classes(Module).
 
 errors_message(First, 0, First) :- !.
 errors_message(First, 1, Message) :- !,
@@ -266,6 +268,13 @@ prepare_domain(Module) :-
            ->  true
            ;   dynamic(Module:Name/Arity)
            )).
+
+%   The objects the domain's static facts and rules cannot tell apart
+%   (golem_symmetry) depend on the domain alone: worked out once, here,
+%   for every recovery search to read.
+note_static_classes(Module) :-
+    static_classes(Module, Classes),
+    assertz(Module:'$golem_static_classes'(Classes)).
 
 optional_declaration(exogenous_action, 1).
 optional_declaration(fluent, 1).

@@ -120,16 +120,26 @@ expand([S-Path|Rest], Prog, Limits, Search, Ctx, Next0, Next, Found) :-
         )
     ).
 
+%   Actions are possible(A) (known to be possible in S) or candidate(A)
+%   (checked here, when its turn comes: a search that ends early never
+%   checks the rest).
 try_actions([], _, _, _, _, _, _, Next, Next, continue).
-try_actions([A|As], S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found) :-
-    successor(A, S, S2, Ctx),
-    (   over_budget(Limits, Search, Over)
-    ->  Found = Over, Next = Next0
-    ;   terminates(Prog, S2, Ctx)
-    ->  reverse([A|Path], Plan),
-        Found = plan(Plan, true), Next = Next0
-    ;   try_actions(As, S, Path, Prog, Limits, Search, Ctx, [S2-[A|Path]|Next0], Next, Found)
+try_actions([Tagged|As], S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found) :-
+    (   possible_action(Tagged, S, Ctx, A)
+    ->  successor(A, S, S2, Ctx),
+        (   over_budget(Limits, Search, Over)
+        ->  Found = Over, Next = Next0
+        ;   terminates(Prog, S2, Ctx)
+        ->  reverse([A|Path], Plan),
+            Found = plan(Plan, true), Next = Next0
+        ;   try_actions(As, S, Path, Prog, Limits, Search, Ctx, [S2-[A|Path]|Next0], Next, Found)
+        )
+    ;   try_actions(As, S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found)
     ).
+
+possible_action(possible(A), _, _, A).
+possible_action(candidate(A), S, Ctx, A) :-
+    once(possible(A, S, Ctx)).
 
 %   Counts the situation about to be tested against the budgets.
 over_budget(limits(Nodes, Seconds, Start), search(Table, _), Over) :-
@@ -153,13 +163,13 @@ successors(S, search(Table, Symmetric), Ctx, Actions) :-
     (   Symmetric == true
     ->  S = '$golem_sit'(N),
         golem_native:golem_native_search_candidates(Table, N, Candidates),
-        include(possible_in(S, Ctx), Candidates, Actions)
+        maplist(tagged(candidate), Candidates, Actions)
     ;   ctx_domain(Ctx, D),
-        findall(A, ( D:primitive_action(A), possible(A, S, Ctx) ), Actions)
+        findall(possible(A), ( D:primitive_action(A), possible(A, S, Ctx) ), Actions)
     ).
 
-possible_in(S, Ctx, A) :-
-    once(possible(A, S, Ctx)).
+tagged(Tag, X, Tagged) :-
+    Tagged =.. [Tag, X].
 
 % ---------------------------------------------------------------------------
 % Undo plans (footnote 8)

@@ -325,8 +325,9 @@ void recoveries(bool smoke) {
                     std::cout << std::setw(14) << "> 60000" << std::setw(12) << ref.situations << std::setw(9)
                               << std::setprecision(0) << ">" << 60.0 / fast.seconds << "x";
                 } else {
+                    const double ratio = ref.seconds / fast.seconds;
                     std::cout << std::setw(14) << std::setprecision(2) << ref.seconds * 1e3 << std::setw(12)
-                              << ref.situations << std::setw(9) << std::setprecision(0) << ref.seconds / fast.seconds
+                              << ref.situations << std::setw(9) << std::setprecision(ratio < 10 ? 1 : 0) << ratio
                               << "x";
                     if (ref.plan != fast.plan) std::cout << " PLANS DIFFER: " << ref.plan;
                 }
