@@ -153,12 +153,15 @@ over_budget(limits(Nodes, Seconds, Start), search(Table, _), Over) :-
     ->  Over = budget(seconds, Seconds)
     ).
 
-%   The primitive actions possible in S, in declaration order, each once
-%   for each way it is possible (as the listing meets them), except those
-%   that name an interchangeable object where an earlier action names
-%   another one of its group: swapping the two leaves the world as it is,
-%   so the earlier action leads to the same world up to the swap, and it
-%   is met first.
+%   The primitive actions to try in S, in declaration order.  Without
+%   interchangeable objects: those possible in S, each once for each way
+%   it is possible (as the listing meets them).  With them (ground
+%   actions only): candidates, whose preconditions try_actions/10 checks,
+%   without those that name an interchangeable object where an earlier
+%   action names another one of its group: swapping the two leaves the
+%   world as it is, so the earlier action leads to the same world up to
+%   the swap, and it is met first.  (Trying a ground action once per way
+%   its precondition holds only repeats a world already tested.)
 successors(S, search(Table, Symmetric), Ctx, Actions) :-
     (   Symmetric == true
     ->  S = '$golem_sit'(N),

@@ -108,7 +108,10 @@ public:
     void add(atom_t domain, const Classes& classes, std::shared_ptr<const ActionTable> table) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (entries_.size() >= kKept) entries_.erase(entries_.begin());
+        // the key's atoms must not be reclaimed and reused while it is here
         PL_register_atom(domain);
+        for (const auto& c : classes)
+            for (atom_t a : c) PL_register_atom(a);
         entries_.push_back({domain, classes, std::move(table)});
     }
 
@@ -120,7 +123,7 @@ private:
         std::shared_ptr<const ActionTable> table;
     };
     std::mutex mutex_;
-    std::vector<Entry> entries_;  // a dropped entry's domain atom stays registered: a few words
+    std::vector<Entry> entries_;  // a dropped entry's atoms stay registered: a few words
 };
 
 ActionTables& action_tables() {
