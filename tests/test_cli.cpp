@@ -105,6 +105,20 @@ TEST_CASE("check reports a good domain and program", "[cli]") {
     CHECK(r.out.find(": ok") != std::string::npos);
 }
 
+// Domain warnings come once, in golem's located form: the fluent pre-scan
+// that reads the file before it loads must not print Prolog's own.
+TEST_CASE("a domain warning is reported once and in golem's form", "[cli][errors]") {
+    const std::string file = std::string(GOLEM_TEST_WORK_DIR) + "/bad-utf8.pl";
+    std::ofstream(file, std::ios::binary) << "primitive_action(go).\nposs(go, _) :- true. % caf\xe9\n"
+                                             "fluent(at).\nat(s0).\nat(do(_, S)) :- at(S).\n";
+    const auto r = golem_cli("check " + file, true);
+    CHECK(r.status == 0);
+    INFO(r.out);
+    CHECK(r.out.find("warning: " + file) != std::string::npos);
+    CHECK(r.out.find("Illegal UTF-8") != std::string::npos);
+    CHECK(r.out.find("Warning:") == std::string::npos);
+}
+
 TEST_CASE("an adversary run can be replayed from its trace with --exo", "[cli][adversary]") {
     const auto adversary = golem_cli("run " + kBlocks + " --adversary 5 --adversary-rate 0.6 --adversary-length 2 --trace jsonl");
     REQUIRE(adversary.status <= 1);

@@ -26,6 +26,7 @@
 :- use_module(library(error)).
 
 :- thread_local
+    scanning/1,                       % scanning(Module) while pre-scanning
     collecting/1,                     % collecting(Module) while loading
     collected/4,                      % collected(Kind, File, Line, Text)
     scanned_fluent/3,                 % scanned_fluent(Module, Name, Arity)
@@ -75,7 +76,10 @@ errors_message(First, N, Message) :-
 %   the load proper reports them.
 scan_fluent_declarations(Path, Module) :-
     retractall(scanned_fluent(Module, _, _)),
-    scan_file(Path, Module, [Path]).
+    setup_call_cleanup(
+        asserta(scanning(Module), Ref),
+        scan_file(Path, Module, [Path]),
+        erase(Ref)).
 
 scan_file(Path, Module, Seen) :-
     catch(setup_call_cleanup(
@@ -215,8 +219,12 @@ record_exception(Path, E) :-
 :- multifile user:message_hook/3.
 
 %   While a domain loads, its errors and warnings are collected rather
-%   than printed.  Location: the syntax error's own, or the clause being
+%   than printed; while it is pre-scanned, they are dropped (the load
+%   meets them again).  Location: the syntax error's own, or the clause being
 %   loaded.
+user:message_hook(_, Kind, _) :-
+    memberchk(Kind, [error, warning]),
+    scanning(_).                            % the load proper reports it
 user:message_hook(Message, Kind, Lines) :-
     memberchk(Kind, [error, warning]),
     collecting(_),
