@@ -14,6 +14,14 @@
 #include <unordered_set>
 #include <vector>
 
+#if defined(__SANITIZE_THREAD__)
+#define GOLEM_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define GOLEM_TSAN 1
+#endif
+#endif
+
 namespace golem::native {
 namespace internal {
 
@@ -128,16 +136,37 @@ int blob_write(IOSTREAM* s, atom_t a, int) {
     return TRUE;
 }
 
+// SWI-Prolog keeps blobs in its atom table, which is lock-free and not
+// instrumented: ThreadSanitizer cannot see that a situation blob one thread
+// makes is published safely to the others, and reports Prolog's own blob
+// lookups (a memcmp of the blob's bytes) as races with the making.  In
+// ThreadSanitizer builds only, golem makes and reads its blobs under one
+// mutex, which it can see.
+namespace {
+#ifdef GOLEM_TSAN
+std::mutex blob_table_mutex;
+struct BlobTableGuard {
+    std::lock_guard<std::mutex> lock{blob_table_mutex};
+};
+#else
+struct BlobTableGuard {};
+#endif
+}  // namespace
+
 bool get_node(term_t t, Node** n) {
     PL_blob_t* type = nullptr;
     void* data = nullptr;
     size_t len = 0;
+    [[maybe_unused]] const BlobTableGuard guard;
     if (!PL_get_blob(t, &data, &len, &type) || type != &situation_blob) return false;
     std::memcpy(n, data, sizeof *n);
     return true;
 }
 
-bool unify_node(term_t t, Node* n) { return PL_unify_blob(t, &n, sizeof n, &situation_blob) != 0; }
+bool unify_node(term_t t, Node* n) {
+    [[maybe_unused]] const BlobTableGuard guard;
+    return PL_unify_blob(t, &n, sizeof n, &situation_blob) != 0;
+}
 
 // ---------------------------------------------------------------------------
 // Errors for Prolog
