@@ -118,31 +118,37 @@ note_fluent_declaration(Term, Module) :-
 
 :- multifile user:term_expansion/2.
 
+%   The term being read belongs to the domain file that Module is loading
+%   (not to a library it uses).  Defined before the hooks below, which
+%   also run while this file loads.
+loading_domain(Module) :-
+    collecting(Module),
+    prolog_load_context(module, Module).
+
+%   Notes Message as a load error at the term being read (which is then
+%   dropped).
+refuse_term(Message) :-
+    source_location(File, Line),
+    assertz(collected(error, File, Line, Message)).
+
 %   While a domain loads, each clause of a declared fluent is guarded
 %   against sensed/2, and the first brings along the clause that answers
 %   for native situations (golem_native) and the effect clauses of
 %   sensed/2 for that fluent (golem_observation).
-user:term_expansion((:- Directive), Expanded) :-
-    collecting(Module),
-    prolog_load_context(module, Module),
+user:term_expansion((:- Directive), []) :-
+    loading_domain(_),
     \+ allowed_directive(Directive),
-    source_location(File, Line),
     format(string(Message), "the directive ~q is not allowed in a domain file (allowed: dynamic, discontiguous, multifile, include, ensure_loaded, use_module of a library, op, style_check, table)",
            [Directive]),
-    assertz(collected(error, File, Line, Message)),
-    Expanded = [].
-user:term_expansion(Term, Expanded) :-
-    collecting(Module),
-    prolog_load_context(module, Module),
+    refuse_term(Message).
+user:term_expansion(Term, []) :-
+    loading_domain(_),
     \+ Term = (:- _),
     clause_problem(Term, Problem),
     !,
-    source_location(File, Line),
-    assertz(collected(error, File, Line, Problem)),
-    Expanded = [].
+    refuse_term(Problem).
 user:term_expansion(Term, Expanded) :-
-    collecting(Module),
-    prolog_load_context(module, Module),
+    loading_domain(Module),
     \+ Term = (:- _),
     fluent_clause_head(Term, Head),
     functor(Head, Name, Arity),

@@ -32,15 +32,13 @@
 %   is the listing's (recovery reference) or golem_search's.
 recover(Prog, S, S1, Result, Ctx) :-
     ctx_recovery(Ctx, How),
-    (   How == reference
-    ->  Found = reference
-    ;   search_plan(Prog, S1, exo(S, S1), Found, Ctx)
+    (   How \== reference,
+        search_plan(Prog, S1, exo(S, S1), Found, Ctx),
+        Found \== reference          % the fast search cannot run here
+    ->  true
+    ;   reference_plan(Prog, S1, Found, Ctx)
     ),
-    (   Found == reference
-    ->  reference_plan(Prog, S1, Found1, Ctx)
-    ;   Found1 = Found
-    ),
-    recovery_result(Found1, Prog, Result, Ctx).
+    recovery_result(Found, Prog, Result, Ctx).
 
 recovery_result(plan(Plan, Shortest), Prog, recovered(Plan, PlanProg : Prog, Shortest), _) :-
     plan_program(Plan, PlanProg).

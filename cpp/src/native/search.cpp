@@ -246,7 +246,6 @@ public:
         return PL_unify(out, list);
     }
 
-
     /// The class members that are interchangeable in n's world itself:
     /// groups (in class order) of members such that swapping any two
     /// leaves the world as it is.  An action that names a member can then
@@ -460,86 +459,68 @@ foreign_t pl_search_begin(term_t classes, term_t search) {
     return PL_unify_int64(search, id);
 }
 
-/// golem_native_search_visit(+Search, +Node, -New): New is true when the
-/// world of Node is new to the search (and it is noted), false otherwise.
-foreign_t pl_search_visit(term_t search, term_t node, term_t fresh) {
-    SearchTable* t = table(search);
-    if (t == nullptr) return internal::raise("no such search");
+/// The search a handle names, and the node a situation term names: false
+/// with an exception pending when either is not what it should be.
+bool search_and_node(term_t search, term_t node, SearchTable** t, Node** n) {
+    *t = table(search);
+    if (*t == nullptr) return internal::raise("no such search");
+    return internal::get_node(node, n) || internal::raise("not a native situation");
+}
+
+/// The search a handle names and a domain's module: false with an
+/// exception pending when either is not what it should be.
+bool search_and_domain(term_t search, term_t domain, SearchTable** t, atom_t* module) {
+    *t = table(search);
+    if (*t == nullptr) return internal::raise("no such search");
+    return PL_get_atom(domain, module) || internal::raise("a domain is a module name");
+}
+
+foreign_t visit(term_t search, term_t node, const std::string& key, term_t fresh) {
+    SearchTable* t = nullptr;
     Node* n = nullptr;
-    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
     bool is_new = false;
-    if (!t->visit(n, std::string(), &is_new)) return FALSE;
+    if (!search_and_node(search, node, &t, &n) || !t->visit(n, key, &is_new)) return FALSE;
     return PL_unify_atom_chars(fresh, is_new ? "true" : "false");
 }
+
+/// golem_native_search_visit(+Search, +Node, -New): New is true when the
+/// world of Node is new to the search (and it is noted), false otherwise.
+foreign_t pl_search_visit(term_t search, term_t node, term_t fresh) { return visit(search, node, {}, fresh); }
 
 /// golem_native_search_visit_keyed(+Search, +Node, +Key, -New): as
 /// golem_native_search_visit, for the pair of Key (text) and Node's world.
 foreign_t pl_search_visit_keyed(term_t search, term_t node, term_t key, term_t fresh) {
-    SearchTable* t = table(search);
-    if (t == nullptr) return internal::raise("no such search");
-    Node* n = nullptr;
-    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
     char* text = nullptr;
     size_t len = 0;
     if (!PL_get_nchars(key, &len, &text, CVT_ATOM | CVT_STRING | BUF_STACK | REP_UTF8))
         return internal::raise("search keys are text");
-    bool is_new = false;
-    if (!t->visit(n, std::string(text, len), &is_new)) return FALSE;
-    return PL_unify_atom_chars(fresh, is_new ? "true" : "false");
-}
-
-/// golem_native_search_groups(+Search, +Node, -Groups): members of the
-/// search's classes interchangeable in Node's world (lists of atoms).
-foreign_t pl_search_groups(term_t search, term_t node, term_t groups) {
-    SearchTable* t = table(search);
-    if (t == nullptr) return internal::raise("no such search");
-    Node* n = nullptr;
-    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
-    std::vector<std::vector<atom_t>> found;
-    if (!t->groups(n, &found)) return FALSE;
-    term_t list = PL_new_term_ref();
-    term_t inner = PL_new_term_ref();
-    term_t member = PL_new_term_ref();
-    PL_put_nil(list);
-    for (auto g = found.rbegin(); g != found.rend(); ++g) {
-        PL_put_nil(inner);
-        for (auto m = g->rbegin(); m != g->rend(); ++m)
-            if (!PL_put_atom(member, *m) || !PL_cons_list(inner, member, inner)) return FALSE;
-        if (!PL_cons_list(list, inner, list)) return FALSE;
-    }
-    return PL_unify(groups, list);
+    return visit(search, node, std::string(text, len), fresh);
 }
 
 /// golem_native_search_cached_actions(+Search, +Domain): semidet; the
 /// search uses the actions an earlier search of Domain with the same
 /// classes was given.
 foreign_t pl_search_cached_actions(term_t search, term_t domain) {
-    SearchTable* t = table(search);
-    if (t == nullptr) return internal::raise("no such search");
+    SearchTable* t = nullptr;
     atom_t module = 0;
-    if (!PL_get_atom(domain, &module)) return internal::raise("a domain is a module name");
-    return t->use_cached_actions(module);
+    return search_and_domain(search, domain, &t, &module) && t->use_cached_actions(module);
 }
 
 /// golem_native_search_actions(+Search, +Domain, +Actions): the ground
 /// primitive actions of Domain, in declaration order.
 foreign_t pl_search_actions(term_t search, term_t domain, term_t actions) {
-    SearchTable* t = table(search);
-    if (t == nullptr) return internal::raise("no such search");
+    SearchTable* t = nullptr;
     atom_t module = 0;
-    if (!PL_get_atom(domain, &module)) return internal::raise("a domain is a module name");
-    if (!t->set_actions(module, actions)) return internal::raise("search actions must be ground");
-    return TRUE;
+    if (!search_and_domain(search, domain, &t, &module)) return FALSE;
+    return t->set_actions(module, actions) || internal::raise("search actions must be ground");
 }
 
 /// golem_native_search_candidates(+Search, +Node, -Actions): the actions,
 /// in declaration order, that no earlier action dominates in Node's world.
 foreign_t pl_search_candidates(term_t search, term_t node, term_t actions) {
-    SearchTable* t = table(search);
-    if (t == nullptr) return internal::raise("no such search");
+    SearchTable* t = nullptr;
     Node* n = nullptr;
-    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
-    return t->candidates(n, actions);
+    return search_and_node(search, node, &t, &n) && t->candidates(n, actions);
 }
 
 /// golem_native_search_count(+Search, -Count): distinct worlds seen.
@@ -575,26 +556,24 @@ foreign_t pl_search_end(term_t search) {
 }  // namespace
 
 void register_predicates_of_search() {
-    PL_register_foreign_in_module("golem_native", "golem_native_search_begin", 2,
-                                  reinterpret_cast<pl_function_t>(pl_search_begin), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_search_visit", 3,
-                                  reinterpret_cast<pl_function_t>(pl_search_visit), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_search_visit_keyed", 4,
-                                  reinterpret_cast<pl_function_t>(pl_search_visit_keyed), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_search_groups", 3,
-                                  reinterpret_cast<pl_function_t>(pl_search_groups), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_search_cached_actions", 2,
-                                  reinterpret_cast<pl_function_t>(pl_search_cached_actions), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_search_actions", 3,
-                                  reinterpret_cast<pl_function_t>(pl_search_actions), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_search_candidates", 3,
-                                  reinterpret_cast<pl_function_t>(pl_search_candidates), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_search_count", 2,
-                                  reinterpret_cast<pl_function_t>(pl_search_count), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_search_tick", 2,
-                                  reinterpret_cast<pl_function_t>(pl_search_tick), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_search_end", 1,
-                                  reinterpret_cast<pl_function_t>(pl_search_end), 0);
+    struct Foreign {
+        const char* name;
+        int arity;
+        pl_function_t function;
+    };
+    static const Foreign predicates[] = {
+        {"golem_native_search_begin", 2, reinterpret_cast<pl_function_t>(pl_search_begin)},
+        {"golem_native_search_visit", 3, reinterpret_cast<pl_function_t>(pl_search_visit)},
+        {"golem_native_search_visit_keyed", 4, reinterpret_cast<pl_function_t>(pl_search_visit_keyed)},
+        {"golem_native_search_cached_actions", 2, reinterpret_cast<pl_function_t>(pl_search_cached_actions)},
+        {"golem_native_search_actions", 3, reinterpret_cast<pl_function_t>(pl_search_actions)},
+        {"golem_native_search_candidates", 3, reinterpret_cast<pl_function_t>(pl_search_candidates)},
+        {"golem_native_search_count", 2, reinterpret_cast<pl_function_t>(pl_search_count)},
+        {"golem_native_search_tick", 2, reinterpret_cast<pl_function_t>(pl_search_tick)},
+        {"golem_native_search_end", 1, reinterpret_cast<pl_function_t>(pl_search_end)},
+    };
+    for (const Foreign& p : predicates)
+        PL_register_foreign_in_module("golem_native", p.name, p.arity, p.function, 0);
 }
 
 }  // namespace golem::native
