@@ -143,6 +143,14 @@ void Monitor::add_observer(std::shared_ptr<Observer> observer) {
 
 namespace {
 
+/// The witness a step passes on, or none.
+void put_witness(term_t t, const Term& witness) {
+    if (witness.record())
+        detail::put_term(t, witness);
+    else
+        detail::put_atom(t, "none");
+}
+
 /// The Prolog signal by which request_stop() interrupts a step in
 /// progress (delivered with PL_thread_raise, handled at Prolog's next safe
 /// point in the stepping thread).
@@ -195,6 +203,7 @@ void Monitor::assign(Program next) {
     if (next.role() != ProgramRole::Robot) throw UsageError("a monitor runs a robot program, not an exogenous one");
     if (next.domain() != program_.domain()) throw UsageError("Monitor::assign: the program is of another domain");
     program_ = std::move(next);
+    witness_ = Term();
     status_ = Status::Running;
     message_.clear();
     stop_requested_.store(false);
@@ -249,13 +258,16 @@ StepResult Monitor::step() {
 StepResult Monitor::take_step() {
     const Domain& domain = program_.domain();
     detail::Frame frame;
-    detail::Args step_args(4);
+    detail::Args step_args(6);
     detail::put_term(step_args[0], program_.term());
     detail::put_term(step_args[1], situation_.term());
-    detail::put_term(step_args[3], context_);
-    static predicate_t trans = detail::predicate("golem_embedding", "golem_step", 4);
+    put_witness(step_args[2], witness_);
+    detail::put_term(step_args[5], context_);
+    static predicate_t trans = detail::predicate("golem_embedding", "golem_step", 6);
     detail::call_det(trans, step_args.base(), "a program step");
-    const term_t result = step_args[2];
+    const term_t result = step_args[3];
+    const Term step_witness = detail::record(step_args[4]);
+    witness_ = Term();
 
     if (functor_is(result, "final", 0)) return finish(Status::Completed, "the program terminated", {});
     if (functor_is(result, "stuck", 0)) {
@@ -289,15 +301,17 @@ StepResult Monitor::take_step() {
     for (const auto& observer : observers_) observer->on_step(step);
 
     const Program exogenous = source_->next(domain, step.situation, step.number);
-    detail::Args monitor_args(5);
+    detail::Args monitor_args(7);
     detail::put_term(monitor_args[0], exogenous.term());
     detail::put_term(monitor_args[1], step.program.term());
     detail::put_term(monitor_args[2], step.situation.term());
-    detail::put_term(monitor_args[4], context_);
-    static predicate_t monitor = detail::predicate("golem_embedding", "golem_monitor", 5);
+    put_witness(monitor_args[3], step_witness);
+    detail::put_term(monitor_args[6], context_);
+    static predicate_t monitor = detail::predicate("golem_embedding", "golem_monitor", 7);
     detail::call_det(monitor, monitor_args.base(), "the monitor");
     // monitored(Outcome, Prog1, S1, ExoActions)
-    const term_t monitored = monitor_args[3];
+    const term_t monitored = monitor_args[4];
+    witness_ = detail::record(monitor_args[5]);
     const term_t outcome_term = arg(1, monitored);
     const ExogenousOutcome outcome = outcome_of(outcome_term);
 

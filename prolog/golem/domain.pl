@@ -22,6 +22,7 @@
 :- use_module(observation).
 :- use_module(native, [native_clause/3]).
 :- use_module(symmetry, [static_classes/2]).
+:- use_module(situation_patterns).
 :- use_module(library(lists)).
 :- use_module(library(error)).
 
@@ -60,7 +61,8 @@ load_domain(File, Module, Warnings) :-
     prepare_domain(Module),
     catch(check_domain(Path, Module), E2, (unload_file(Path), throw(E2))),
     retractall(scanned_fluent(Module, _, _)),
-    note_static_classes(Module).
+    note_static_classes(Module),
+    note_history_dependence(Module).
 
 errors_message(First, 0, First) :- !.
 errors_message(First, 1, Message) :- !,
@@ -153,7 +155,12 @@ user:term_expansion(Term, Expanded) :-
     fluent_clause_head(Term, Head),
     functor(Head, Name, Arity),
     scanned_fluent(Module, Name, Arity),
-    fluent_clause_expansion(Term, Arity, Guarded),
+    !,
+    (   situation_clause_expansion(Term, true, Term1)
+    ->  true
+    ;   Term1 = Term
+    ),
+    fluent_clause_expansion(Term1, Arity, Guarded),
     (   sensing_added(Module, Name, Arity)
     ->  Expanded = Guarded
     ;   assertz(sensing_added(Module, Name, Arity)),
@@ -161,6 +168,12 @@ user:term_expansion(Term, Expanded) :-
         sensing_clauses(Name, Arity, Sensing),
         append([Native|Sensing], [Guarded], Expanded)
     ).
+%   Every other clause that takes a situation apart reads native
+%   situations too (golem_situation_patterns).
+user:term_expansion(Term, Expanded) :-
+    loading_domain(_),
+    \+ Term = (:- _),
+    situation_clause_expansion(Term, false, Expanded).
 
 %!  clause_problem(+Clause, -Problem) is semidet.
 %
@@ -290,6 +303,18 @@ note_static_classes(Module) :-
     static_classes(Module, Classes),
     assertz(Module:'$golem_static_classes'(Classes)).
 
+%   Whether some clause takes situations apart (it was rewritten to call
+%   golem_situation_patterns) depends on the domain alone: noted once, for
+%   the searches that identify configurations by their world.
+note_history_dependence(Module) :-
+    (   domain_rule(Module, _, Body, _),
+        sub_term(Sub, Body),
+        nonvar(Sub),
+        Sub = golem_situation_patterns:_
+    ->  assertz(Module:'$golem_history_dependent')
+    ;   true
+    ).
+
 optional_declaration(exogenous_action, 1).
 optional_declaration(fluent, 1).
 optional_declaration(defined_fluent, 1).
@@ -381,6 +406,7 @@ called_goal((A ; B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
 called_goal((A -> B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
 called_goal((A *-> B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
 called_goal(\+ A, G) :- !, called_goal(A, G).
+called_goal(not(A), G) :- !, called_goal(A, G).
 called_goal(once(A), G) :- !, called_goal(A, G).
 called_goal(ignore(A), G) :- !, called_goal(A, G).
 called_goal(forall(A, B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).

@@ -16,8 +16,8 @@
             golem_default_program/2,  % +Module, -Prog
             golem_make_context/2,     % +Options, -Ctx
             golem_initial_situation/2,% +Ctx, -S0
-            golem_step/4,             % +Prog, +S, -Result, +Ctx
-            golem_monitor/5,          % +Exo, +Prog, +S, -Result, +Ctx
+            golem_step/6,             % +Prog, +S, +Witness0, -Result, -Witness, +Ctx
+            golem_monitor/7,          % +Exo, +Prog, +S, +Witness0, -Result, -Witness, +Ctx
             golem_situation_actions/3,% +S, -Actions, +Ctx
             golem_situation_term/3,   % +S, -Term, +Ctx
             golem_program_text/2,     % +Prog, -String
@@ -47,6 +47,7 @@
 :- use_module(conditions).
 :- use_module(transitions).
 :- use_module(interpreters).
+:- use_module(lookahead).
 :- use_module(monitor).
 :- use_module(observation).
 :- use_module(progression).
@@ -72,18 +73,31 @@ golem_make_context(Options, Ctx) :-
 golem_initial_situation(Ctx, S0) :-
     initial_situation(S0, Ctx).
 
-%!  golem_step(+Prog, +S, -Result, +Ctx) is det.
+%!  golem_step(+Prog, +S, +Witness0, -Result, -Witness, +Ctx) is det.
 %
 %   Result is final (Prog may terminate in S: the on-line run is over),
 %   stuck (no step the interpreter may commit to), or
-%   step(Kind, Prog1, S1) with Kind action(A) or test.
-golem_step(Prog, S, Result, Ctx) :-
+%   step(Kind, Prog1, S1) with Kind action(A) or test.  Witness0 is what
+%   the previous step or monitor left for this one (none at first), and
+%   Witness what this step leaves for the next (see golem_lookahead).
+golem_step(Prog, S, Witness0, Result, Witness, Ctx) :-
     (   final(Prog, S, Ctx)
-    ->  Result = final
-    ;   once(online_trans(Prog, S, Prog1, S1, Ctx))
+    ->  Result = final,
+        Witness = none
+    ;   committed_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
     ->  step_kind(S1, S, Kind, Ctx),
         Result = step(Kind, Prog1, S1)
-    ;   Result = stuck
+    ;   Result = stuck,
+        Witness = none
+    ).
+
+%   The on-line interpreter's step (online_trans/5, committed), reusing a
+%   witness in cautious mode.
+committed_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx) :-
+    (   ctx_mode(Ctx, cautious)
+    ->  cautious_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
+    ;   once(online_trans(Prog, S, Prog1, S1, Ctx)),
+        Witness = none
     ).
 
 step_kind(S1, S, Kind, Ctx) :-
@@ -92,13 +106,20 @@ step_kind(S1, S, Kind, Ctx) :-
     ;   Kind = test
     ).
 
-%!  golem_monitor(+Exo, +Prog, +S, -Result, +Ctx) is det.
+%!  golem_monitor(+Exo, +Prog, +S, +Witness0, -Result, -Witness, +Ctx) is det.
 %
 %   Result is monitored(Outcome, Prog1, S1, ExoActions): the outcome of
-%   monitor_exogenous/5, the configuration to resume in (Prog1 and S1
-%   unbound when there is none), and the actions Exo performed.
-golem_monitor(Exo, Prog, S, monitored(Outcome, Prog1, S1, ExoActions), Ctx) :-
-    monitor_exogenous(Exo, Prog, S, Outcome, Ctx),
+%   monitor_exogenous/6, the configuration to resume in (Prog1 and S1
+%   unbound when there is none), and the actions Exo performed.  Witness
+%   is what the next step may reuse: the step's own (Witness0) when
+%   nothing happened, the relevance check's after an irrelevant
+%   disturbance, otherwise none.
+golem_monitor(Exo, Prog, S, Witness0, monitored(Outcome, Prog1, S1, ExoActions), Witness, Ctx) :-
+    monitor_exogenous(Exo, Prog, S, Outcome, Witness1, Ctx),
+    (   Outcome == no_exogenous
+    ->  Witness = Witness0
+    ;   Witness = Witness1
+    ),
     exogenous_actions(Outcome, S, ExoActions, Ctx),
     ignore(outcome_configuration(Outcome, Prog, S, Prog1, S1)).
 

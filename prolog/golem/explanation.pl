@@ -14,6 +14,7 @@
 :- use_module(context).
 :- use_module(evaluator).
 :- use_module(conditions, [is_fluent/2]).
+:- use_module(constructs, [straight_line/2]).
 :- use_module(library(lists)).
 
 %!  impossibility(+Exo, +S, -Why, +Ctx) is det.
@@ -24,13 +25,6 @@ impossibility(Exo, S, Why, Ctx) :-
     ->  first_impossible(Actions, S, Why, Ctx)
     ;   format(string(Why), "the exogenous program ~q has no execution in the current situation", [Exo])
     ).
-
-straight_line(A : B, Actions) :- !,
-    straight_line(A, As), straight_line(B, Bs), append(As, Bs, Actions).
-straight_line(nil, []) :- !.
-straight_line(A, [A]) :-
-    callable(A),
-    \+ memberchk(A, [?(_), (_ | _), pi(_, _), star(_), if(_, _, _), while(_, _)]).
 
 first_impossible([], _, "the exogenous program has no execution in the current situation", _).
 first_impossible([A|As], S, Why, Ctx) :-
@@ -61,6 +55,8 @@ first_failing(G, _, D, G) :-
 
 %   A fluent without its situation argument ("clear(o2) does not hold"),
 %   a negated one ("ontable(r1) holds"), anything else as it stands.
+describe(not(G), S, D, Text) :- !,
+    describe(\+ G, S, D, Text).
 describe(\+ G, S, D, Text) :- !,
     (   situation_free(G, S, D, Atom)
     ->  format(string(Text), "~q holds", [Atom])

@@ -20,6 +20,7 @@
             onlineEM/4,               % +Prog, +S0, -Sf, +Ctx
             monitor/5,                % +Prog, +S, -Prog1, -S1, +Ctx
             monitor_exogenous/5,      % +Exo, +Prog, +S, -Outcome, +Ctx
+            monitor_exogenous/6,      % +Exo, +Prog, +S, -Outcome, -Witness, +Ctx
             relevant/4,               % +Prog, +S, +S1, +Ctx
             outcome_configuration/5   % +Outcome, +Prog, +S, -Prog1, -S1
           ]).
@@ -27,6 +28,7 @@
 :- use_module(context).
 :- use_module(transitions).
 :- use_module(interpreters).
+:- use_module(lookahead).
 :- use_module(recovery).
 :- use_module(explanation).
 
@@ -77,19 +79,41 @@ monitor(Prog, S, Prog1, S1, Ctx) :-
 %     - impossible(Why)                Exo cannot happen in S; Why says
 %                                      which action and which precondition
 %   where S1 is the situation Exo leads to.
-monitor_exogenous(noOp, _, _, no_exogenous, _).
 monitor_exogenous(Exo, Prog, S, Outcome, Ctx) :-
+    monitor_exogenous(Exo, Prog, S, Outcome, _, Ctx).
+
+%!  monitor_exogenous(+Exo, +Prog, +S, -Outcome, -Witness, +Ctx) is det.
+%
+%   As monitor_exogenous/5; Witness is the execution by which Relevant
+%   found an irrelevant disturbance harmless (golem_lookahead), for the
+%   next cautious step, or none.
+monitor_exogenous(noOp, _, _, no_exogenous, none, _).
+monitor_exogenous(Exo, Prog, S, Outcome, Witness, Ctx) :-
     Exo \== noOp,
     (   once(offline(Exo, S, S1, Ctx))
-    ->  discrepancy_outcome(Prog, S, S1, Outcome, Ctx)
+    ->  discrepancy_outcome(Prog, S, S1, Outcome, Witness, Ctx)
     ;   impossibility(Exo, S, Why, Ctx),
-        Outcome = impossible(Why)
+        Outcome = impossible(Why),
+        Witness = none
     ).
 
-discrepancy_outcome(Prog, S, S1, Outcome, Ctx) :-
-    (   relevant(Prog, S, S1, Ctx)
-    ->  recovery_outcome(Prog, S, S1, Outcome, Ctx)
-    ;   Outcome = irrelevant(S1)
+discrepancy_outcome(Prog, S, S1, Outcome, Witness, Ctx) :-
+    (   relevance(Prog, S1, Irrelevant, Ctx),
+        Irrelevant = irrelevant(Witness0)
+    ->  Outcome = irrelevant(S1),
+        Witness = Witness0
+    ;   recovery_outcome(Prog, S, S1, Outcome, Ctx),
+        Witness = none
+    ).
+
+%   Relevant, keeping the execution found when the disturbance is not:
+%   the check runs on a copy of Prog, so that it binds nothing in the
+%   program the robot resumes (as \+ offline does).
+relevance(Prog, S1, Answer, Ctx) :-
+    copy_term(Prog, Copy),
+    (   terminates(Copy, S1, Witness, Ctx)
+    ->  Answer = irrelevant(Witness)
+    ;   Answer = relevant
     ).
 
 recovery_outcome(Prog, S, S1, Outcome, Ctx) :-

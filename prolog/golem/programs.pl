@@ -22,7 +22,7 @@
 
 :- use_module(syntax).
 :- use_module(conditions).
-:- use_module(transitions, [program_construct/1]).
+:- use_module(constructs, [program_construct/1]).
 :- use_module(observation, [sensed_action/1]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -109,11 +109,9 @@ check_program(Prog, _, _, _) :-
     var(Prog),
     !,
     golem_throw(program, "a program is an unbound variable").
-check_program(Prog, _, _, Names) :-
-    member(Name, Names), Name == Prog,
-    !,
-    format(string(Msg), "the pi variable ~q is used as a program", [Prog]),
-    golem_throw(program, Msg).
+check_program(Prog, _, _, Names) :-          % an action a test binds (Reiter's
+    member(Name, Names), Name == Prog,         % pi(a, ?(primitive_action(a)) : a))
+    !.
 check_program(Prog, Domain, Role, Names) :-
     program_construct(Prog),
     !,
@@ -142,6 +140,8 @@ check_construct(if(C, P1, P2), Domain, Role, Names) :-
 check_construct(while(C, P), Domain, Role, Names) :-
     check_condition(C, Domain, Names),
     check_program(P, Domain, Role, Names).
+check_construct('$program_variable'(_, _), _, _, _) :-
+    golem_throw(program, "'$program_variable'/2 is golem's own construct (a pi variable used as a program)").
 
 check_binder(Construct, V) :-
     (   ( var(V) ; atom(V) )
@@ -302,6 +302,8 @@ check_condition_atom(Atom, Domain) :-
     ->  true
     ;   comparison(Atom)
     ->  true
+    ;   condition_declaration(Atom)
+    ->  true
     ;   domain_predicate(Domain, Atom)
     ->  true
     ;   functor(Atom, Name, Arity),
@@ -312,7 +314,10 @@ check_condition_atom(Atom, Domain) :-
 
 %!  comparison(+Atom) is semidet.
 %
-%   Atom is a side-effect free built-in test allowed in conditions.
+%   Atom is one of the side-effect free built-ins allowed in conditions:
+%   the comparisons, arithmetic (is/2), list membership and between/3,
+%   as Golog programs in Reiter's book use them in tests
+%   (?(m1 is M + 1), ?(member(x, L))).
 comparison(Atom) :-
     functor(Atom, Name, Arity),
     comparison(Name, Arity).
@@ -334,6 +339,18 @@ comparison((=<), 2).
 comparison((>=), 2).
 comparison((=:=), 2).
 comparison((=\=), 2).
+comparison(is, 2).
+comparison(member, 2).
+comparison(memberchk, 2).
+comparison(between, 3).
+
+%!  condition_declaration(+Atom) is semidet.
+%
+%   The declarations that a condition may ask, as "any primitive action"
+%   does in ?(primitive_action(a)) : a.
+condition_declaration(Atom) :-
+    functor(Atom, Name, Arity),
+    memberchk(Name/Arity, [primitive_action/1, exogenous_action/1]).
 
 %!  domain_predicate(+Domain, +Atom) is semidet.
 %
@@ -370,6 +387,8 @@ write_program(P, _) :-
     var(P),
     !,
     writeq(P).
+write_program('$program_variable'(_, A), Max) :- !,
+    write_program(A, Max).
 write_program(P1 : P2, Max) :- !,
     write_infix(P1, ' : ', P2, 600, Max).
 write_program(P1 | P2, Max) :- !,

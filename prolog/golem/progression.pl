@@ -7,7 +7,7 @@
     the same answers, in the same order, as asking with x bound exactly
     when each clause is range-restricted: its only situation terms are
     s0 or do(A, S) in the head and S in the body; every variable a
-    negation (\+, \=, \==, arithmetic comparison) shares with the rest of
+    negation (\+ or not/1, \=, \==, arithmetic comparison) shares with the rest of
     the clause is bound before the negation is reached; and every head
     argument is bound at the end.  This module checks that, clause by
     clause, when a domain loads.  A domain that fails it still runs with
@@ -19,12 +19,21 @@
 
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(situation_patterns, [situation_pattern_problem/2]).
 
 %!  progression_problem(+Module, -Problem) is semidet.
 %
-%   Problem (a string) says which fluent's axiom cannot be progressed,
-%   and why; fails when every fluent can be.
+%   Problem (a string) says which fluent's axiom cannot be progressed, or
+%   which clause reads situations in a way native situations cannot
+%   follow (golem_situation_patterns), and why; fails when the native
+%   evaluator gives the domain's answers.
 progression_problem(Module, Problem) :-
+    (   fluent_problem(Module, Problem)
+    ->  true
+    ;   situation_pattern_problem(Module, Problem)
+    ).
+
+fluent_problem(Module, Problem) :-
     Module:fluent(Pattern),
     functor(Pattern, Name, Arity0),
     Arity is Arity0 + 1,
@@ -122,10 +131,12 @@ body_problem(_, C, _, Goal, _, Bound, _) :-
     ( Goal == fail ; Goal == false ),
     !,
     term_variables(C, Bound).       % nothing after it is ever reached
-body_problem(M, C, S, \+ Inner, Bound, Bound, Why) :- !,
+body_problem(M, C, S, Negation, Bound, Bound, Why) :-
+    negation_as_failure(Negation, Inner),
+    !,
     body_problem(M, C, S, Inner, Bound, _, Why),     % situations inside it
     (   var(Why)
-    ->  negation_problem(C, \+ Inner, Bound, Why)
+    ->  negation_problem(C, Negation, Bound, Why)
     ;   true
     ).
 body_problem(_, C, _, Goal, Bound, Bound, Why) :-
@@ -148,7 +159,12 @@ body_problem(M, _, S, Goal, Bound0, Bound, Why) :-
     ;   add_variables(Goal, Bound0, Bound)
     ).
 
+%   not/1 is \+/1.
+negation_as_failure(\+ Goal, Goal).
+negation_as_failure(not(Goal), Goal).
+
 negation(\+ _).
+negation(not(_)).
 negation(_ \= _).
 negation(_ \== _).
 negation(_ < _).

@@ -19,6 +19,7 @@
 :- use_module(context).
 :- use_module(evaluator).
 :- use_module(interpreters).
+:- use_module(lookahead).
 :- use_module(search, [search_plan/5]).
 
 %!  recover(+Prog, +S, +S1, -Result, +Ctx) is det.

@@ -23,7 +23,7 @@
     argument.  Worlds are identified by the native store
     (cpp/src/native/search.cpp), whatever the monitor's evaluator.
 
-    The complete lookahead (terminates/3) is in golem_interpreters.
+    The complete lookahead (terminates/3) is in golem_lookahead.
 */
 :- module(golem_search,
           [ search_plan/5             % +Prog, +S1, +Exo, -Result, +Ctx
@@ -33,6 +33,7 @@
 :- use_module(evaluator).
 :- use_module(transitions).
 :- use_module(interpreters).
+:- use_module(lookahead).
 :- use_module(symmetry).
 :- use_module(library(lists)).
 :- use_module(library(apply)).

@@ -69,6 +69,7 @@ declaration_or_fluent(_, Name, Arity) :-
                            defined_fluent/1, proc/2, default_program/1, undo/3,
                            '$golem_static_classes'/1]).
 declaration_or_fluent(Module, Name, Arity) :-
+    Arity > 0,                              % a fluent has its situation argument
     Arity0 is Arity - 1,
     functor(Pattern, Name, Arity0),
     (   catch(Module:fluent(Pattern), _, fail)

@@ -14,17 +14,25 @@
     Programs are data.  A term that is none of the constructs is a
     procedure call when the domain has proc(Term, Body), and an action
     otherwise.
+
+    if and while mean what they mean in Reiter's Golog: if(C, P1, P2) is
+    (?(C) : P1) | (?(neg(C)) : P2) and while(C, P) is star(?(C) : P) :
+    ?(neg(C)), with the test folded into the branch's first step.  A
+    condition with free variables (under pi) is a test that binds them:
+    the then-branch is taken once for each way C holds, the else-branch
+    only when C holds in no way.  For a ground condition this is the
+    listing's if-then-else.
 */
 :- module(golem_transitions,
           [ trans/5,                  % +Prog, +S, -Prog1, -S1, +Ctx
-            final/3,                  % +Prog, +S, +Ctx
-            program_construct/1       % ?Prog
+            final/3                   % +Prog, +S, +Ctx
           ]).
 
 :- use_module(context).
 :- use_module(evaluator).
 :- use_module(conditions).
 :- use_module(observation, [sensed_action/1]).
+:- use_module(constructs).
 
 %!  trans(+Prog, +S, -Prog1, -S1, +Ctx) is nondet.
 %
@@ -41,18 +49,22 @@ trans(P1 | P2, S, P, S1, Ctx) :-
     ;   trans(P2, S, P, S1, Ctx)
     ).
 trans(pi(V, P), S, P1, S1, Ctx) :-
-    substitute(V, _, P, P2),
+    program_instance(V, _, P, P2),
     trans(P2, S, P1, S1, Ctx).
 trans(star(P), S, P1 : star(P), S1, Ctx) :-
     trans(P, S, P1, S1, Ctx).
 trans(if(C, P1, P2), S, P, S1, Ctx) :-
-    (   condition_holds(C, S, Ctx)
-    ->  trans(P1, S, P, S1, Ctx)
+    (   test_holds(C, S, Ctx)
+    *-> trans(P1, S, P, S1, Ctx)
     ;   trans(P2, S, P, S1, Ctx)
     ).
 trans(while(C, P), S, P1 : while(C, P), S1, Ctx) :-
-    condition_holds(C, S, Ctx),
+    test_holds(C, S, Ctx),
     trans(P, S, P1, S1, Ctx).
+trans('$program_variable'(Name, A), S, nil, S1, Ctx) :-
+    variable_action(Name, A, Ctx),
+    possible(A, S, Ctx),
+    successor(A, S, S1, Ctx).
 trans(Call, S, P1, S1, Ctx) :-
     procedure_body(Call, Body, Ctx),
     trans(Body, S, P1, S1, Ctx).
@@ -74,16 +86,16 @@ final(P1 | P2, S, Ctx) :-
     ;   final(P2, S, Ctx)
     ).
 final(pi(V, P), S, Ctx) :-
-    substitute(V, _, P, P1),
+    program_instance(V, _, P, P1),
     final(P1, S, Ctx).
 final(star(_), _, _).
 final(if(C, P1, P2), S, Ctx) :-
-    (   condition_holds(C, S, Ctx)
-    ->  final(P1, S, Ctx)
+    (   test_holds(C, S, Ctx)
+    *-> final(P1, S, Ctx)
     ;   final(P2, S, Ctx)
     ).
 final(while(C, P), S, Ctx) :-
-    (   \+ condition_holds(C, S, Ctx)
+    (   \+ holds(C, S, Ctx)
     ;   final(P, S, Ctx)
     ).
 final(Call, S, Ctx) :-
@@ -102,24 +114,23 @@ test_holds(C, S, Ctx) :-
     ;   holds(C, S, Ctx)
     ).
 
-%!  condition_holds(+Condition, +S, +Ctx) is semidet.
+%!  variable_action(+Name, +Value, +Ctx) is semidet.
 %
-%   The condition of if and while: true or false in S, not a generator,
-%   so it binds nothing (the loop's condition is asked afresh each time).
-condition_holds(C, S, Ctx) :-
-    \+ \+ holds(C, S, Ctx).
-
-%!  program_construct(?Prog) is nondet.
-%
-%   Prog is built by a program construct (not a call or an action).
-program_construct(nil).
-program_construct(?(_)).
-program_construct(_ : _).
-program_construct(_ | _).
-program_construct(pi(_, _)).
-program_construct(star(_)).
-program_construct(if(_, _, _)).
-program_construct(while(_, _)).
+%   The pi variable Name, executed as a program, stands for Value, an
+%   action of the domain (primitive or exogenous).  Anything else is an
+%   error: a program reached through a variable was never checked
+%   against the domain, so only actions may be reached that way.
+variable_action(Name, Value, Ctx) :-
+    (   nonvar(Value),
+        action(Value, Ctx)
+    ->  true
+    ;   var(Value)
+    ->  format(string(Message), "the pi variable ~q is executed as a program before a test binds it to an action", [Name]),
+        throw(error(golem_error(program, Message), _))
+    ;   format(string(Message), "the pi variable ~q is executed as a program, but it stands for ~q, which is not an action of the domain",
+               [Name, Value]),
+        throw(error(golem_error(program, Message), _))
+    ).
 
 %!  procedure_body(+Call, -Body, +Ctx) is semidet.
 %

@@ -12,7 +12,7 @@
 
 see_semantics :-
     forall(member(M, [golem_syntax, golem_context, golem_evaluator, golem_conditions,
-                      golem_transitions, golem_interpreters, golem_monitor,
+                      golem_transitions, golem_interpreters, golem_lookahead, golem_monitor,
                       golem_recovery, golem_programs]),
            add_import_module(golem_testing, M, end)).
 

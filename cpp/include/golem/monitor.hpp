@@ -93,6 +93,7 @@ private:
     MonitorOptions options_;
     Term context_;
     Situation situation_;
+    Term witness_;  // what the next step may reuse of the last search (golem_lookahead); empty: none
     std::shared_ptr<ExogenousSource> source_;
     std::shared_ptr<ActionExecutor> executor_;
     std::vector<std::shared_ptr<Observer>> observers_;

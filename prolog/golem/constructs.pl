@@ -1,0 +1,99 @@
+/*  golem_constructs: the table of program constructs (Section 2.1).
+
+    One row per construct: its form and what each argument is, a program,
+    a condition, or the name a binder introduces.  A term that is none of
+    these is a procedure call or an action.  The rest of golem reads the
+    table rather than listing constructs again: program_construct/1,
+    program_instance/4 (the paper's delta^v_x for a pi) and the
+    straight-line test.
+
+    '$program_variable'(Name, X) is not written by users: it is what a pi
+    variable used as a program (Reiter's pi(a, ?(primitive_action(a)) :
+    a)) becomes when the pi is entered, so that its value, bound later by
+    a test, is executed only if it is an action of the domain.
+*/
+:- module(golem_constructs,
+          [ construct/2,              % ?Construct, ?ArgumentKinds
+            program_construct/1,      % ?Prog
+            program_instance/4,       % +Name, +Value, +Prog, -Prog1
+            straight_line/2           % +Prog, -Actions
+          ]).
+
+:- use_module(conditions, [substitute/4]).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+
+%!  construct(?Construct, ?ArgumentKinds) is nondet.
+%
+%   Construct (arguments unbound) is a program construct whose arguments
+%   are, in order, of ArgumentKinds: program, condition, binder (the
+%   name it binds in the arguments after it), name (a pi variable's name,
+%   kept as it is) or value.
+construct(nil, []).
+construct(?(_), [condition]).
+construct(_ : _, [program, program]).
+construct(_ | _, [program, program]).
+construct(pi(_, _), [binder, program]).
+construct(star(_), [program]).
+construct(if(_, _, _), [condition, program, program]).
+construct(while(_, _), [condition, program]).
+construct('$program_variable'(_, _), [name, value]).
+
+%!  program_construct(?Prog) is semidet.
+%
+%   Prog is built by a program construct (not a call or an action).
+program_construct(Prog) :-
+    nonvar(Prog),
+    functor(Prog, Name, Arity),
+    functor(Template, Name, Arity),
+    construct(Template, _).
+
+%!  program_instance(+Name, +Value, +Prog, -Prog1) is det.
+%
+%   Prog1 is Prog with the pi variable Name replaced by Value: in
+%   conditions and the arguments of actions and calls as the paper's
+%   substitution does, and where Name stands as a program by
+%   '$program_variable'(Name, Value).  An inner binder of the same Name
+%   shadows it.
+program_instance(Name, Value, Prog, Prog1) :-
+    (   Prog == Name
+    ->  Prog1 = '$program_variable'(Name, Value)
+    ;   var(Prog)
+    ->  Prog1 = Prog
+    ;   program_construct(Prog)
+    ->  (   Prog = pi(Inner, _), Inner == Name
+        ->  Prog1 = Prog
+        ;   compound(Prog)
+        ->  functor(Prog, F, Arity),
+            functor(Template, F, Arity),
+            construct(Template, Kinds),
+            Prog =.. [F|Args],
+            maplist(argument_instance(Name, Value), Kinds, Args, Args1),
+            Prog1 =.. [F|Args1]
+        ;   Prog1 = Prog
+        )
+    ;   substitute(Name, Value, Prog, Prog1)
+    ).
+
+argument_instance(Name, Value, program, Arg, Arg1) :- !,
+    program_instance(Name, Value, Arg, Arg1).
+argument_instance(_, _, binder, Arg, Arg) :- !.
+argument_instance(_, _, name, Arg, Arg) :- !.
+argument_instance(Name, Value, _, Arg, Arg1) :-
+    substitute(Name, Value, Arg, Arg1).
+
+%!  straight_line(+Prog, -Actions) is semidet.
+%
+%   Prog is a sequence of actions (nil for none), the form of Recover's
+%   plans and of most exogenous programs.
+straight_line(Prog, Actions) :-
+    callable(Prog),
+    (   Prog = (A : B)
+    ->  straight_line(A, As),
+        straight_line(B, Bs),
+        append(As, Bs, Actions)
+    ;   Prog == nil
+    ->  Actions = []
+    ;   \+ program_construct(Prog),
+        Actions = [Prog]
+    ).
