@@ -1,7 +1,8 @@
-// Fast recovery and the complete lookahead against the paper's listing:
-// on 500 seeded random disturbance scenarios of the blocks world, and on
-// the other domains, the same recovery plans, the same steps, the same
-// final situation (the whole JSONL trace is the same).
+// Fast recovery and the complete lookahead (with the witnesses it reuses
+// between steps) against the paper's listing, which searches afresh at
+// every step: on 500 seeded random disturbance scenarios of the blocks
+// world, and on the other domains, the same recovery plans, the same
+// steps, the same final situation (the whole JSONL trace is the same).
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -16,10 +17,12 @@
 namespace {
 
 std::string trace(const golem::Program& program, golem::Recovery recovery, golem::Lookahead lookahead,
-                  std::uint64_t seed, double rate, std::size_t length) {
+                  std::uint64_t seed, double rate, std::size_t length,
+                  golem::Evaluator evaluator = golem::Evaluator::Native) {
     golem::MonitorOptions options;
     options.recovery = recovery;
     options.lookahead = lookahead;
+    options.evaluator = evaluator;
     golem::Monitor monitor(program, options);
     monitor.set_exogenous_source(std::make_shared<golem::RandomAdversary>(seed, rate, length));
     std::ostringstream out;
@@ -43,15 +46,20 @@ void count_plans(const std::string& jsonl, std::map<std::size_t, std::size_t>& l
 }
 
 void same_runs(const golem::Program& program, std::uint64_t first, std::uint64_t last, double rate, std::size_t length,
-               std::map<std::size_t, std::size_t>& lengths) {
+               std::map<std::size_t, std::size_t>& lengths, golem::Evaluator evaluator = golem::Evaluator::Native) {
     for (std::uint64_t seed = first; seed <= last; ++seed) {
         INFO("seed " << seed);
         const std::string listing =
-            trace(program, golem::Recovery::Reference, golem::Lookahead::Reference, seed, rate, length);
-        const std::string fast = trace(program, golem::Recovery::Fast, golem::Lookahead::Complete, seed, rate, length);
+            trace(program, golem::Recovery::Reference, golem::Lookahead::Reference, seed, rate, length, evaluator);
+        const std::string fast =
+            trace(program, golem::Recovery::Fast, golem::Lookahead::Complete, seed, rate, length, evaluator);
         REQUIRE(fast == listing);
         count_plans(fast, lengths);
     }
+}
+
+golem::Domain book(const std::string& name) {
+    return golem::Domain::load(golem_test::source_path("tests/domains/book/" + name + ".pl"));
 }
 
 }  // namespace
@@ -113,4 +121,34 @@ TEST_CASE("fast recovery equals the listing with four more distractor blocks", "
     same_runs(golem::Program::parse(blocks18, "tower : ?(goal)"), 1, 100, 0.45, 3, lengths);
     CHECK(lengths[1] > 0);
     CHECK(lengths[2] > 0);
+}
+
+// Domains in the style of Reiter's book: a planner whose pruning reads the
+// last action (history-dependent, so recovery takes the listing's search
+// and the lookahead identifies configurations by history), situation
+// patterns, and if/while under pi; under both evaluators.
+TEST_CASE("the complete lookahead and its witnesses equal the listing on the book-style planner",
+          "[recovery][differential][book]") {
+    const auto planner = book("small_planner");
+    for (const auto evaluator : {golem::Evaluator::Native, golem::Evaluator::Regression}) {
+        INFO(golem::to_string(evaluator));
+        std::map<std::size_t, std::size_t> lengths;
+        same_runs(golem::Program::parse(planner, "dfs(5)"), 1, 12, 0.3, 1, lengths, evaluator);
+        same_runs(golem::Program::parse(planner, "bfs(5)"), 13, 16, 0.3, 1, lengths, evaluator);
+        CHECK(lengths[1] > 0);
+    }
+}
+
+TEST_CASE("fast recovery and the complete lookahead equal the listing on situation patterns and pi-bound tests",
+          "[recovery][differential][book]") {
+    const auto history = book("history");
+    const auto lamps = book("lamps");
+    for (const auto evaluator : {golem::Evaluator::Native, golem::Evaluator::Regression}) {
+        INFO(golem::to_string(evaluator));
+        std::map<std::size_t, std::size_t> lengths;
+        same_runs(golem::Program::parse(history, "tour : twice : bad_move"), 1, 60, 0.5, 2, lengths, evaluator);
+        same_runs(golem::Program::parse(lamps, "all_off : light_one : ?(neg(dark)) : all_off : ?(dark)"), 1, 60, 0.5, 2,
+                  lengths, evaluator);
+        CHECK(lengths[1] > 0);
+    }
 }

@@ -7,7 +7,9 @@
     (lookahead reference).  This module answers it, and the cautious
     interpreter's step, in three ways that give the listing's answers:
 
-    Witnesses.  The listing's search that approves a step finds a whole
+    Witnesses (lookahead complete; reference is the listing as it is,
+    searching at every step).  The listing's search that approves a step
+    finds a whole
     terminating execution.  It is kept as a witness: when the next step
     starts from the configuration the witness continues from, and nothing
     in the rest of that execution bound a variable of it, the listing's
@@ -79,10 +81,11 @@ terminates(Prog, S, Witness, Ctx) :-
 %   witness from the previous step or check (or none), Witness the one
 %   for (Prog1, S1).
 cautious_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx) :-
-    (   witness_step(Witness0, Prog, S, Prog1, S1, Witness)
+    ctx_lookahead(Ctx, How),
+    (   How == complete,                  % reference: the listing, searching every time
+        witness_step(Witness0, Prog, S, Prog1, S1, Witness)
     ->  true
-    ;   ctx_lookahead(Ctx, How),
-        answer(How, step(Prog, S), step(Prog1, S1, Witness), Ctx)
+    ;   answer(How, step(Prog, S), step(Prog1, S1, Witness), Ctx)
     ).
 
 %   The witness's next step, when the witness is for (Prog, S) up to

@@ -35,6 +35,7 @@
 :- use_module(interpreters).
 :- use_module(lookahead).
 :- use_module(symmetry).
+:- use_module(situation_patterns, [history_dependent/1]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 
@@ -47,10 +48,14 @@
 %   bound), budget(Which, Limit) (the search stopped at a budget), or
 %   reference (the fast search cannot run: use the listing's).  Exo is
 %   exo(S, Actions): the situation before the disturbance and what it did
-%   (for undo plans).
+%   (for undo plans).  A domain whose clauses take situations apart
+%   (golem_situation_patterns) gets the listing's search: two histories
+%   to one world may differ to it.
 search_plan(Prog, S1, Exo, Result, Ctx) :-
     ctx_recovery(Ctx, How),
+    ctx_domain(Ctx, D),
     (   native_available,
+        \+ history_dependent(D),         % worlds do not decide what holds
         native_context(S1, Ctx, NS1, NCtx)
     ->  (   How == undo_first,
             undo_plan(Exo, Prog, S1, Plan, Ctx)

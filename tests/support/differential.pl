@@ -9,7 +9,7 @@
       - the same with the first, and with the last, argument bound to
         each constant of the domain;
       - every ground atom over the domain's constants (up to a cap);
-      - every defined fluent without arguments;
+      - every ground atom of each defined fluent over the constants;
       - poss/2 for every ground action of the domain.
     Reports the first difference found.
 */
@@ -101,7 +101,7 @@ domain_constants(D, Actions, Constants) :-
 compare_situations(D, Actions, Constants, R, SR, N, SN, Q0, Q, What) :-
     findall(P, D:fluent(P), Fluents),
     foldl(compare_fluent(Constants, R, SR, N, SN, What), Fluents, Q0, Q1),
-    findall(F, ( D:defined_fluent(F), atom(F) ), Defined),
+    findall(A, ( D:defined_fluent(F), ground_atoms(F, Constants, As), member(A, As) ), Defined),
     foldl(compare_truth(R, SR, N, SN, What), Defined, Q1, Q2),
     foldl(compare_poss(R, SR, N, SN, What), Actions, Q2, Q).
 
