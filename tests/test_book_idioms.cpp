@@ -211,3 +211,32 @@ TEST_CASE("the shipped planner loads, reads native situations, and is history-de
                                       "golem_situation_patterns:history_dependent(" + golem_test::blocks().module() + ")"),
                 {});
 }
+
+// The witness mechanism itself (golem_lookahead): a witness is followed
+// without searching only for the configuration it was found for, while
+// the variables that configuration had are still unbound, and only with
+// the complete lookahead.  A planted witness that names the second
+// branch of a choice shows which step was taken.
+TEST_CASE("a witness is reused only for its own configuration, with its variables unbound", "[book][lookahead]") {
+    const auto toy = golem_test::toy();
+    const std::string step = "cautious_step(put(x1) | put(x3), s0, W, _, S1, _, Ctx)";
+    const std::string planted = "W = witness(put(x1) | put(x3), s0, Vars, [step(nil, do(put(x3), s0), [])])";
+    CHECK_TERMS(toy, golem_test::solutions(toy, "S1", "(W = none, " + step + ")"), {"do(put(x1),s0)"});
+    CHECK_TERMS(toy, golem_test::solutions(toy, "S1", "(Vars = [], " + planted + ", " + step + ")"),
+                {"do(put(x3),s0)"});
+    // a variable the configuration had was bound later: search afresh
+    CHECK_TERMS(toy, golem_test::solutions(toy, "S1", "(Vars = [x2], " + planted + ", " + step + ")"),
+                {"do(put(x1),s0)"});
+    // another configuration, or another situation
+    CHECK_TERMS(toy,
+                golem_test::solutions(toy, "S1", "(W = witness(put(x3), s0, [], [step(nil, do(put(x3), s0), [])]), " +
+                                                     step + ")"),
+                {"do(put(x1),s0)"});
+    CHECK_TERMS(toy,
+                golem_test::solutions(toy, "S1", "(W = witness(put(x1) | put(x3), do(a, s0), [], "
+                                                 "[step(nil, do(put(x3), s0), [])]), " + step + ")"),
+                {"do(put(x1),s0)"});
+    // the reference lookahead is the listing: it never takes a witness
+    CHECK_TERMS(toy, golem_test::solutions(toy, "S1", "(Vars = [], " + planted + ", " + step + ")", "[lookahead(reference)]"),
+                {"do(put(x1),s0)"});
+}

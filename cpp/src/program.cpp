@@ -80,14 +80,26 @@ Program Program::from_term(const Domain& domain, const Term& term, ProgramRole r
 
 bool Program::is_no_op() const { return role_ == ProgramRole::Exogenous && term_.to_string() == "noOp"; }
 
-std::string Program::paper_text() const {
+namespace {
+/// The program printed by a golem_embedding printer (Prog, -String).
+std::string printed(const Term& program, predicate_t printer) {
     Runtime::instance();
     detail::Frame frame;
     detail::Args a(2);
-    detail::put_term(a[0], term_);
-    static predicate_t text = detail::predicate("golem_embedding", "golem_program_text", 2);
-    detail::call_det(text, a.base(), "printing a program");
+    detail::put_term(a[0], program);
+    detail::call_det(printer, a.base(), "printing a program");
     return detail::text_of(a[1]);
+}
+}  // namespace
+
+std::string Program::to_string() const {
+    static predicate_t writeq = detail::predicate("golem_embedding", "golem_program_writeq", 2);
+    return printed(term_, writeq);
+}
+
+std::string Program::paper_text() const {
+    static predicate_t text = detail::predicate("golem_embedding", "golem_program_text", 2);
+    return printed(term_, text);
 }
 
 }  // namespace golem

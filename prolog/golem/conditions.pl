@@ -135,14 +135,19 @@ is_fluent(D, Atom) :-
 substitute(Name, Value, Term, Term1) :-
     (   Term == Name
     ->  Term1 = Value
-    ;   ( var(Term) ; atomic(Term) )
+    ;   \+ compound(Term)
     ->  Term1 = Term
     ;   binds(Term, Inner), Inner == Name
     ->  Term1 = Term
     ;   compound_name_arguments(Term, F, Args),
-        maplist(substitute(Name, Value), Args, Args1),
+        substitute_list(Args, Name, Value, Args1),      % on every pi step: no maplist closure
         compound_name_arguments(Term1, F, Args1)
     ).
+
+substitute_list([], _, _, []).
+substitute_list([A|As], Name, Value, [A1|As1]) :-
+    substitute(Name, Value, A, A1),
+    substitute_list(As, Name, Value, As1).
 
 %!  binds(+Term, -Name) is semidet.
 %

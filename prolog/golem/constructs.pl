@@ -67,13 +67,18 @@ program_instance(Name, Value, Prog, Prog1) :-
         ->  functor(Prog, F, Arity),
             functor(Template, F, Arity),
             construct(Template, Kinds),
-            Prog =.. [F|Args],
-            maplist(argument_instance(Name, Value), Kinds, Args, Args1),
-            Prog1 =.. [F|Args1]
+            compound_name_arguments(Prog, F, Args),
+            arguments_instance(Kinds, Args, Name, Value, Args1),   % on every pi step: no maplist closure
+            compound_name_arguments(Prog1, F, Args1)
         ;   Prog1 = Prog
         )
     ;   substitute(Name, Value, Prog, Prog1)
     ).
+
+arguments_instance([], [], _, _, []).
+arguments_instance([Kind|Kinds], [Arg|Args], Name, Value, [Arg1|Args1]) :-
+    argument_instance(Name, Value, Kind, Arg, Arg1),
+    arguments_instance(Kinds, Args, Name, Value, Args1).
 
 argument_instance(Name, Value, program, Arg, Arg1) :- !,
     program_instance(Name, Value, Arg, Arg1).

@@ -21,6 +21,7 @@
             golem_situation_actions/3,% +S, -Actions, +Ctx
             golem_situation_term/3,   % +S, -Term, +Ctx
             golem_program_text/2,     % +Prog, -String
+            golem_program_writeq/2,   % +Prog, -String
             golem_holds/3,            % +Cond, +S, +Ctx
             golem_holds_text/3,       % +Text, +S, +Ctx
             golem_error_message/2,    % +Exception, -String
@@ -143,6 +144,9 @@ golem_situation_term(S, Term, Ctx) :-
 
 golem_program_text(Prog, String) :-
     program_text(Prog, String).
+
+golem_program_writeq(Prog, String) :-
+    program_writeq(Prog, String).
 
 golem_holds(Cond, S, Ctx) :-
     holds(Cond, S, Ctx).

@@ -49,6 +49,7 @@
 :- use_module(evaluator).
 :- use_module(transitions).
 :- use_module(progression).
+:- use_module(interpreters, [offline/4]).
 :- use_module(situation_patterns, [history_dependent/1]).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
@@ -133,8 +134,14 @@ listing(step(Prog, S), Tick, step(Prog1, S1, witness(Prog1, S1, Vars1, Steps)), 
          )).
 
 %!  answer(+How, +Question, -Answer, +Ctx) is semidet.
-answer(reference, Question, Answer, Ctx) :-
-    listing(Question, none, Answer, Ctx).
+%
+%   The reference is the listing as it is: Do, keeping nothing.
+answer(reference, exists(Prog, S), none, Ctx) :-
+    once(offline(Prog, S, _, Ctx)).
+answer(reference, step(Prog, S), step(Prog1, S1, none), Ctx) :-
+    once(( trans(Prog, S, Prog1, S1, Ctx),
+           offline(Prog1, S1, _, Ctx)
+         )).
 answer(complete, Question, Answer, Ctx) :-
     ctx_budget(Ctx, budget(_, _, Inferences)),
     call_with_inference_limit(listing(Question, none, Answer0, Ctx), Inferences, Result),

@@ -16,6 +16,7 @@
             check_program/3,          % +Prog, +Domain, +Role
             check_condition/2,        % +Cond, +Domain
             program_text/2,           % +Prog, -String
+            program_writeq/2,         % +Prog, -String
             domain_action/3,          % +Domain, +Role, ?Action
             sequence_program/2        % +Programs, -Prog
           ]).
@@ -375,6 +376,26 @@ declaration(fluent, 1).
 declaration(defined_fluent, 1).
 declaration(proc, 2).
 declaration(default_program, 1).
+
+%!  program_writeq(+Prog, -String) is det.
+%
+%   Prog as writeq writes it (the JSONL trace's form), with each pi
+%   variable used as a program written as what it stands for.
+program_writeq(Prog, String) :-
+    without_program_variables(Prog, Plain),
+    format(string(String), "~q", [Plain]).
+
+without_program_variables(T, T1) :-
+    (   var(T)
+    ->  T1 = T
+    ;   T = '$program_variable'(_, Value)
+    ->  T1 = Value
+    ;   compound(T)
+    ->  compound_name_arguments(T, F, Args),
+        maplist(without_program_variables, Args, Args1),
+        compound_name_arguments(T1, F, Args1)
+    ;   T1 = T
+    ).
 
 %!  program_text(+Prog, -String) is det.
 %

@@ -3,7 +3,7 @@
     Timing loops run inside Prolog so that what is measured is the
     evaluator, not the C++ to Prolog call.
 */
-:- module(golem_bench, [bench_history/4, bench_situation/4, bench_query/5, bench_recovery/7]).
+:- module(golem_bench, [bench_history/4, bench_situation/4, bench_query/5, bench_recovery/7, bench_offline/4]).
 
 :- use_module(library(random)).
 :- use_module(library(lists)).
@@ -79,3 +79,19 @@ bench_recovery(Domain, Disturbance, Prog, How, Bound, Seconds, Result) :-
     ->  Result = timeout
     ;   Result = none
     ).
+
+%!  bench_offline(+Domain, +ProgText, +Evaluator, -Seconds) is det.
+%
+%   Times one off-line Do (offline/4, the listing's depth-first search)
+%   of the program, from s0, to its first terminating situation.
+bench_offline(Domain, Text, Evaluator, Seconds) :-
+    golem_context:golem_context([domain(Domain), evaluator(Evaluator)], Ctx),
+    golem_programs:read_program_text(Text, Domain, robot, Prog),
+    golem_evaluator:initial_situation(S0, Ctx),
+    get_time(T0),
+    (   once(golem_interpreters:offline(Prog, S0, _, Ctx))
+    ->  true
+    ;   throw(error(bench(no_execution(Text)), _))
+    ),
+    get_time(T1),
+    Seconds is T1 - T0.

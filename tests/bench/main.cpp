@@ -2,7 +2,7 @@
 // side by side in one run (issue 4's benchmarks).  Prints medians and the
 // machine they ran on; asserts nothing.
 //
-//   golem-bench [--smoke] [--only paper|queries|long|recovery]
+//   golem-bench [--smoke] [--only paper|queries|long|recovery|planner]
 //   (--smoke: tiny sizes, to check it runs; its numbers mean nothing)
 //
 // 1. The Section 5.2 trace in-process (Prolog already started).
@@ -14,6 +14,9 @@
 //    start and at the end, and memory.
 // 4. Recovery from a disturbance needing k = 1..5 actions, with N = 14, 30
 //    and 60 blocks: the fast search against the paper's listing.
+// 5. The book-style planner (domains/planner/planner.pl, bfs(9): nine
+//    moves, ten blocks): a cautious run without disturbances against one
+//    off-line Do of the same program, in the same process.
 #include <SWI-Prolog.h>
 #include <pthread.h>
 
@@ -337,6 +340,65 @@ void recoveries(bool smoke) {
     }
 }
 
+/// One off-line Do of `program` (seconds, timed inside Prolog).
+double offline_seconds(const golem::Domain& domain, const std::string& program, golem::Evaluator evaluator) {
+    Frame frame;
+    term_t a = PL_new_term_refs(4);
+    check(PL_put_atom_chars(a, domain.module().c_str()) && PL_put_string_chars(a + 1, program.c_str()) &&
+              PL_put_atom_chars(a + 2, evaluator == golem::Evaluator::Native ? "native" : "regression"),
+          "arguments");
+    check(call("bench_offline", 4, a), "bench_offline");
+    double s = 0;
+    check(PL_get_float(a + 3, &s) != 0, "seconds");
+    return s;
+}
+
+/// A whole cautious run of `program` without disturbances (seconds).
+double cautious_seconds(const golem::Domain& domain, const std::string& program, golem::MonitorOptions options) {
+    golem::Monitor monitor(golem::Program::parse(domain, program), options);
+    golem::Status status = golem::Status::Running;
+    const double s = seconds([&] { status = monitor.run().status; });
+    check(status == golem::Status::Completed, "the planner's cautious run");
+    return s;
+}
+
+void planner(bool smoke) {
+    const auto domain = golem::Domain::load(smoke ? GOLEM_SOURCE_DIR "/tests/domains/book/small_planner.pl"
+                                                  : GOLEM_SOURCE_DIR "/domains/planner/planner.pl");
+    const std::string program = smoke ? "bfs(4)" : "bfs(9)";
+    const int runs = smoke ? 1 : 3;
+    golem::MonitorOptions native, regression, listing, race;
+    regression.evaluator = golem::Evaluator::Regression;
+    listing.lookahead = golem::Lookahead::Reference;
+    race.lookahead_inferences = 100000;  // the listing's search outlasts it: the side-by-side race
+    std::vector<double> do_native, do_regression, run_native, run_regression, run_race;
+    double rss_before = golem_bench::rss_mib();
+    for (int i = 0; i < runs; ++i) {
+        do_native.push_back(offline_seconds(domain, program, golem::Evaluator::Native));
+        do_regression.push_back(offline_seconds(domain, program, golem::Evaluator::Regression));
+        run_native.push_back(cautious_seconds(domain, program, native));
+        run_regression.push_back(cautious_seconds(domain, program, regression));
+    }
+    const double rss_runs = golem_bench::rss_mib();
+    for (int i = 0; i < runs; ++i) run_race.push_back(cautious_seconds(domain, program, race));
+    const double rss_race = golem_bench::rss_mib();
+    const double listing_run = cautious_seconds(domain, program, listing);  // once: it searches at every step
+    const double dn = median(do_native), dr = median(do_regression), cn = median(run_native),
+                 cr = median(run_regression), cx = median(run_race);
+    std::cout << "\n5. The book-style planner, " << program << " (median of " << runs << " runs; in-process)\n"
+              << std::fixed << std::setprecision(2) << "   one off-line Do: native " << dn << " s, regression " << dr
+              << " s\n"
+              << "   cautious run, no disturbances (defaults: complete lookahead, witnesses reused): native " << cn
+              << " s (" << cn / dn << "x its Do), regression " << cr << " s (" << cr / dr << "x its Do)\n"
+              << "   the same with --lookahead-inferences 100000 (the listing's search and the breadth-first one "
+                 "side by side): native "
+              << cx << " s (" << cx / dn << "x its Do)\n"
+              << "   cautious run with the listing's lookahead (searches at every step; 1 run): native " << listing_run
+              << " s (" << listing_run / dn << "x its Do)\n"
+              << "   resident memory: " << rss_before << " MiB before, " << rss_runs << " MiB after the runs, "
+              << rss_race << " MiB after the side-by-side runs\n";
+}
+
 int run(bool smoke, const std::string& only) {
     try {
         golem_bench::print_machine(std::cout);
@@ -348,6 +410,7 @@ int run(bool smoke, const std::string& only) {
         if (only.empty() || only == "queries") queries(blocks, smoke);
         if (only.empty() || only == "long") long_runs(cycles, smoke);
         if (only.empty() || only == "recovery") recoveries(smoke);
+        if (only.empty() || only == "planner") planner(smoke);
         return 0;
     } catch (const golem::Error& e) {
         std::cerr << "golem-bench: " << e.what() << '\n';
@@ -366,7 +429,7 @@ int main(int argc, char** argv) {
         } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
             only = argv[++i];
         } else {
-            std::cerr << "usage: golem-bench [--smoke] [--only paper|queries|long|recovery]\n";
+            std::cerr << "usage: golem-bench [--smoke] [--only paper|queries|long|recovery|planner]\n";
             return 2;
         }
     }

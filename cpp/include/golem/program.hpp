@@ -45,7 +45,7 @@ public:
     bool is_no_op() const;
 
     /// As writeq writes it: "(nil:move(m2,e1)):?(goal)".
-    std::string to_string() const { return term_.to_string(); }
+    std::string to_string() const;
     /// In the paper's layout: "(nil : move(m2,e1)) : ?(goal)".
     std::string paper_text() const;
 
