@@ -25,7 +25,8 @@
 
 %!  construct(?Construct, ?ArgumentKinds) is nondet.
 %
-%   Construct (arguments unbound) is a program construct whose arguments
+%   Construct (each row's arguments are unbound, so a program unifies
+%   with its row and binds nothing of its own) is a program construct whose arguments
 %   are, in order, of ArgumentKinds: program, condition, binder (the
 %   name it binds in the arguments after it), name (a pi variable's name,
 %   kept as it is) or value.
@@ -44,9 +45,7 @@ construct('$program_variable'(_, _), [name, value]).
 %   Prog is built by a program construct (not a call or an action).
 program_construct(Prog) :-
     nonvar(Prog),
-    functor(Prog, Name, Arity),
-    functor(Template, Name, Arity),
-    construct(Template, _).
+    construct(Prog, _).           % indexed on Prog; binds only the row's own variables
 
 %!  program_instance(+Name, +Value, +Prog, -Prog1) is det.
 %
@@ -64,9 +63,7 @@ program_instance(Name, Value, Prog, Prog1) :-
     ->  (   Prog = pi(Inner, _), Inner == Name
         ->  Prog1 = Prog
         ;   compound(Prog)
-        ->  functor(Prog, F, Arity),
-            functor(Template, F, Arity),
-            construct(Template, Kinds),
+        ->  construct(Prog, Kinds),
             compound_name_arguments(Prog, F, Args),
             arguments_instance(Kinds, Args, Name, Value, Args1),   % on every pi step: no maplist closure
             compound_name_arguments(Prog1, F, Args1)
