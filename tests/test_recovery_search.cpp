@@ -4,6 +4,8 @@
 // lookahead answers where the paper's depth-first Do never returns.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <memory>
 #include <sstream>
 
@@ -126,4 +128,53 @@ TEST_CASE("a lookahead with no end is stopped by its budget with a message namin
     golem::Monitor monitor(golem::Program::parse(toy, "while(true, a)"), options);
     CHECK_THROWS_WITH(monitor.run(), Catch::Contains("node budget of 2000 configurations"));
     CHECK(monitor.status() == golem::Status::Failed);
+}
+
+// Configurations are keyed by their program up to variable renaming: a
+// pi variable left free is the same configuration whichever fresh
+// variable stands for it, so both programs are found stuck (the world
+// cycles and every configuration is met again) within a tiny budget.
+TEST_CASE("the complete lookahead recognises a configuration again when its free variables are renamed",
+          "[lookahead][budget]") {
+    const auto toy = golem_test::toy();
+    golem::MonitorOptions options;
+    options.lookahead_inferences = 2000;
+    options.recovery_nodes = 10;
+    for (const char* text : {"star(a : b) : ?(item(x1)) : ?(false)", "pi(x, star(a : b) : ?(item(x))) : ?(false)"}) {
+        INFO(text);
+        golem::Monitor monitor(golem::Program::parse(toy, text), options);
+        CHECK(monitor.run().status == golem::Status::Stuck);
+    }
+}
+
+// The listing yields each cautious step once for every terminating
+// execution of its rest (offline/4 is not cut there): the paper's blocks
+// program has one cautious step at s0, which the listing yields 12 times.
+// The complete lookahead yields each step once; as relations they agree.
+TEST_CASE("transEM enumerates every cautious step the paper allows, in the listing's order, under either lookahead",
+          "[lookahead][monitor]") {
+    const auto distinct = [](std::vector<std::string> v) {
+        std::vector<std::string> out;
+        for (auto& x : v)
+            if (std::find(out.begin(), out.end(), x) == out.end()) out.push_back(x);
+        return out;
+    };
+    const auto steps = [&](const golem::Domain& d, const std::string& program, const char* lookahead) {
+        return golem_test::solutions(d, "P1-S1", "transEM(" + program + ", s0, P1, S1, Ctx)",
+                                     std::string("[lookahead(") + lookahead + ")]");
+    };
+    const auto blocks = golem_test::blocks();
+    const auto listing = steps(blocks, "tower : ?(goal)", "reference");
+    CHECK(listing.size() == 12);
+    CHECK(distinct(listing).size() == 1);
+    CHECK(steps(blocks, "tower : ?(goal)", "complete") == distinct(listing));
+    // several cautious steps, and one branch whose rest cannot terminate
+    const auto toy = golem_test::toy();
+    for (const char* program : {"(put(x1) | put(x3) | a | put(x2)) : ?(has(x2) v has(x3))",
+                                "pi(x, ?(item(x)) : put(x)) : ?(neg(has(x1)))"}) {
+        INFO(program);
+        const auto complete = steps(toy, program, "complete");
+        CHECK(complete.size() >= 2);
+        CHECK(complete == distinct(steps(toy, program, "reference")));
+    }
 }

@@ -69,24 +69,41 @@ Condition all(const std::string& variable, const Condition& c) {
     return Condition("all(" + quoted_atom(variable) + ", " + c.text() + ")");
 }
 
-Expr nil() { return Expr("nil"); }
+Part::Part(const Expr& program) : text_(program.text()) {}
+Part::Part(const Condition& condition) : text_(condition.text()) {}
+Part::Part(const Binder& binder) : text_(quoted_atom(binder.name)) {}
+
+Expr construct(const std::string& name, std::initializer_list<Part> parts) {
+    std::string text = quoted_atom(name);
+    if (parts.size() == 0) return Expr(text);
+    text += '(';
+    bool first = true;
+    for (const auto& p : parts) {
+        text += (first ? "" : ", ") + p.text();
+        first = false;
+    }
+    return Expr(text + ')');
+}
+
+Expr nil() { return construct("nil", {}); }
 Expr action(const std::string& name, const std::vector<Arg>& args) { return Expr(compound(name, args)); }
 Expr call(const std::string& name, const std::vector<Arg>& args) { return Expr(compound(name, args)); }
-Expr test(const Condition& c) { return Expr("?(" + c.text() + ")"); }
+Expr test(const Condition& c) { return construct("?", {c}); }
 Expr seq(std::initializer_list<Expr> steps) { return Expr(joined(steps, " : ", "nil")); }
 Expr choice(std::initializer_list<Expr> branches) {
     if (branches.size() == 0) throw UsageError("a choice needs at least one branch");
     return Expr(joined(branches, " | ", ""));
 }
-Expr pi(const std::string& variable, const Expr& body) {
-    return Expr("pi(" + quoted_atom(variable) + ", " + body.text() + ")");
-}
-Expr star(const Expr& body) { return Expr("star(" + body.text() + ")"); }
+Expr pi(const std::string& variable, const Expr& body) { return construct("pi", {Binder{variable}, body}); }
+Expr star(const Expr& body) { return construct("star", {body}); }
 Expr if_then_else(const Condition& c, const Expr& then_part, const Expr& else_part) {
-    return Expr("if(" + c.text() + ", " + then_part.text() + ", " + else_part.text() + ")");
+    return construct("if", {c, then_part, else_part});
 }
-Expr while_loop(const Condition& c, const Expr& body) { return Expr("while(" + c.text() + ", " + body.text() + ")"); }
+Expr while_loop(const Condition& c, const Expr& body) { return construct("while", {c, body}); }
 
 Program program(const Domain& domain, const Expr& expr) { return Program::parse(domain, expr.text()); }
+Program exogenous_program(const Domain& domain, const Expr& expr) {
+    return Program::parse_exogenous(domain, expr.text());
+}
 
 }  // namespace golem::build

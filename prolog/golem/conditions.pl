@@ -14,7 +14,6 @@
 */
 :- module(golem_conditions,
           [ holds/3,                  % +Condition, +S, +Ctx
-            substitute/4,             % +Name, +Value, +Term, -Term1
             is_fluent/2               % +Domain, +Atom
           ]).
 
@@ -22,6 +21,7 @@
 :- use_module(context).
 :- use_module(evaluator).
 :- use_module(library(error)).
+:- reexport(constructs, [substitute/4]).   % the paper's delta^v_x, here for conditions' users
 
 %!  holds(+Condition, +S, +Ctx) is nondet.
 %
@@ -126,32 +126,3 @@ is_fluent(D, Atom) :-
     ;   D:defined_fluent(Pattern)
     ).
 
-%!  substitute(+Name, +Value, +Term, -Term1) is det.
-%
-%   Term1 is Term with every occurrence of Name replaced by Value: the
-%   paper's delta^v_x (footnote 3), used by pi, some and all.  Name is
-%   an atom (pi(b1, ...)) or a Prolog variable; an inner pi, some or all
-%   that binds the same Name shadows it.
-substitute(Name, Value, Term, Term1) :-
-    (   Term == Name
-    ->  Term1 = Value
-    ;   \+ compound(Term)
-    ->  Term1 = Term
-    ;   binds(Term, Inner), Inner == Name
-    ->  Term1 = Term
-    ;   compound_name_arguments(Term, F, Args),
-        substitute_list(Args, Name, Value, Args1),      % on every pi step: no maplist closure
-        compound_name_arguments(Term1, F, Args1)
-    ).
-
-substitute_list([], _, _, []).
-substitute_list([A|As], Name, Value, [A1|As1]) :-
-    substitute(Name, Value, A, A1),
-    substitute_list(As, Name, Value, As1).
-
-%!  binds(+Term, -Name) is semidet.
-%
-%   Term introduces a variable named Name for its body.
-binds(pi(Name, _), Name).
-binds(some(Name, _), Name).
-binds(all(Name, _), Name).

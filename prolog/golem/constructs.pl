@@ -4,8 +4,12 @@
     a condition, or the name a binder introduces.  A term that is none of
     these is a procedure call or an action.  The rest of golem reads the
     table rather than listing constructs again: program_construct/1,
-    program_instance/4 (the paper's delta^v_x for a pi) and the
-    straight-line test.
+    checking and printing (golem_programs), substitute/4 and
+    program_instance/4 (the paper's delta^v_x, footnote 3, for pi and the
+    quantifiers), the straight-line test, and the C++ builder's generic
+    construct (golem/build.hpp).  Adding a construct means its Trans and
+    Final clauses, a row here, and a printing rule only if it prints
+    specially (as : and | do).
 
     '$program_variable'(Name, X) is not written by users: it is what a pi
     variable used as a program (Reiter's pi(a, ?(primitive_action(a)) :
@@ -15,13 +19,18 @@
 :- module(golem_constructs,
           [ construct/2,              % ?Construct, ?ArgumentKinds
             program_construct/1,      % ?Prog
+            internal_construct/1,     % ?Prog
             program_instance/4,       % +Name, +Value, +Prog, -Prog1
+            substitute/4,             % +Name, +Value, +Term, -Term1
+            binds/2,                  % +Term, -Name
             straight_line/2           % +Prog, -Actions
           ]).
 
-:- use_module(conditions, [substitute/4]).
-:- use_module(library(apply)).
 :- use_module(library(lists)).
+
+% Rows may come from other modules (a construct family of its own).
+:- multifile construct/2.
+:- dynamic construct/2.
 
 %!  construct(?Construct, ?ArgumentKinds) is nondet.
 %
@@ -39,6 +48,12 @@ construct(star(_), [program]).
 construct(if(_, _, _), [condition, program, program]).
 construct(while(_, _), [condition, program]).
 construct('$program_variable'(_, _), [name, value]).
+
+%!  internal_construct(?Prog) is semidet.
+%
+%   Prog is a construct golem makes while running, never written in a
+%   program.
+internal_construct('$program_variable'(_, _)).
 
 %!  program_construct(?Prog) is semidet.
 %
@@ -83,6 +98,42 @@ argument_instance(_, _, binder, Arg, Arg) :- !.
 argument_instance(_, _, name, Arg, Arg) :- !.
 argument_instance(Name, Value, _, Arg, Arg1) :-
     substitute(Name, Value, Arg, Arg1).
+
+%!  substitute(+Name, +Value, +Term, -Term1) is det.
+%
+%   Term1 is Term with every occurrence of Name replaced by Value: the
+%   paper's delta^v_x (footnote 3), used by pi, some and all.  Name is
+%   an atom (pi(b1, ...)) or a Prolog variable; an inner pi, some or all
+%   that binds the same Name shadows it.
+substitute(Name, Value, Term, Term1) :-
+    (   Term == Name
+    ->  Term1 = Value
+    ;   \+ compound(Term)
+    ->  Term1 = Term
+    ;   binds(Term, Inner), Inner == Name
+    ->  Term1 = Term
+    ;   compound_name_arguments(Term, F, Args),
+        substitute_list(Args, Name, Value, Args1),      % on every pi step: no maplist closure
+        compound_name_arguments(Term1, F, Args1)
+    ).
+
+substitute_list([], _, _, []).
+substitute_list([A|As], Name, Value, [A1|As1]) :-
+    substitute(Name, Value, A, A1),
+    substitute_list(As, Name, Value, As1).
+
+%!  binds(+Term, -Name) is semidet.
+%
+%   Term introduces a variable named Name for what follows it: a program
+%   construct with a binder argument (pi), or a quantifier of conditions
+%   (some, all).
+binds(some(Name, _), Name) :- !.
+binds(all(Name, _), Name) :- !.
+binds(Term, Name) :-
+    construct(Term, Kinds),
+    nth1(I, Kinds, binder),
+    !,
+    arg(I, Term, Name).
 
 %!  straight_line(+Prog, -Actions) is semidet.
 %

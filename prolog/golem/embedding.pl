@@ -85,21 +85,13 @@ golem_step(Prog, S, Witness0, Result, Witness, Ctx) :-
     (   final(Prog, S, Ctx)
     ->  Result = final,
         Witness = none
-    ;   committed_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
+    ;   online_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
     ->  step_kind(S1, S, Kind, Ctx),
         Result = step(Kind, Prog1, S1)
     ;   Result = stuck,
         Witness = none
     ).
 
-%   The on-line interpreter's step (online_trans/5, committed), reusing a
-%   witness in cautious mode.
-committed_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx) :-
-    (   ctx_mode(Ctx, cautious)
-    ->  cautious_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
-    ;   once(online_trans(Prog, S, Prog1, S1, Ctx)),
-        Witness = none
-    ).
 
 step_kind(S1, S, Kind, Ctx) :-
     (   last_action(S1, S, A, Ctx)

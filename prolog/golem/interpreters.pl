@@ -14,13 +14,14 @@
 :- module(golem_interpreters,
           [ offline/4,                % +Prog, +S0, -Sf, +Ctx
             online/4,                 % +Prog, +S0, -Sf, +Ctx
-            online_trans/5            % +Prog, +S, -Prog1, -S1, +Ctx
+            online_trans/5,           % +Prog, +S, -Prog1, -S1, +Ctx
+            online_step/7             % +Prog, +S, +Witness0, -Prog1, -S1, -Witness, +Ctx
           ]).
 
 :- use_module(context).
 :- use_module(evaluator).
 :- use_module(transitions).
-:- use_module(lookahead, [cautious_step/7]).
+:- use_module(lookahead, [cautious_step/7, terminates/3]).
 
 %!  offline(+Prog, +S0, -Sf, +Ctx) is nondet.
 %
@@ -35,10 +36,26 @@ offline(Prog, S0, Sf, Ctx) :-
 %   On-line execution of Prog from S0 ends in Sf.  Brave mode may reach
 %   a dead end although Prog has a terminating situation (footnote 10).
 online(Prog, S0, Sf, Ctx) :-
+    online(Prog, S0, none, Sf, Ctx).
+
+online(Prog, S0, Witness0, Sf, Ctx) :-
     final(Prog, S0, Ctx), S0 = Sf
-    ;   online_trans(Prog, S0, Prog1, S1, Ctx),   % select a first action
-        !,                                        % commit to it
-        online(Prog1, S1, Sf, Ctx).
+    ;   online_step(Prog, S0, Witness0, Prog1, S1, Witness, Ctx),   % select a first action
+        !,                                                         % commit to it
+        online(Prog1, S1, Witness, Sf, Ctx).
+
+%!  online_step(+Prog, +S, +Witness0, -Prog1, -S1, -Witness, +Ctx) is semidet.
+%
+%   The step the on-line interpreter commits to: the first of
+%   online_trans/5, as golem_lookahead finds it for the cautious one
+%   (reusing Witness0, and leaving Witness for the next step; none for
+%   the brave one).
+online_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx) :-
+    (   ctx_mode(Ctx, cautious)
+    ->  cautious_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
+    ;   once(trans(Prog, S, Prog1, S1, Ctx)),
+        Witness = none
+    ).
 
 %!  online_trans(+Prog, +S, -Prog1, -S1, +Ctx) is nondet.
 %
@@ -56,12 +73,14 @@ mode_trans(cautious, Prog, S, Prog1, S1, Ctx) :-
     cautious_trans(How, Prog, S, Prog1, S1, Ctx).
 
 %   The paper's cautious step: every Trans step whose rest terminates, in
-%   order.  The complete one commits to the same first step when the
-%   listing finds it within the inference budget; when it does not (a
-%   depth-first search that never returns), to the first step of the
-%   shortest terminating execution.
+%   order; decided by the listing's Do (reference) or by the complete
+%   check.  Where the listing answers at all, both give the same steps.
+%   (online_step/7 commits to the first; where the listing's search never
+%   returns, the complete lookahead commits to the first step of a
+%   shortest terminating execution instead.)
 cautious_trans(reference, Prog, S, Prog1, S1, Ctx) :-
     trans(Prog, S, Prog1, S1, Ctx),
     offline(Prog1, S1, _, Ctx).                   % the rest terminates
 cautious_trans(complete, Prog, S, Prog1, S1, Ctx) :-
-    cautious_step(Prog, S, none, Prog1, S1, _, Ctx).
+    trans(Prog, S, Prog1, S1, Ctx),
+    terminates(Prog1, S1, Ctx).

@@ -47,7 +47,7 @@ transEM(Prog, S, Prog2, S2, Ctx) :-
 %   relevant disturbance cannot be repaired within the recovery bound.
 onlineEM(Prog, S0, Sf, Ctx) :-
     final(Prog, S0, Ctx), S0 = Sf
-    ;   online_trans(Prog, S0, Prog1, S1, Ctx),
+    ;   online_step(Prog, S0, none, Prog1, S1, _, Ctx),   % the paper's cut: commit
         !,
         notify(step(Prog1, S0, S1), Ctx),
         monitor(Prog1, S1, Prog2, S2, Ctx), !,

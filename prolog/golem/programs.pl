@@ -1,8 +1,9 @@
 /*  golem_programs: Golog programs as data: reading, checking, printing.
 
-    The program constructs are those of Section 2.1 (nil, actions, ?(C),
-    P1 : P2, P1 | P2, pi(V, P), star(P), procedure calls) and Golog's
-    if/while; conditions are those of golem_conditions.  A program from
+    The program constructs are those of golem_constructs' table (Section
+    2.1's nil, ?(C), P1 : P2, P1 | P2, pi(V, P), star(P), and Golog's
+    if/while), besides actions and procedure calls; conditions are those
+    of golem_conditions.  A program from
     outside (command line, exogenous input, a procedure body) is checked
     against its domain before anything runs: every action is an action
     of the domain, every call a procedure of it, and every condition
@@ -23,7 +24,7 @@
 
 :- use_module(syntax).
 :- use_module(conditions).
-:- use_module(constructs, [program_construct/1]).
+:- use_module(constructs).
 :- use_module(observation, [sensed_action/1]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -120,29 +121,33 @@ check_program(Prog, Domain, Role, Names) :-
 check_program(Prog, Domain, Role, _) :-
     check_call_or_action(Prog, Domain, Role).
 
-check_construct(nil, _, _, _).
-check_construct(?(C), Domain, _, Names) :-
+%   Each argument as the construct table (golem_constructs) says: a
+%   program, a condition, or a binder whose name the arguments after it
+%   may use.
+check_construct(Prog, _, _, _) :-
+    internal_construct(Prog),
+    !,
+    functor(Prog, Name, Arity),
+    format(string(Msg), "~q/~d is golem's own construct, not one a program may use", [Name, Arity]),
+    golem_throw(program, Msg).
+check_construct(Prog, Domain, Role, Names) :-
+    construct(Prog, Kinds),
+    Prog =.. [Construct|Args],
+    check_arguments(Kinds, Args, Construct, Domain, Role, Names).
+
+check_arguments([], [], _, _, _, _).
+check_arguments([Kind|Kinds], [Arg|Args], Construct, Domain, Role, Names) :-
+    check_argument(Kind, Arg, Construct, Domain, Role, Names, Names1),
+    check_arguments(Kinds, Args, Construct, Domain, Role, Names1).
+
+check_argument(program, P, _, Domain, Role, Names, Names) :-
+    check_program(P, Domain, Role, Names).
+check_argument(condition, C, _, Domain, _, Names, Names) :-
     check_condition(C, Domain, Names).
-check_construct(P1 : P2, Domain, Role, Names) :-
-    check_program(P1, Domain, Role, Names),
-    check_program(P2, Domain, Role, Names).
-check_construct(P1 | P2, Domain, Role, Names) :-
-    check_program(P1, Domain, Role, Names),
-    check_program(P2, Domain, Role, Names).
-check_construct(pi(V, P), Domain, Role, Names) :-
-    check_binder(pi, V),
-    check_program(P, Domain, Role, [V|Names]).
-check_construct(star(P), Domain, Role, Names) :-
-    check_program(P, Domain, Role, Names).
-check_construct(if(C, P1, P2), Domain, Role, Names) :-
-    check_condition(C, Domain, Names),
-    check_program(P1, Domain, Role, Names),
-    check_program(P2, Domain, Role, Names).
-check_construct(while(C, P), Domain, Role, Names) :-
-    check_condition(C, Domain, Names),
-    check_program(P, Domain, Role, Names).
-check_construct('$program_variable'(_, _), _, _, _) :-
-    golem_throw(program, "'$program_variable'/2 is golem's own construct (a pi variable used as a program)").
+check_argument(binder, V, Construct, _, _, Names, [V|Names]) :-
+    check_binder(Construct, V).
+check_argument(name, _, _, _, _, Names, Names).
+check_argument(value, _, _, _, _, Names, Names).
 
 check_binder(Construct, V) :-
     (   ( var(V) ; atom(V) )
@@ -414,18 +419,29 @@ write_program(P1 : P2, Max) :- !,
     write_infix(P1, ' : ', P2, 600, Max).
 write_program(P1 | P2, Max) :- !,
     write_infix(P1, ' | ', P2, 1105, Max).
-write_program(pi(V, P), _) :- !,
-    format("pi(~q,", [V]), write_program(P, 999), write(')').
-write_program(star(P), _) :- !,
-    write('star('), write_program(P, 999), write(')').
-write_program(if(C, P1, P2), _) :- !,
-    write('if('), write_term(C, [quoted(true), priority(999)]), write(','),
-    write_program(P1, 999), write(','), write_program(P2, 999), write(')').
-write_program(while(C, P), _) :- !,
-    write('while('), write_term(C, [quoted(true), priority(999)]), write(','),
-    write_program(P, 999), write(')').
+write_program(P, _) :-                          % any other construct, from the table
+    compound(P),
+    construct(P, Kinds),
+    !,
+    P =.. [Name|Args],
+    writeq(Name), write('('),
+    write_arguments(Kinds, Args),
+    write(')').
 write_program(P, Max) :-
     write_term(P, [quoted(true), priority(Max)]).
+
+write_arguments([Kind|Kinds], [Arg|Args]) :-
+    write_argument(Kind, Arg),
+    (   Args == []
+    ->  true
+    ;   write(','),
+        write_arguments(Kinds, Args)
+    ).
+
+write_argument(program, P) :- !,
+    write_program(P, 999).
+write_argument(_, T) :-
+    write_term(T, [quoted(true), priority(999)]).
 
 % Both operators are xfy: the left operand binds tighter than the
 % operator, the right one may be the same operator.

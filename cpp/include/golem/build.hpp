@@ -56,6 +56,30 @@ Condition iff(const Condition& a, const Condition& b);
 Condition some(const std::string& variable, const Condition& c);
 Condition all(const std::string& variable, const Condition& c);
 
+/// A binder's name, as an argument of construct(): the variable of pi.
+struct Binder {
+    std::string name;
+};
+
+/// An argument of construct(): a program, a condition or a binder.
+class Part {
+public:
+    Part(const Expr& program);
+    Part(const Condition& condition);
+    Part(const Binder& binder);
+    const std::string& text() const noexcept { return text_; }
+
+private:
+    std::string text_;
+};
+
+/// Any construct of golem's construct table, by name, with its arguments
+/// in the table's order: construct("star", {body}).  Whether the name and
+/// the kinds of arguments fit is checked when the program is read (a
+/// construct added to the table needs nothing new here).  The builders
+/// below are this, named.
+Expr construct(const std::string& name, std::initializer_list<Part> parts);
+
 Expr nil();
 /// A primitive action: action("move", {"r1", "o2"}).
 Expr action(const std::string& name, const std::vector<Arg>& args = {});
@@ -72,6 +96,9 @@ Expr while_loop(const Condition& c, const Expr& body);
 /// The program, read and checked against its domain as Program::parse
 /// does (throws ProgramError for unknown actions or procedures).
 Program program(const Domain& domain, const Expr& expr);
+/// The exogenous program (the world's actions), checked as
+/// Program::parse_exogenous does (throws ExogenousError).
+Program exogenous_program(const Domain& domain, const Expr& expr);
 
 }  // namespace build
 }  // namespace golem
