@@ -59,3 +59,12 @@ add_test(NAME installed_package_builds_an_application
                  "-DSANITIZER_FLAGS=${consumer_flags}"
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer.cmake)
 add_subdirectory(bench)
+
+# Prolog unit tests of the semantics modules (plunit), in plain swipl:
+# someone editing a .pl file can run them without C++.  --on-error=status
+# makes a test file that does not load fail too.
+file(GLOB prolog_suites CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prolog/test_*.pl)
+foreach(suite ${prolog_suites})
+  get_filename_component(name ${suite} NAME_WE)
+  add_test(NAME prolog_${name} COMMAND ${SWIPL_EXECUTABLE} --on-error=status -g run_tests -t halt ${suite})
+endforeach()
