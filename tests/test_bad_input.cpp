@@ -20,10 +20,6 @@
 
 namespace {
 
-golem_test::CommandResult golem_cli(const std::string& arguments) {
-    return golem_test::run_command(std::string(GOLEM_CLI) + " " + arguments + " 2>&1");
-}
-
 const std::string kBlocks = golem_test::source_path("domains/blocks/blocks.pl");
 
 }  // namespace
@@ -94,8 +90,11 @@ TEST_CASE("a negation with unbound variables (floundering) is an error naming th
     // with a generator the same question has an answer
     golem::Monitor bound(golem::Program::parse(toy, "?(some(p, item(p) & neg(has(p))))"));
     CHECK(bound.run().status == golem::Status::Completed);
-    const auto cli = golem_cli(golem_test::source_path("tests/domains/toy.pl") + " --program '?(some(p, neg(has(p))))'");
-    CHECK(cli.status != 0);
+    const auto cli =
+        golem_test::cli("run " + golem_test::source_path("tests/domains/toy.pl") + " --program '?(some(p, neg(has(p))))'",
+                        true);
+    CHECK(cli.status == 2);
+    CHECK(cli.out.find("negates an atom with unbound variables") != std::string::npos);
 }
 
 TEST_CASE("programs cannot run code: shell, halt, assertz, other modules", "[bad-input][injection]") {
@@ -111,7 +110,7 @@ TEST_CASE("programs cannot run code: shell, halt, assertz, other modules", "[bad
     for (const std::string& program : programs) {
         INFO(program);
         CHECK_THROWS_AS(golem::Program::parse(blocks, program), golem::ProgramError);
-        const auto cli = golem_cli("run " + kBlocks + " --program \"" + program + "\"");
+        const auto cli = golem_test::cli("run " + kBlocks + " --program \"" + program + "\"", true);
         CHECK(cli.status == 2);
         CHECK(cli.out.find("--program:") != std::string::npos);
     }

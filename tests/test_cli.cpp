@@ -14,10 +14,6 @@ namespace {
 const std::string kBlocks = golem_test::source_path("domains/blocks/blocks.pl");
 const std::string kPaperExo = golem_test::source_path("domains/blocks/paper-5.2.exo");
 
-golem_test::CommandResult golem_cli(const std::string& arguments, bool with_stderr = false) {
-    return golem_test::run_command(std::string(GOLEM_CLI) + " " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null"));
-}
-
 nlohmann::json last_event(const std::string& jsonl) {
     std::istringstream lines(jsonl);
     std::string line;
@@ -30,14 +26,14 @@ nlohmann::json last_event(const std::string& jsonl) {
 }  // namespace
 
 TEST_CASE("run --help documents every option", "[cli]") {
-    const auto r = golem_cli("run --help");
+    const auto r = golem_test::cli("run --help", false);
     CHECK(r.status == 0);
     for (const char* option : {"--program", "--mode", "--exo", "--interactive", "--evaluator", "--trace", "--max-recovery"})
         CHECK(r.out.find(option) != std::string::npos);
 }
 
 TEST_CASE("the paper's run completes with exit status 0 and prints the paper's trace", "[cli]") {
-    const auto r = golem_cli("run " + kBlocks + " --exo " + kPaperExo);
+    const auto r = golem_test::cli("run " + kBlocks + " --exo " + kPaperExo, false);
     CHECK(r.status == 0);
     for (const char* line : {"Program state = (nil : pi(b1,", "Current situation: s0",
                              ">Enter: an exogenous program or noOp if none occurs.",
@@ -47,11 +43,11 @@ TEST_CASE("the paper's run completes with exit status 0 and prints the paper's t
 }
 
 TEST_CASE("stuck and unrecoverable runs exit with status 1", "[cli]") {
-    const auto stuck = golem_cli("run " + kBlocks + " --mode brave --trace jsonl");
+    const auto stuck = golem_test::cli("run " + kBlocks + " --mode brave --trace jsonl", false);
     CHECK(stuck.status == 1);
     CHECK(last_event(stuck.out).at("status") == "stuck");
 
-    const auto unrecoverable = golem_cli("run " + kBlocks + " --exo " + kPaperExo + " --max-recovery 1 --trace jsonl");
+    const auto unrecoverable = golem_test::cli("run " + kBlocks + " --exo " + kPaperExo + " --max-recovery 1 --trace jsonl", false);
     CHECK(unrecoverable.status == 1);
     const auto end = last_event(unrecoverable.out);
     CHECK(end.at("status") == "unrecoverable");
@@ -59,33 +55,33 @@ TEST_CASE("stuck and unrecoverable runs exit with status 1", "[cli]") {
 }
 
 TEST_CASE("bad usage exits with status 2", "[cli][errors]") {
-    CHECK(golem_cli("").status == 2);
-    CHECK(golem_cli("run").status == 2);
-    CHECK(golem_cli("run " + kBlocks + " --mode reckless").status == 2);
-    CHECK(golem_cli("run " + kBlocks + " --trace xml").status == 2);
-    CHECK(golem_cli("run " + kBlocks + " --exo " + kPaperExo + " --interactive").status == 2);
-    CHECK(golem_cli("run " + kBlocks + " --max-recovery -1").status == 2);
+    CHECK(golem_test::cli("", false).status == 2);
+    CHECK(golem_test::cli("run", false).status == 2);
+    CHECK(golem_test::cli("run " + kBlocks + " --mode reckless", false).status == 2);
+    CHECK(golem_test::cli("run " + kBlocks + " --trace xml", false).status == 2);
+    CHECK(golem_test::cli("run " + kBlocks + " --exo " + kPaperExo + " --interactive", false).status == 2);
+    CHECK(golem_test::cli("run " + kBlocks + " --max-recovery -1", false).status == 2);
 }
 
 TEST_CASE("bad input exits with status 2 and names the file and line", "[cli][errors]") {
-    const auto missing = golem_cli("run /no/such/domain.pl", true);
+    const auto missing = golem_test::cli("run /no/such/domain.pl", true);
     CHECK(missing.status == 2);
     CHECK(missing.out.find("/no/such/domain.pl: no such domain file") != std::string::npos);
 
-    const auto syntax = golem_cli("run " + golem_test::source_path("tests/domains/bad/syntax_error.pl"), true);
+    const auto syntax = golem_test::cli("run " + golem_test::source_path("tests/domains/bad/syntax_error.pl"), true);
     CHECK(syntax.status == 2);
     CHECK(syntax.out.find("syntax_error.pl:3: Syntax error") != std::string::npos);
 
-    const auto exo = golem_cli("run " + kBlocks + " --exo " + golem_test::source_path("tests/data/syntax_error_line3.exo"), true);
+    const auto exo = golem_test::cli("run " + kBlocks + " --exo " + golem_test::source_path("tests/data/syntax_error_line3.exo"), true);
     CHECK(exo.status == 2);
     CHECK(exo.out.find("syntax_error_line3.exo:3:") != std::string::npos);
     CHECK(exo.out.find("Program state") == std::string::npos);  // checked before the run starts
 
-    const auto unknown = golem_cli("run " + kBlocks + " --exo " + golem_test::source_path("tests/data/unknown_action_line4.exo"), true);
+    const auto unknown = golem_test::cli("run " + kBlocks + " --exo " + golem_test::source_path("tests/data/unknown_action_line4.exo"), true);
     CHECK(unknown.status == 2);
     CHECK(unknown.out.find("unknown_action_line4.exo:4: unknown exogenous action: fly(r1)") != std::string::npos);
 
-    const auto program = golem_cli("run " + kBlocks + " --program 'tower : ?(goal' ", true);
+    const auto program = golem_test::cli("run " + kBlocks + " --program 'tower : ?(goal' ", true);
     CHECK(program.status == 2);
     CHECK(program.out.find("--program: Syntax error") != std::string::npos);
 }
@@ -100,7 +96,7 @@ TEST_CASE("the interactive prompt asks at the paper's prompt and reads one progr
 }
 
 TEST_CASE("check reports a good domain and program", "[cli]") {
-    const auto r = golem_cli("check " + kBlocks + " --program 'tower : ?(goal)' --exo " + kPaperExo);
+    const auto r = golem_test::cli("check " + kBlocks + " --program 'tower : ?(goal)' --exo " + kPaperExo, false);
     CHECK(r.status == 0);
     CHECK(r.out.find(": ok") != std::string::npos);
 }
@@ -111,7 +107,7 @@ TEST_CASE("a domain warning is reported once and in golem's form", "[cli][errors
     const std::string file = std::string(GOLEM_TEST_WORK_DIR) + "/bad-utf8.pl";
     std::ofstream(file, std::ios::binary) << "primitive_action(go).\nposs(go, _) :- true. % caf\xe9\n"
                                              "fluent(at).\nat(s0).\nat(do(_, S)) :- at(S).\n";
-    const auto r = golem_cli("check " + file, true);
+    const auto r = golem_test::cli("check " + file, true);
     CHECK(r.status == 0);
     INFO(r.out);
     CHECK(r.out.find("warning: " + file) != std::string::npos);
@@ -120,7 +116,7 @@ TEST_CASE("a domain warning is reported once and in golem's form", "[cli][errors
 }
 
 TEST_CASE("an adversary run can be replayed from its trace with --exo", "[cli][adversary]") {
-    const auto adversary = golem_cli("run " + kBlocks + " --adversary 5 --adversary-rate 0.6 --adversary-length 2 --trace jsonl");
+    const auto adversary = golem_test::cli("run " + kBlocks + " --adversary 5 --adversary-rate 0.6 --adversary-length 2 --trace jsonl", false);
     REQUIRE(adversary.status <= 1);
     // the exogenous events, one per monitor call, become an exogenous file
     std::string exo_lines;
@@ -142,7 +138,7 @@ TEST_CASE("an adversary run can be replayed from its trace with --exo", "[cli][a
         std::ofstream out(exo_file);
         out << exo_lines;
     }
-    const auto replay = golem_cli("run " + kBlocks + " --exo " + exo_file + " --trace jsonl");
+    const auto replay = golem_test::cli("run " + kBlocks + " --exo " + exo_file + " --trace jsonl", false);
     CHECK(replay.status == adversary.status);
     std::string replay_without_start;
     std::istringstream replay_lines(replay.out);

@@ -60,10 +60,7 @@ TEST_CASE("native and regression agree on 1000 random histories of the coffee do
 TEST_CASE("the Section 5.2 trace is the same under both evaluators", "[native][paper]") {
     const auto blocks = golem_test::blocks();
     const auto program = golem::Program::parse(blocks, "tower : ?(goal)");
-    auto exo = [&] {
-        return std::make_shared<golem::ScriptedExogenous>(
-            golem::ScriptedExogenous::from_file(blocks, golem_test::source_path("domains/blocks/paper-5.2.exo")));
-    };
+    auto exo = [&] { return golem_test::paper_exogenous(blocks); };
     const std::string native = trace_of(program, golem::Evaluator::Native, exo());
     CHECK(native == trace_of(program, golem::Evaluator::Regression, exo()));
     CHECK(native.find("\"plan\":[\"moveToTable(r2)\",\"moveToTable(r1)\",\"moveToTable(a1)\"]") != std::string::npos);

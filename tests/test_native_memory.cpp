@@ -14,8 +14,7 @@ TEST_CASE("situations only a search reached are reclaimed", "[native][memory]") 
     std::size_t history = 0;
     {
         golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"));
-        monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(
-            golem::ScriptedExogenous::from_file(blocks, golem_test::source_path("domains/blocks/paper-5.2.exo"))));
+        monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
         REQUIRE(monitor.run().status == golem::Status::Completed);
         history = monitor.situation().actions().size();
         const auto during = golem::native_store_statistics(true);

@@ -14,11 +14,6 @@
 
 namespace {
 
-std::shared_ptr<golem::ScriptedExogenous> paper_exogenous(const golem::Domain& blocks) {
-    return std::make_shared<golem::ScriptedExogenous>(
-        golem::ScriptedExogenous::from_file(blocks, golem_test::source_path("domains/blocks/paper-5.2.exo")));
-}
-
 struct Recoveries : golem::Observer {
     std::vector<std::vector<std::string>> plans;
     std::vector<bool> shortest;
@@ -38,7 +33,7 @@ TEST_CASE("fast and reference recovery give the paper's two plans", "[recovery]"
         golem::MonitorOptions options;
         options.recovery = how;
         golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
-        monitor.set_exogenous_source(paper_exogenous(blocks));
+        monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
         auto seen = std::make_shared<Recoveries>();
         monitor.add_observer(seen);
         CHECK(monitor.run().status == golem::Status::Completed);
@@ -54,7 +49,7 @@ TEST_CASE("a node budget stops the recovery search with a message naming it", "[
     golem::MonitorOptions options;
     options.recovery_nodes = 5;
     golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
-    monitor.set_exogenous_source(paper_exogenous(blocks));
+    monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
     const golem::Outcome outcome = monitor.run();
     CHECK(outcome.status == golem::Status::Unrecoverable);
     CHECK(outcome.message.find("node budget of 5 situations tested") != std::string::npos);
@@ -65,7 +60,7 @@ TEST_CASE("a time budget stops the recovery search with a message naming it", "[
     golem::MonitorOptions options;
     options.recovery_seconds = 1e-9;
     golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
-    monitor.set_exogenous_source(paper_exogenous(blocks));
+    monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
     const golem::Outcome outcome = monitor.run();
     CHECK(outcome.status == golem::Status::Unrecoverable);
     CHECK(outcome.message.find("time budget") != std::string::npos);
@@ -76,7 +71,7 @@ TEST_CASE("undo-first undoes the disturbance when the domain says how, not neces
     golem::MonitorOptions options;
     options.recovery = golem::Recovery::UndoFirst;
     golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
-    monitor.set_exogenous_source(paper_exogenous(blocks));
+    monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
     auto seen = std::make_shared<Recoveries>();
     monitor.add_observer(seen);
     CHECK(monitor.run().status == golem::Status::Completed);

@@ -14,10 +14,6 @@ const std::string kBlocks = golem_test::source_path("domains/blocks/blocks.pl");
 
 std::string work_file(const std::string& name) { return std::string(GOLEM_TEST_WORK_DIR) + "/" + name; }
 
-golem_test::CommandResult golem_cli(const std::string& arguments) {
-    return golem_test::run_command(std::string(GOLEM_CLI) + " " + arguments + " 2>&1");
-}
-
 }  // namespace
 
 TEST_CASE("seeded adversary runs replay identically", "[replay]") {
@@ -28,7 +24,7 @@ TEST_CASE("seeded adversary runs replay identically", "[replay]") {
                                                       std::to_string(seed) + " --adversary-rate 0.5 --trace jsonl > " +
                                                       trace + " 2>/dev/null; echo $?");
         REQUIRE(recorded.out.rfind("0", 0) == 0);  // completed
-        const auto replayed = golem_cli("replay " + trace);
+        const auto replayed = golem_test::cli("replay " + trace, true);
         CHECK(replayed.status == 0);
         CHECK(replayed.out.find("all the same") != std::string::npos);
     }
@@ -47,7 +43,7 @@ TEST_CASE("a replay that comes out differently names the first event that differ
     REQUIRE(changed.find(plan) != std::string::npos);
     changed.replace(changed.find(plan), plan.size(), "\"plan\":[\"moveToTable(r2)\",\"moveToTable(a1)\"]");
     std::ofstream(work_file("replay-changed.jsonl")) << changed;
-    const auto r = golem_cli("replay " + work_file("replay-changed.jsonl"));
+    const auto r = golem_test::cli("replay " + work_file("replay-changed.jsonl"), true);
     CHECK(r.status == 1);
     CHECK(r.out.find("differs") != std::string::npos);
     CHECK(r.out.find("recorded:") != std::string::npos);
@@ -62,15 +58,15 @@ TEST_CASE("a trace cut short by a killed run replays up to where it ends", "[rep
     for (int i = 0; i < 12 && std::getline(in, line); ++i) cut += line + "\n";
     cut += line.substr(0, line.size() / 2);  // a half-written last line
     std::ofstream(work_file("replay-cut.jsonl")) << cut;
-    const auto r = golem_cli("replay " + work_file("replay-cut.jsonl"));
+    const auto r = golem_test::cli("replay " + work_file("replay-cut.jsonl"), true);
     CHECK(r.status == 0);
     CHECK(r.out.find("replayed 11 events: all the same") != std::string::npos);
 }
 
 TEST_CASE("replaying something that is not a trace is an error naming the line", "[replay][bad-input]") {
     std::ofstream(work_file("not-a-trace.jsonl")) << "{\"event\":\"start\"}\nnot json\n{\"event\":\"end\"}\n";
-    const auto r = golem_cli("replay " + work_file("not-a-trace.jsonl"));
+    const auto r = golem_test::cli("replay " + work_file("not-a-trace.jsonl"), true);
     CHECK(r.status == 2);
     CHECK(r.out.find("not-a-trace.jsonl:2: not a JSON event") != std::string::npos);
-    CHECK(golem_cli("replay /no/such/trace.jsonl").status == 2);
+    CHECK(golem_test::cli("replay /no/such/trace.jsonl", true).status == 2);
 }

@@ -10,11 +10,6 @@
 
 namespace {
 
-std::shared_ptr<golem::ScriptedExogenous> paper_exogenous(const golem::Domain& blocks) {
-    return std::make_shared<golem::ScriptedExogenous>(
-        golem::ScriptedExogenous::from_file(blocks, golem_test::source_path("domains/blocks/paper-5.2.exo")));
-}
-
 struct ActionLog : golem::ActionExecutor {
     std::vector<std::string> actions;
     std::size_t fail_at = 0;  // 1-based; 0: never
@@ -33,13 +28,13 @@ TEST_CASE("stepping a monitor gives the same trace as running it", "[stepping]")
     std::ostringstream stepped;
     {
         golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"));
-        monitor.set_exogenous_source(paper_exogenous(blocks));
+        monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
         monitor.add_observer(std::make_shared<golem::JsonlTrace>(ran, "blocks"));
         CHECK(monitor.run().status == golem::Status::Completed);
     }
     {
         golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"));
-        monitor.set_exogenous_source(paper_exogenous(blocks));
+        monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
         monitor.add_observer(std::make_shared<golem::JsonlTrace>(stepped, "blocks"));
         std::size_t calls = 0;
         golem::StepResult r;
@@ -57,7 +52,7 @@ TEST_CASE("stepping a monitor gives the same trace as running it", "[stepping]")
 TEST_CASE("the executor performs every action the robot commits to", "[stepping][executor]") {
     const auto blocks = golem_test::blocks();
     golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"));
-    monitor.set_exogenous_source(paper_exogenous(blocks));
+    monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
     auto log = std::make_shared<ActionLog>();
     monitor.set_executor(log);
     const golem::Outcome outcome = monitor.run();

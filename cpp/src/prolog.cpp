@@ -77,7 +77,6 @@ std::size_t fetch_size(term_t t) {
     if (q != 0) PL_close_query(q);
     if (kind == "load") throw LoadError(file, line, message);
     if (kind == "program") throw ProgramError(message);
-    if (kind == "exogenous") throw ExogenousError(message);
     if (kind == "budget") throw BudgetError(message);
     if (kind == "interrupted") throw Interrupted(message);
     throw PrologError(message);

@@ -22,7 +22,6 @@
             golem_situation_term/3,   % +S, -Term, +Ctx
             golem_program_text/2,     % +Prog, -String
             golem_program_writeq/2,   % +Prog, -String
-            golem_holds/3,            % +Cond, +S, +Ctx
             golem_holds_text/3,       % +Text, +S, +Ctx
             golem_error_message/2,    % +Exception, -String
             golem_error_info/5,       % +Exception, -Kind, -File, -Line, -Msg
@@ -139,9 +138,6 @@ golem_program_text(Prog, String) :-
 
 golem_program_writeq(Prog, String) :-
     program_writeq(Prog, String).
-
-golem_holds(Cond, S, Ctx) :-
-    holds(Cond, S, Ctx).
 
 %!  golem_error_message(+Exception, -String) is det.
 %

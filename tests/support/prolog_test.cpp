@@ -172,4 +172,13 @@ std::string joined(const std::vector<std::string>& texts) {
     for (const auto& t : texts) out += "  " + t + "\n";
     return out;
 }
+CommandResult cli(const std::string& arguments, bool with_stderr) {
+    return run_command(std::string(GOLEM_CLI) + " " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null"));
+}
+
+std::shared_ptr<golem::ScriptedExogenous> paper_exogenous(const golem::Domain& blocks) {
+    return std::make_shared<golem::ScriptedExogenous>(
+        golem::ScriptedExogenous::from_file(blocks, source_path("domains/blocks/paper-5.2.exo")));
+}
+
 }  // namespace golem_test

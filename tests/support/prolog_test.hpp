@@ -58,6 +58,14 @@ struct CommandResult {
 };
 CommandResult run_command(const std::string& command);
 
+/// Runs the golem command line tool with `arguments` (a shell word list);
+/// its stderr joins the output when `with_stderr`, else it is dropped.
+CommandResult cli(const std::string& arguments, bool with_stderr);
+
+/// The paper's Section 5.2 disturbances (domains/blocks/paper-5.2.exo),
+/// one after each step.
+std::shared_ptr<golem::ScriptedExogenous> paper_exogenous(const golem::Domain& blocks);
+
 }  // namespace golem_test
 
 namespace golem_test {

@@ -504,19 +504,6 @@ foreign_t pl_history(term_t node, term_t actions) {
     return PL_unify(actions, list);
 }
 
-/// golem_native_depth(+Node, -Depth): the number of actions from s0.
-foreign_t pl_depth(term_t node, term_t depth) {
-    Node* n = nullptr;
-    if (!get_node(node, &n)) return type_error("golem_situation", node);
-    return PL_unify_int64(depth, static_cast<int64_t>(n->depth));
-}
-
-/// golem_native_reclaim: frees what lost its last reference.
-foreign_t pl_reclaim() {
-    reclaim();
-    return TRUE;
-}
-
 }  // namespace internal
 
 using namespace internal;
@@ -531,9 +518,6 @@ void register_predicates() {
     PL_register_foreign_in_module("golem_native", "golem_native_parent", 3, reinterpret_cast<pl_function_t>(pl_parent), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_history", 2,
                                   reinterpret_cast<pl_function_t>(pl_history), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_depth", 2, reinterpret_cast<pl_function_t>(pl_depth), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_reclaim", 0,
-                                  reinterpret_cast<pl_function_t>(pl_reclaim), 0);
     register_predicates_of_search();
 }
 
