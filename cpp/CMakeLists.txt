@@ -15,6 +15,7 @@ add_library(golem ${golem_library_type}
   src/native/search.cpp
   src/native/store.cpp
   src/observed_fluents.cpp
+  src/options_json.cpp
   src/program.cpp
   src/prolog.cpp
   src/runtime.cpp
@@ -33,7 +34,12 @@ target_include_directories(golem PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(golem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(golem
+  PUBLIC Threads::Threads
   PRIVATE swipl::libswipl nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# What an application needs comes with golem::golem: C++17 (the headers
+# use std::optional and std::filesystem) and threads (sources and
+# observers may run on the application's threads).
+target_compile_features(golem PUBLIC cxx_std_17)
 target_compile_definitions(golem PRIVATE
   GOLEM_SWIPL_ARGV0="${SWIPL_EXECUTABLE}"
   GOLEM_INSTALL_PROLOG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/golem/prolog")
@@ -41,9 +47,16 @@ set_target_properties(golem PROPERTIES POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 golem_strict_warnings(golem)
 
+# Internal: the library's private helpers (calling the embedding, the
+# options' JSON form) for the CLI, the tests and golem-bench, which are
+# built with it.  Not installed.
+add_library(golem_internal INTERFACE)
+target_include_directories(golem_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(golem_internal INTERFACE golem swipl::libswipl nlohmann_json::nlohmann_json)
+
 add_executable(golem-cli cli/main.cpp cli/commands.cpp cli/interrupt.cpp)
 set_target_properties(golem-cli PROPERTIES OUTPUT_NAME golem)
-target_link_libraries(golem-cli PRIVATE golem::golem CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(golem-cli PRIVATE golem::golem golem_internal CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 golem_strict_warnings(golem-cli)
 
 install(TARGETS golem EXPORT golemTargets

@@ -15,6 +15,7 @@ add_executable(golem_tests
   test_interpreters.cpp
   test_monitor.cpp
   test_native_evaluator.cpp
+  test_names.cpp
   test_native_memory.cpp
   test_observed_fluents.cpp
   test_paper_trace.cpp

@@ -70,3 +70,21 @@ TEST_CASE("replaying something that is not a trace is an error naming the line",
     CHECK(r.out.find("not-a-trace.jsonl:2: not a JSON event") != std::string::npos);
     CHECK(golem_test::cli("replay /no/such/trace.jsonl", true).status == 2);
 }
+
+TEST_CASE("a trace whose start event names an unknown mode or evaluator is refused, naming the line and field",
+          "[replay][bad-input]") {
+    const std::string trace = work_file("replay-unknown-mode.jsonl");
+    golem_test::run_command(std::string(GOLEM_CLI) + " run " + kBlocks + " --trace jsonl > " + trace);
+    for (const char* from : {"\"mode\":\"cautious\"", "\"evaluator\":\"native\"", "\"max_recovery\":3"}) {
+        INFO(from);
+        const std::string edited = work_file("replay-edited.jsonl");
+        const std::string to = std::string(from).find("mode") != std::string::npos        ? "\"mode\":\"reckless\""
+                               : std::string(from).find("evaluator") != std::string::npos ? "\"evaluator\":\"magic\""
+                                                                                           : "\"max_recovery\":-3";
+        golem_test::run_command("sed 's/" + std::string(from) + "/" + to + "/' " + trace + " > " + edited);
+        const auto r = golem_test::cli("replay " + edited, true);
+        CHECK(r.status == 2);
+        CHECK(r.out.find(edited + ":1:") != std::string::npos);
+        CHECK(r.out.find(std::string(from).substr(1, std::string(from).find('"', 1) - 1)) != std::string::npos);
+    }
+}

@@ -8,6 +8,7 @@
 
 #include "interrupt.hpp"
 #include "options.hpp"
+#include "options_json.hpp"
 
 namespace golem_cli {
 
@@ -50,18 +51,23 @@ int run_monitor(golem::Monitor& monitor) {
 
 }  // namespace
 
+/// The value of a name the CLI11 options already checked.
+template <typename Enum>
+Enum named(const std::string& name) {
+    if (const auto value = golem::from_string<Enum>(name)) return *value;
+    throw golem::UsageError("internal error: no such option value " + name);
+}
+
 golem::MonitorOptions monitor_options(const RunOptions& o, const golem::Domain& domain) {
     golem::MonitorOptions options;
-    options.mode = o.mode == "brave" ? golem::Mode::Brave : golem::Mode::Cautious;
+    options.mode = named<golem::Mode>(o.mode);
     if (o.evaluator.empty())
         options.evaluator = domain.native_problem() ? golem::Evaluator::Regression : golem::Evaluator::Native;
     else
-        options.evaluator = o.evaluator == "native" ? golem::Evaluator::Native : golem::Evaluator::Regression;
+        options.evaluator = named<golem::Evaluator>(o.evaluator);
     options.max_recovery = o.max_recovery;
-    options.recovery = o.recovery == "reference"    ? golem::Recovery::Reference
-                       : o.recovery == "undo-first" ? golem::Recovery::UndoFirst
-                                                    : golem::Recovery::Fast;
-    options.lookahead = o.lookahead == "reference" ? golem::Lookahead::Reference : golem::Lookahead::Complete;
+    options.recovery = named<golem::Recovery>(o.recovery);
+    options.lookahead = named<golem::Lookahead>(o.lookahead);
     options.recovery_nodes = o.recovery_nodes;
     options.recovery_seconds = o.recovery_seconds;
     options.lookahead_inferences = o.lookahead_inferences;
@@ -119,22 +125,20 @@ std::string field(const json& start, const char* name, const std::string& fallba
     return it->is_string() ? it->get<std::string>() : it->dump();
 }
 
-/// The recorded run's options, from its start event.
-RunOptions recorded_options(const json& start, const std::string& trace_file) {
-    RunOptions o;
-    o.domain = field(start, "domain_file", field(start, "domain"));
-    o.program = field(start, "program");
-    o.mode = field(start, "mode", "cautious");
-    o.evaluator = field(start, "evaluator", "native");
-    o.recovery = field(start, "recovery", "fast");
-    o.lookahead = field(start, "lookahead", "complete");
-    o.max_recovery = start.value("max_recovery", o.max_recovery);
-    o.recovery_nodes = start.value("recovery_nodes", o.recovery_nodes);
-    o.recovery_seconds = start.value("recovery_seconds", o.recovery_seconds);
-    o.lookahead_inferences = start.value("lookahead_inferences", o.lookahead_inferences);
-    if (o.domain.empty() || o.program.empty())
-        throw golem::Error(trace_file + ":1: the start event does not say which domain and program were run");
-    return o;
+/// The recorded run: its domain, program and options, from its start
+/// event (line 1 of the trace, or wherever it stands).
+struct RecordedRun {
+    std::string domain;
+    std::string program;
+    golem::MonitorOptions options;
+};
+
+RecordedRun recorded_run(const json& start, const std::string& where) {
+    RecordedRun run{field(start, "domain_file", field(start, "domain")), field(start, "program"),
+                    golem::detail::options_from_json(start, golem::MonitorOptions{}, where)};
+    if (run.domain.empty() || run.program.empty())
+        throw golem::Error(where + ": the start event does not say which domain and program were run");
+    return run;
 }
 
 }  // namespace
@@ -147,6 +151,7 @@ int replay(const RunOptions& r) {
     json start;
     std::string line;
     std::size_t number = 0;
+    std::size_t start_line = 0;
     while (std::getline(in, line)) {
         ++number;
         if (line.empty()) continue;
@@ -161,6 +166,7 @@ int replay(const RunOptions& r) {
         const std::string kind = event.value("event", "");
         if (kind == "start") {
             start = event;
+            start_line = number;
             continue;
         }
         if (start.is_null())
@@ -170,11 +176,11 @@ int replay(const RunOptions& r) {
     }
     if (start.is_null()) throw golem::Error(r.trace_file + ": no start event");
 
-    const RunOptions o = recorded_options(start, r.trace_file);
-    const golem::Domain domain = golem::Domain::load(o.domain);
+    const RecordedRun run = recorded_run(start, r.trace_file + ":" + std::to_string(start_line));
+    const golem::Domain domain = golem::Domain::load(run.domain);
     std::vector<golem::Program> programs;
     for (const auto& text : exogenous) programs.push_back(golem::Program::parse_exogenous(domain, text));
-    golem::Monitor monitor(program_of(domain, o.program), monitor_options(o, domain));
+    golem::Monitor monitor(program_of(domain, run.program), run.options);
     monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(std::move(programs)));
     std::ostringstream out;
     monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, field(start, "domain")));

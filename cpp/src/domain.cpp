@@ -72,21 +72,14 @@ Domain Domain::load(const fs::path& file) {
     data->file = path;
     data->module = module_name(path, ++reg.count);
     {
-        detail::Frame frame;
-        detail::Args a(3);
-        detail::put_atom(a[0], path.string());
-        detail::put_atom(a[1], data->module);
-        static predicate_t load = detail::predicate("golem_embedding", "golem_load_domain", 3);
-        detail::call_det(load, a.base(), "loading a domain");
-        data->warnings = read_warnings(a[2]);
+        const detail::Call load("golem_load_domain", {detail::In::atom(path.string()), detail::In::atom(data->module)});
+        data->warnings = read_warnings(load.out());
     }
     {
-        detail::Frame frame;
-        detail::Args a(2);
-        detail::put_atom(a[0], data->module);
-        static predicate_t problem = detail::predicate("golem_embedding", "golem_native_problem", 2);
-        if (detail::call_once(problem, a.base())) {
-            data->native_problem = detail::text_of(a[1]);
+        const detail::Call problem("golem_native_problem", {detail::In::atom(data->module)}, 1,
+                                   detail::Determinism::Semidet);
+        if (problem.succeeded()) {
+            data->native_problem = detail::text_of(problem.out());
             data->warnings.push_back(path.string() + ": " + *data->native_problem +
                                      "; this domain runs with the regression evaluator only");
         }
@@ -101,13 +94,9 @@ const std::vector<std::string>& Domain::warnings() const noexcept { return data_
 const std::optional<std::string>& Domain::native_problem() const noexcept { return data_->native_problem; }
 
 std::optional<Program> Domain::default_program() const {
-    Runtime::instance();
-    detail::Frame frame;
-    detail::Args a(2);
-    detail::put_atom(a[0], data_->module);
-    static predicate_t fetch = detail::predicate("golem_embedding", "golem_default_program", 2);
-    if (!detail::call_once(fetch, a.base())) return std::nullopt;
-    return Program::from_term(*this, detail::record(a[1]), ProgramRole::Robot);
+    const detail::Call fetch("golem_default_program", {detail::In::atom(data_->module)}, 1, detail::Determinism::Semidet);
+    if (!fetch.succeeded()) return std::nullopt;
+    return Program::from_term(*this, detail::record(fetch.out()), ProgramRole::Robot);
 }
 
 }  // namespace golem

@@ -1,7 +1,8 @@
 #include "golem/observed_fluents.hpp"
 
+#include <optional>
+
 #include "golem/error.hpp"
-#include "golem/runtime.hpp"
 #include "prolog.hpp"
 
 namespace golem {
@@ -16,15 +17,6 @@ std::pair<std::string, std::size_t> indicator(const std::string& text) {
     const std::string digits = text.substr(slash + 1);
     if (digits.find_first_not_of("0123456789") != std::string::npos) throw bad();
     return {text.substr(0, slash), static_cast<std::size_t>(std::stoul(digits))};
-}
-
-void put_indicator(term_t t, const std::pair<std::string, std::size_t>& fluent) {
-    term_t name = PL_new_term_ref();
-    term_t count = PL_new_term_ref();
-    detail::put_atom(name, fluent.first);
-    if (!PL_put_int64(count, static_cast<int64_t>(fluent.second)) ||
-        !PL_cons_functor(t, PL_new_functor(PL_new_atom("/"), 2), name, count))
-        throw PrologError("cannot build a fluent indicator");
 }
 
 }  // namespace
@@ -48,46 +40,24 @@ Program ObservedFluents::next(const Domain& domain, const Situation& situation, 
     }
     if (!readings) return Program::no_op(domain);
 
-    Runtime::instance();
-    detail::Frame frame;
-    // The observed fluents
-    detail::Args observed(2);
-    if (fluents_.empty()) {
-        detail::put_atom(observed[0], domain.module());
-        static predicate_t all = detail::predicate("golem_embedding", "golem_primitive_fluents", 2);
-        detail::call_det(all, observed.base(), "listing the domain's fluents");
-    } else {
-        PL_put_nil(observed[1]);
-        term_t indicator = PL_new_term_ref();
-        for (auto f = fluents_.rbegin(); f != fluents_.rend(); ++f) {
-            put_indicator(indicator, *f);
-            if (!PL_cons_list(observed[1], indicator, observed[1])) throw PrologError("cannot build a list");
-        }
-    }
+    // The observed fluents: all of the domain's, or those named
+    std::vector<detail::In> named;
+    for (const auto& [name, arity] : fluents_)
+        named.push_back(detail::In::compound("/", {detail::In::atom(name), detail::In::integer(static_cast<long long>(arity))}));
+    std::optional<detail::Call> all;
+    if (fluents_.empty()) all.emplace("golem_primitive_fluents", std::initializer_list<detail::In>{detail::In::atom(domain.module())});
+    const detail::In observed = all ? detail::In::ref(all->out()) : detail::In::list(std::move(named));
     // The readings, read as atoms of the domain
-    detail::Args atoms(3);
-    PL_put_nil(atoms[0]);
-    term_t text = PL_new_term_ref();
-    for (auto r = readings->rbegin(); r != readings->rend(); ++r) {
-        detail::put_string(text, *r);
-        if (!PL_cons_list(atoms[0], text, atoms[0])) throw PrologError("cannot build a list");
-    }
-    detail::put_atom(atoms[1], domain.module());
-    static predicate_t read = detail::predicate("golem_embedding", "golem_read_atoms", 3);
+    std::optional<detail::Call> atoms;
     try {
-        detail::call_det(read, atoms.base(), "reading sensed atoms");
+        atoms.emplace("golem_read_atoms", std::initializer_list<detail::In>{detail::In::texts(*readings), detail::In::atom(domain.module())});
     } catch (const ProgramError& e) {
         throw ExogenousError(std::string("sensed values: ") + e.what());
     }
     // The fictitious actions that explain the difference
-    detail::Args a(5);
-    detail::put_term(a[0], situation.term());
-    if (!PL_put_term(a[1], atoms[2]) || !PL_put_term(a[2], observed[1]))
-        throw PrologError("cannot pass sensed values to Prolog");
-    detail::put_term(a[4], situation.context());
-    static predicate_t explain = detail::predicate("golem_embedding", "golem_discrepancies", 5);
-    detail::call_det(explain, a.base(), "comparing sensed values with the model");
-    return Program::from_term(domain, detail::record(a[3]), ProgramRole::Exogenous);
+    const detail::Call explain("golem_discrepancies",
+                               {situation.term(), detail::In::ref(atoms->out()), observed, situation.context()});
+    return Program::from_term(domain, detail::record(explain.out()), ProgramRole::Exogenous);
 }
 
 }  // namespace golem

@@ -134,5 +134,125 @@ Term record(term_t t) {
     return Term(std::make_shared<const Term::Record>(r));
 }
 
+In::In(const Term& term) : put_([term](term_t t) { put_term(t, term); }) {}
+
+In In::atom(std::string_view name) {
+    return In([name = std::string(name)](term_t t) { put_atom(t, name); });
+}
+
+In In::text(std::string_view text) {
+    return In([text = std::string(text)](term_t t) { put_string(t, text); });
+}
+
+In In::integer(long long value) {
+    return In([value](term_t t) {
+        if (!PL_put_int64(t, static_cast<int64_t>(value))) throw PrologError("cannot pass an integer to Prolog");
+    });
+}
+
+In In::real(double value) {
+    return In([value](term_t t) {
+        if (!PL_put_float(t, value)) throw PrologError("cannot pass a number to Prolog");
+    });
+}
+
+namespace {
+/// A Prolog list of the inputs, built from its end.
+void put_list(term_t t, const std::vector<In>& elements) {
+    PL_put_nil(t);
+    term_t element = PL_new_term_ref();
+    for (auto e = elements.rbegin(); e != elements.rend(); ++e) {
+        e->put(element);
+        if (!PL_cons_list(t, element, t)) throw PrologError("cannot build a Prolog list");
+    }
+}
+}  // namespace
+
+In In::terms(const std::vector<Term>& list) {
+    return In([list](term_t t) { put_list(t, std::vector<In>(list.begin(), list.end())); });
+}
+
+In In::texts(const std::vector<std::string>& list) {
+    return In([list](term_t t) {
+        std::vector<In> elements;
+        for (const auto& s : list) elements.push_back(In::text(s));
+        put_list(t, elements);
+    });
+}
+
+In In::list(std::vector<In> elements) {
+    return In([elements = std::move(elements)](term_t t) { put_list(t, elements); });
+}
+
+In In::compound(const std::string& name, std::vector<In> arguments) {
+    return In([name, arguments = std::move(arguments)](term_t t) {
+        const term_t args = PL_new_term_refs(static_cast<int>(arguments.size()));
+        for (std::size_t i = 0; i < arguments.size(); ++i) arguments[i].put(args + static_cast<term_t>(i));
+        if (!PL_cons_functor_v(t, PL_new_functor(PL_new_atom(name.c_str()), arguments.size()), args))
+            throw PrologError("cannot build a compound term");
+    });
+}
+
+In In::ref(term_t ref) {
+    return In([ref](term_t t) {
+        if (!PL_put_term(t, ref)) throw PrologError("cannot pass a term to Prolog");
+    });
+}
+
+In In::options(std::initializer_list<std::pair<const char*, In>> options) {
+    std::vector<std::pair<std::string, In>> kept(options.begin(), options.end());
+    return In([kept](term_t t) {
+        std::vector<In> elements;
+        for (const auto& [name, value] : kept)
+            elements.push_back(In([name = name, value = value](term_t option) {
+                term_t v = PL_new_term_ref();
+                value.put(v);
+                if (!PL_cons_functor(option, PL_new_functor(PL_new_atom(name.c_str()), 1), v))
+                    throw PrologError("cannot build an option");
+            }));
+        put_list(t, elements);
+    });
+}
+
+Call::Started::Started() { Runtime::instance(); }
+
+Call::Call(const char* name, std::initializer_list<In> inputs, int outputs, Determinism determinism)
+    : base_(PL_new_term_refs(static_cast<int>(inputs.size()) + outputs)), inputs_(static_cast<int>(inputs.size())) {
+    if (base_ == 0) throw PrologError("cannot create Prolog term references");
+    int i = 0;
+    for (const auto& in : inputs) in.put(base_ + static_cast<term_t>(i++));
+    const predicate_t pred = PL_predicate(name, inputs_ + outputs, "golem_embedding");
+    succeeded_ = call_once(pred, base_);
+    if (!succeeded_ && determinism == Determinism::Det)
+        throw PrologError(std::string("internal error: golem_embedding:") + name + " failed");
+}
+
+term_t field(term_t dict, const char* key) {
+    term_t value = PL_new_term_ref();
+    const atom_t k = PL_new_atom(key);
+    const bool found = PL_get_dict_key(k, dict, value) != 0;
+    PL_unregister_atom(k);
+    if (!found) throw PrologError(std::string("internal error: the embedding's answer has no field ") + key);
+    return value;
+}
+
+std::string atom_of(term_t t) {
+    atom_t a = 0;
+    if (!PL_get_atom(t, &a)) throw PrologError("internal error: the embedding answered " + writeq(t) + ", not an atom");
+    return PL_atom_chars(a);
+}
+
+std::vector<Term> records(term_t list) {
+    std::vector<Term> out;
+    for_each_element(list, [&](term_t e) { out.push_back(record(e)); });
+    return out;
+}
+
+std::vector<std::string> writeqs(term_t list) {
+    std::vector<std::string> out;
+    for_each_element(list, [&](term_t e) { out.push_back(writeq(e)); });
+    return out;
+}
+
 }  // namespace detail
 }  // namespace golem

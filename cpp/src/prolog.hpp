@@ -6,8 +6,11 @@
 
 #include <SWI-Prolog.h>
 
+#include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "golem/term.hpp"
 
@@ -76,6 +79,70 @@ std::string text_of(term_t t);
 std::string writeq(term_t t);
 /// A record of the term, for keeping it after the frame.
 Term record(term_t t);
+
+/// An input argument of a Call: a recorded term, an atom, a string, a
+/// number, a list of terms, or an option list [name(value), ...].
+class In {
+public:
+    In(const Term& term);  // NOLINT(google-explicit-constructor): terms are the usual input
+    static In atom(std::string_view name);
+    static In text(std::string_view text);
+    static In integer(long long value);
+    static In real(double value);
+    static In terms(const std::vector<Term>& list);
+    static In texts(const std::vector<std::string>& list);
+    static In list(std::vector<In> elements);
+    static In compound(const std::string& name, std::vector<In> arguments);
+    /// A term reference that lives longer than the Call it is given to
+    /// (the output of an enclosing Call).
+    static In ref(term_t t);
+    static In options(std::initializer_list<std::pair<const char*, In>> options);
+    void put(term_t t) const { put_(t); }
+
+private:
+    explicit In(std::function<void(term_t)> put) : put_(std::move(put)) {}
+    std::function<void(term_t)> put_;
+};
+
+/// Whether a Call's goal must succeed (Det: failure is an internal
+/// PrologError naming the predicate) or may fail (Semidet: see
+/// succeeded()).
+enum class Determinism { Det, Semidet };
+
+/// One call of golem_embedding:Name/(inputs + outputs) in a frame of its
+/// own: the inputs are its first arguments, the outputs follow.  The
+/// outputs can be read while the Call lives; Prolog's exceptions become
+/// golem exceptions.
+class Call {
+public:
+    Call(const char* name, std::initializer_list<In> inputs, int outputs = 1,
+         Determinism determinism = Determinism::Det);
+    Call(const Call&) = delete;
+    Call& operator=(const Call&) = delete;
+
+    bool succeeded() const noexcept { return succeeded_; }
+    /// Output i (0 is the first output).
+    term_t out(int i = 0) const { return base_ + static_cast<term_t>(inputs_ + i); }
+
+private:
+    struct Started {
+        Started();  // Prolog runs before the frame opens
+    };
+    Started started_;
+    Frame frame_;
+    term_t base_;
+    int inputs_;
+    bool succeeded_;
+};
+
+/// The value of `key` in the dict `dict` (a PrologError when it has none).
+term_t field(term_t dict, const char* key);
+/// An atom's name (an internal PrologError for anything else).
+std::string atom_of(term_t t);
+/// Records of the elements of a proper list.
+std::vector<Term> records(term_t list);
+/// The elements of a proper list as writeq writes them.
+std::vector<std::string> writeqs(term_t list);
 /// The elements of a proper list, one term reference each, in order.
 template <typename F>
 void for_each_element(term_t list, F&& f) {

@@ -2,46 +2,65 @@
 
 namespace golem {
 
-const char* to_string(Status status) noexcept {
-    switch (status) {
-        case Status::Running: return "running";
-        case Status::Completed: return "completed";
-        case Status::Stuck: return "stuck";
-        case Status::Unrecoverable: return "unrecoverable";
-        case Status::Stopped: return "stopped";
-        case Status::Failed: return "error";
-    }
-    return "error";
+namespace {
+
+/// One enum's names, in both directions.
+template <typename Enum>
+struct Name {
+    Enum value;
+    const char* name;
+};
+
+constexpr Name<Status> kStatus[] = {{Status::Running, "running"},     {Status::Completed, "completed"},
+                                    {Status::Stuck, "stuck"},         {Status::Unrecoverable, "unrecoverable"},
+                                    {Status::Stopped, "stopped"},     {Status::Failed, "failed"}};
+constexpr Name<Mode> kMode[] = {{Mode::Cautious, "cautious"}, {Mode::Brave, "brave"}};
+constexpr Name<Evaluator> kEvaluator[] = {{Evaluator::Native, "native"}, {Evaluator::Regression, "regression"}};
+constexpr Name<ExogenousOutcome> kOutcome[] = {{ExogenousOutcome::None, "none"},
+                                               {ExogenousOutcome::Irrelevant, "irrelevant"},
+                                               {ExogenousOutcome::Recovered, "recovered"},
+                                               {ExogenousOutcome::Unrecoverable, "unrecoverable"},
+                                               {ExogenousOutcome::Impossible, "impossible"}};
+constexpr Name<Recovery> kRecovery[] = {
+    {Recovery::Fast, "fast"}, {Recovery::Reference, "reference"}, {Recovery::UndoFirst, "undo-first"}};
+constexpr Name<Lookahead> kLookahead[] = {{Lookahead::Complete, "complete"}, {Lookahead::Reference, "reference"}};
+
+template <typename Enum, std::size_t N>
+const char* name_of(const Name<Enum> (&table)[N], Enum value) noexcept {
+    for (const auto& entry : table)
+        if (entry.value == value) return entry.name;
+    return table[0].name;
 }
 
-const char* to_string(Mode mode) noexcept { return mode == Mode::Brave ? "brave" : "cautious"; }
-
-const char* to_string(Evaluator evaluator) noexcept {
-    return evaluator == Evaluator::Native ? "native" : "regression";
+template <typename Enum, std::size_t N>
+std::optional<Enum> value_of(const Name<Enum> (&table)[N], std::string_view name) {
+    for (const auto& entry : table)
+        if (name == entry.name) return entry.value;
+    return std::nullopt;
 }
 
-const char* to_string(ExogenousOutcome outcome) noexcept {
-    switch (outcome) {
-        case ExogenousOutcome::None: return "none";
-        case ExogenousOutcome::Irrelevant: return "irrelevant";
-        case ExogenousOutcome::Recovered: return "recovered";
-        case ExogenousOutcome::Unrecoverable: return "unrecoverable";
-        case ExogenousOutcome::Impossible: return "impossible";
-    }
-    return "none";
-}
+}  // namespace
 
-const char* to_string(Recovery recovery) noexcept {
-    switch (recovery) {
-        case Recovery::Fast: return "fast";
-        case Recovery::Reference: return "reference";
-        case Recovery::UndoFirst: return "undo-first";
-    }
-    return "fast";
-}
+const char* to_string(Status status) noexcept { return name_of(kStatus, status); }
+const char* to_string(Mode mode) noexcept { return name_of(kMode, mode); }
+const char* to_string(Evaluator evaluator) noexcept { return name_of(kEvaluator, evaluator); }
+const char* to_string(ExogenousOutcome outcome) noexcept { return name_of(kOutcome, outcome); }
+const char* to_string(Recovery recovery) noexcept { return name_of(kRecovery, recovery); }
+const char* to_string(Lookahead lookahead) noexcept { return name_of(kLookahead, lookahead); }
 
-const char* to_string(Lookahead lookahead) noexcept {
-    return lookahead == Lookahead::Complete ? "complete" : "reference";
+template <>
+std::optional<Status> from_string<Status>(std::string_view name) { return value_of(kStatus, name); }
+template <>
+std::optional<Mode> from_string<Mode>(std::string_view name) { return value_of(kMode, name); }
+template <>
+std::optional<Evaluator> from_string<Evaluator>(std::string_view name) { return value_of(kEvaluator, name); }
+template <>
+std::optional<ExogenousOutcome> from_string<ExogenousOutcome>(std::string_view name) {
+    return value_of(kOutcome, name);
 }
+template <>
+std::optional<Recovery> from_string<Recovery>(std::string_view name) { return value_of(kRecovery, name); }
+template <>
+std::optional<Lookahead> from_string<Lookahead>(std::string_view name) { return value_of(kLookahead, name); }
 
 }  // namespace golem

@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "golem/monitor.hpp"
+#include "options_json.hpp"
 
 namespace golem {
 
@@ -73,18 +74,11 @@ void TextTrace::on_end(const Outcome& outcome) {
 }
 
 void JsonlTrace::on_start(const Monitor& monitor) {
-    json event{{"event", "start"},
-               {"domain", domain_name_},
-               {"mode", to_string(monitor.options().mode)},
-               {"evaluator", to_string(monitor.options().evaluator)},
-               {"program", monitor.initial_program().to_string()},
-               {"max_recovery", monitor.options().max_recovery},
-               {"recovery", to_string(monitor.options().recovery)},
-               {"lookahead", to_string(monitor.options().lookahead)},
-               {"recovery_nodes", monitor.options().recovery_nodes},
-               {"recovery_seconds", monitor.options().recovery_seconds},
-               {"lookahead_inferences", monitor.options().lookahead_inferences},
-               {"domain_file", monitor.domain().file().string()}};
+    json event = detail::options_json(monitor.options());
+    event.update({{"event", "start"},
+                  {"domain", domain_name_},
+                  {"program", monitor.initial_program().to_string()},
+                  {"domain_file", monitor.domain().file().string()}});
     if (!source_.empty()) event["exogenous_source"] = source_;
     emit(out_, event);
 }

@@ -1,13 +1,18 @@
-/*  golem_embedding: what the C++ runtime calls (DESIGN.md, "One
-    monitored step").
+/*  golem_embedding: what the C++ runtime calls (docs/design.md, "A
+    monitored step" and "The C++/Prolog boundary").
 
     The C++ side drives a monitored execution one TransEM step at a
     time, because between the Trans step and the monitor it performs the
     action in the world and asks its exogenous source what happened.
-    golem_step/4 is the committed Trans step of the on-line interpreter
-    (brave or cautious), golem_monitor/5 the monitor for a given
+    golem_step/5 is the committed Trans step of the on-line interpreter
+    (brave or cautious), golem_monitor/6 the monitor for a given
     exogenous program; together they are transEM/5 of golem_monitor.
-    Results are tagged terms that the C++ side maps to enums.
+
+    Every predicate here takes its inputs first and its outputs last (the
+    C++ helper detail::Call relies on that).  The step and the monitor
+    answer with dicts whose keys are documented below, never with the
+    semantics' own terms, and every message a user reads is written here
+    in Prolog.
 */
 :- module(golem_embedding,
           [ golem_load_domain/3,      % +File, +Module, -Warnings
@@ -16,23 +21,24 @@
             golem_default_program/2,  % +Module, -Prog
             golem_make_context/2,     % +Options, -Ctx
             golem_initial_situation/2,% +Ctx, -S0
-            golem_step/6,             % +Prog, +S, +Witness0, -Result, -Witness, +Ctx
-            golem_monitor/7,          % +Exo, +Prog, +S, +Witness0, -Result, -Witness, +Ctx
-            golem_situation_actions/3,% +S, -Actions, +Ctx
-            golem_situation_term/3,   % +S, -Term, +Ctx
+            golem_step/5,             % +Prog, +S, +Witness0, +Ctx, -Step
+            golem_monitor/6,          % +Exo, +Prog, +S, +Witness0, +Ctx, -Report
+            golem_situation_actions/3,% +S, +Ctx, -Actions
+            golem_situation_term/3,   % +S, +Ctx, -Term
             golem_program_text/2,     % +Prog, -String
             golem_program_writeq/2,   % +Prog, -String
             golem_holds_text/3,       % +Text, +S, +Ctx
             golem_error_message/2,    % +Exception, -String
             golem_error_info/5,       % +Exception, -Kind, -File, -Line, -Msg
             golem_sequence_programs/2,% +Programs, -Prog
-            golem_possible_actions/4, % +S, +Role, -Actions, +Ctx
-            golem_successor/4,        % +S, +Action, -S1, +Ctx
+            golem_possible_actions/4, % +S, +Role, +Ctx, -Actions
+            golem_successor/4,        % +S, +Action, +Ctx, -S1
             golem_primitive_fluents/2,% +Module, -Fluents
             golem_read_atoms/3,       % +Texts, +Module, -Atoms
-            golem_discrepancies/5,    % +S, +Sensed, +Observed, -Prog, +Ctx
-            golem_fluent_atoms/5,     % +Name, +Arity, +S, -Atoms, +Ctx
-            golem_native_problem/2    % +Module, -Problem
+            golem_discrepancies/5,    % +S, +Sensed, +Observed, +Ctx, -Prog
+            golem_fluent_atoms/5,     % +Name, +Arity, +S, +Ctx, -Atoms
+            golem_native_problem/2,   % +Module, -Problem
+            golem_garbage_collect_atoms/0
           ]).
 
 :- use_module(syntax).
@@ -73,47 +79,85 @@ golem_make_context(Options, Ctx) :-
 golem_initial_situation(Ctx, S0) :-
     initial_situation(S0, Ctx).
 
-%!  golem_step(+Prog, +S, +Witness0, -Result, -Witness, +Ctx) is det.
+%!  golem_step(+Prog, +S, +Witness0, +Ctx, -Step) is det.
 %
-%   Result is final (Prog may terminate in S: the on-line run is over),
-%   stuck (no step the interpreter may commit to), or
-%   step(Kind, Prog1, S1) with Kind action(A) or test.  Witness0 is what
-%   the previous step or monitor left for this one (none at first), and
-%   Witness what this step leaves for the next (see golem_lookahead).
-golem_step(Prog, S, Witness0, Result, Witness, Ctx) :-
+%   The committed step of the on-line interpreter from (Prog, S).  Step is
+%   a dict with key result, one of
+%     - final: Prog may terminate in S; the run is over.  message.
+%     - stuck: no step the interpreter may commit to.  message.
+%     - step: kind (action or test), action (the action, or none),
+%       program and situation (the configuration after the step), and
+%       witness (what the next step may reuse; see golem_lookahead).
+%   Witness0 is what the previous step or monitor left (none at first).
+golem_step(Prog, S, Witness0, Ctx, Step) :-
     (   final(Prog, S, Ctx)
-    ->  Result = final,
-        Witness = none
+    ->  Step = _{result: final, message: "the program terminated"}
     ;   online_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
-    ->  step_kind(S1, S, Kind, Ctx),
-        Result = step(Kind, Prog1, S1)
-    ;   Result = stuck,
-        Witness = none
+    ->  (   last_action(S1, S, A, Ctx)
+        ->  Kind = action, Action = A
+        ;   Kind = test, Action = none
+        ),
+        Step = _{result: step, kind: Kind, action: Action, program: Prog1, situation: S1, witness: Witness}
+    ;   ctx_mode(Ctx, Mode),
+        stuck_message(Mode, Message),
+        Step = _{result: stuck, message: Message}
     ).
 
+stuck_message(cautious, "no step of the program leads to a terminating execution").
+stuck_message(brave, "no step of the program is possible (the brave interpreter reached a dead end)").
 
-step_kind(S1, S, Kind, Ctx) :-
-    (   last_action(S1, S, A, Ctx)
-    ->  Kind = action(A)
-    ;   Kind = test
-    ).
-
-%!  golem_monitor(+Exo, +Prog, +S, +Witness0, -Result, -Witness, +Ctx) is det.
+%!  golem_monitor(+Exo, +Prog, +S, +Witness0, +Ctx, -Report) is det.
 %
-%   Result is monitored(Outcome, Prog1, S1, ExoActions): the outcome of
-%   monitor_exogenous/6, the configuration to resume in (Prog1 and S1
-%   unbound when there is none), and the actions Exo performed.  Witness
-%   is what the next step may reuse: the step's own (Witness0) when
-%   nothing happened, the relevance check's after an irrelevant
-%   disturbance, otherwise none.
-golem_monitor(Exo, Prog, S, Witness0, monitored(Outcome, Prog1, S1, ExoActions), Witness, Ctx) :-
+%   The monitor for exogenous program Exo after a step that left
+%   (Prog, S).  Report is a dict:
+%     - outcome: none, irrelevant, recovered, unrecoverable or impossible
+%       (monitor_exogenous/6)
+%     - actions: the actions Exo performed (a list)
+%     - program, situation: the configuration to resume in (after an
+%       unrecoverable disturbance: the program that can no longer
+%       terminate, and the situation the disturbance led to)
+%     - plan (a list of actions) and shortest (true, or false for an
+%       undo plan): the recovery, when recovered
+%     - reason: why Exo is impossible or unrecoverable (a string; "")
+%     - message: how the run ends, when unrecoverable (a string; "")
+%     - witness: what the next step may reuse: Witness0 when nothing
+%       happened, the relevance check's after an irrelevant disturbance,
+%       otherwise none.
+golem_monitor(Exo, Prog, S, Witness0, Ctx, Report) :-
     monitor_exogenous(Exo, Prog, S, Outcome, Witness1, Ctx),
     (   Outcome == no_exogenous
     ->  Witness = Witness0
     ;   Witness = Witness1
     ),
-    exogenous_actions(Outcome, S, ExoActions, Ctx),
-    ignore(outcome_configuration(Outcome, Prog, S, Prog1, S1)).
+    exogenous_actions(Outcome, S, Actions, Ctx),
+    outcome_report(Outcome, Exo, Prog, S, Report0),
+    Report = Report0.put(_{actions: Actions, witness: Witness}).
+
+outcome_report(no_exogenous, _, Prog, S,
+               _{outcome: none, program: Prog, situation: S, plan: [], shortest: true, reason: "", message: ""}).
+outcome_report(irrelevant(S1), _, Prog, _,
+               _{outcome: irrelevant, program: Prog, situation: S1, plan: [], shortest: true, reason: "", message: ""}).
+outcome_report(recovered(S1, Plan, Prog1, Shortest), _, _, _,
+               _{outcome: recovered, program: Prog1, situation: S1, plan: Plan, shortest: Shortest, reason: "",
+                 message: ""}).
+outcome_report(impossible(Why), _, Prog, S,
+               _{outcome: impossible, program: Prog, situation: S, plan: [], shortest: true, reason: Why, message: ""}).
+outcome_report(unrecoverable(S1, Why), Exo, Prog, _,
+               _{outcome: unrecoverable, program: Prog, situation: S1, plan: [], shortest: true, reason: Reason,
+                 message: Message}) :-
+    unrecoverable_reason(Why, Reason),
+    program_writeq(Exo, ExoText),
+    format(string(Message), "after the exogenous program ~w the program can no longer terminate, and ~w",
+           [ExoText, Reason]).
+
+%   Why a recovery found no plan: bound(N) or budget(nodes|seconds, Limit).
+unrecoverable_reason(bound(N), Reason) :-
+    format(string(Reason), "no recovery plan of at most ~d actions repairs it", [N]).
+unrecoverable_reason(budget(nodes, Limit), Reason) :-
+    format(string(Reason), "the recovery search stopped at its node budget of ~d situations tested before finding a plan",
+           [Limit]).
+unrecoverable_reason(budget(seconds, Limit), Reason) :-
+    format(string(Reason), "the recovery search stopped at its time budget of ~w s before finding a plan", [Limit]).
 
 exogenous_actions(Outcome, S, Actions, Ctx) :-
     (   outcome_situation(Outcome, S1)
@@ -127,10 +171,10 @@ outcome_situation(irrelevant(S1), S1).
 outcome_situation(recovered(S1, _, _, _), S1).
 outcome_situation(unrecoverable(S1, _), S1).
 
-golem_situation_actions(S, Actions, Ctx) :-
+golem_situation_actions(S, Ctx, Actions) :-
     situation_actions(S, Actions, Ctx).
 
-golem_situation_term(S, Term, Ctx) :-
+golem_situation_term(S, Ctx, Term) :-
     situation_term(S, Term, Ctx).
 
 golem_program_text(Prog, String) :-
@@ -179,19 +223,19 @@ golem_holds_text(Text, S, Ctx) :-
 golem_sequence_programs(Programs, Prog) :-
     sequence_program(Programs, Prog).
 
-%!  golem_possible_actions(+S, +Role, -Actions, +Ctx) is det.
+%!  golem_possible_actions(+S, +Role, +Ctx, -Actions) is det.
 %
 %   The ground actions of Role (robot or exogenous) possible in S, in
 %   the domain's order, each once.
-golem_possible_actions(S, Role, Actions, Ctx) :-
+golem_possible_actions(S, Role, Ctx, Actions) :-
     ctx_domain(Ctx, Domain),
     findall(A, ( domain_action(Domain, Role, A), ground(A), possible(A, S, Ctx) ), Actions0),
     list_to_set(Actions0, Actions).
 
-%!  golem_successor(+S, +Action, -S1, +Ctx) is semidet.
+%!  golem_successor(+S, +Action, +Ctx, -S1) is semidet.
 %
 %   S1 = do(Action, S), when Action is possible in S.
-golem_successor(S, A, S1, Ctx) :-
+golem_successor(S, A, Ctx, S1) :-
     once(possible(A, S, Ctx)),
     successor(A, S, S1, Ctx).
 
@@ -216,19 +260,19 @@ read_fluent_atom(Module, Text, Atom) :-
         throw(error(golem_error(program, Msg), _))
     ).
 
-%!  golem_discrepancies(+S, +Sensed, +Observed, -Prog, +Ctx) is det.
+%!  golem_discrepancies(+S, +Sensed, +Observed, +Ctx, -Prog) is det.
 %
 %   Prog is the exogenous program of fictitious actions that explains the
 %   difference between the model in S and the Sensed atoms on the
 %   Observed fluents (noOp when they agree).
-golem_discrepancies(S, Sensed, Observed, Prog, Ctx) :-
+golem_discrepancies(S, Sensed, Observed, Ctx, Prog) :-
     discrepancy_actions(S, Sensed, Observed, Actions, Ctx),
     sequence_program(Actions, Prog).
 
-%!  golem_fluent_atoms(+Name, +Arity, +S, -Atoms, +Ctx) is det.
+%!  golem_fluent_atoms(+Name, +Arity, +S, +Ctx, -Atoms) is det.
 %
 %   The atoms of fluent Name/Arity true in S, in the axioms' order.
-golem_fluent_atoms(Name, Arity, S, Atoms, Ctx) :-
+golem_fluent_atoms(Name, Arity, S, Ctx, Atoms) :-
     functor(Pattern, Name, Arity),
     findall(Pattern, holds(Pattern, S, Ctx), Atoms).
 
@@ -237,3 +281,10 @@ golem_fluent_atoms(Name, Arity, S, Atoms, Ctx) :-
 %   Why the native evaluator cannot run Module; fails when it can.
 golem_native_problem(Module, Problem) :-
     progression_problem(Module, Problem).
+
+%!  golem_garbage_collect_atoms is det.
+%
+%   Reclaims unreferenced atoms, and with them native situations nothing
+%   holds (for golem::native_store_statistics()).
+golem_garbage_collect_atoms :-
+    garbage_collect_atoms.

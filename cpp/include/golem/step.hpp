@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "golem/program.hpp"
@@ -101,6 +102,12 @@ struct Outcome {
 };
 
 /// "completed", "stuck", ... as in the JSONL trace.
+/// The value `name` denotes, for each enum above (the names to_string
+/// prints: "cautious", "undo-first", "failed"), or nothing when it names
+/// none.  One table per enum gives both directions.
+template <typename Enum>
+std::optional<Enum> from_string(std::string_view name);
+
 const char* to_string(Status status) noexcept;
 const char* to_string(Mode mode) noexcept;
 const char* to_string(Evaluator evaluator) noexcept;
