@@ -30,7 +30,7 @@ add_executable(golem_tests
   test_threads.cpp
   test_transitions.cpp)
 target_include_directories(golem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(golem_tests PRIVATE golem::golem Catch2::Catch2 swipl::libswipl nlohmann_json::nlohmann_json)
+target_link_libraries(golem_tests PRIVATE golem::golem golem_internal Catch2::Catch2 swipl::libswipl nlohmann_json::nlohmann_json)
 target_compile_definitions(golem_tests PRIVATE
   GOLEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOLEM_CLI="$<TARGET_FILE:golem-cli>"

@@ -216,15 +216,15 @@ In In::options(std::initializer_list<std::pair<const char*, In>> options) {
 
 Call::Started::Started() { Runtime::instance(); }
 
-Call::Call(const char* name, std::initializer_list<In> inputs, int outputs, Determinism determinism)
+Call::Call(const char* name, std::initializer_list<In> inputs, int outputs, Determinism determinism, const char* module)
     : base_(PL_new_term_refs(static_cast<int>(inputs.size()) + outputs)), inputs_(static_cast<int>(inputs.size())) {
     if (base_ == 0) throw PrologError("cannot create Prolog term references");
     int i = 0;
     for (const auto& in : inputs) in.put(base_ + static_cast<term_t>(i++));
-    const predicate_t pred = PL_predicate(name, inputs_ + outputs, "golem_embedding");
+    const predicate_t pred = PL_predicate(name, inputs_ + outputs, module);
     succeeded_ = call_once(pred, base_);
     if (!succeeded_ && determinism == Determinism::Det)
-        throw PrologError(std::string("internal error: golem_embedding:") + name + " failed");
+        throw PrologError(std::string("internal error: ") + module + ":" + name + " failed");
 }
 
 term_t field(term_t dict, const char* key) {

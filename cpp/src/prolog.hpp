@@ -109,14 +109,15 @@ private:
 /// succeeded()).
 enum class Determinism { Det, Semidet };
 
-/// One call of golem_embedding:Name/(inputs + outputs) in a frame of its
-/// own: the inputs are its first arguments, the outputs follow.  The
-/// outputs can be read while the Call lives; Prolog's exceptions become
-/// golem exceptions.
+/// One call of Module:Name/(inputs + outputs) in a frame of its own
+/// (Module is golem_embedding unless said otherwise: the test support and
+/// golem-bench call their own helper modules): the inputs are its first
+/// arguments, the outputs follow.  The outputs can be read while the Call
+/// lives; Prolog's exceptions become golem exceptions.
 class Call {
 public:
     Call(const char* name, std::initializer_list<In> inputs, int outputs = 1,
-         Determinism determinism = Determinism::Det);
+         Determinism determinism = Determinism::Det, const char* module = "golem_embedding");
     Call(const Call&) = delete;
     Call& operator=(const Call&) = delete;
 

@@ -1,6 +1,6 @@
 # golem-bench: benchmarks that print their numbers (never timed assertions).
 add_executable(golem-bench main.cpp)
-target_link_libraries(golem-bench PRIVATE golem::golem swipl::libswipl)
+target_link_libraries(golem-bench PRIVATE golem::golem golem_internal swipl::libswipl)
 target_compile_definitions(golem-bench PRIVATE
   GOLEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOLEM_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

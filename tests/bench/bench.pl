@@ -58,13 +58,15 @@ bench_query(enumerate, S-Ctx, Reps, Seconds, Answer) :-
     Seconds is T1 - T0,
     findall(X-Y, golem_conditions:holds(on(X, Y), S, Ctx), Answer).
 
-%!  bench_recovery(+Domain, +Disturbance, +Prog, +How, +Bound, -Seconds, -Result) is det.
+%!  bench_recovery(+Domain, +DisturbanceText, +ProgText, +How, +Bound, -Seconds, -Result) is det.
 %
 %   Times one recovery (golem_recovery:recover/5, recovery How) of Prog
 %   from the world the Disturbance actions lead to from s0.  Result is the
 %   plan, none, or timeout (more than 60 s: the reference is stopped by a
 %   time limit, the fast search by its time budget).
-bench_recovery(Domain, Disturbance, Prog, How, Bound, Seconds, Result) :-
+bench_recovery(Domain, DisturbanceText, ProgText, How, Bound, Seconds, Result) :-
+    term_string(Disturbance, DisturbanceText, [module(Domain)]),
+    term_string(Prog, ProgText, [module(Domain)]),
     golem_context:golem_context([domain(Domain), evaluator(native), recovery(How), max_recovery(Bound),
                                  recovery_nodes(0), recovery_seconds(60)], Ctx),
     golem_evaluator:initial_situation(S0, Ctx),

@@ -32,19 +32,18 @@
 
 #include "golem/golem.hpp"
 #include "machine.hpp"
+#include "prolog.hpp"
 
 namespace {
 
 using golem_bench::median;
 using golem_bench::seconds;
 
-struct Frame {
-    fid_t fid = PL_open_foreign_frame();
-    Frame() = default;
-    Frame(const Frame&) = delete;
-    Frame& operator=(const Frame&) = delete;
-    ~Frame() { PL_discard_foreign_frame(fid); }
-};
+using golem::detail::Call;
+using golem::detail::Determinism;
+using golem::detail::In;
+
+constexpr const char* kBench = "golem_bench";  // tests/bench/bench.pl
 
 void check(bool ok, const char* what) {
     if (!ok) {
@@ -53,40 +52,21 @@ void check(bool ok, const char* what) {
     }
 }
 
-bool call(const char* name, int arity, term_t args) {
-    predicate_t p = PL_predicate(name, arity, "golem_bench");
-    qid_t q = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_NODEBUG, p, args);
-    const int ok = PL_next_solution(q);
-    if (!ok && PL_exception(q)) {
-        char* s = nullptr;
-        if (PL_get_chars(PL_exception(q), &s, CVT_WRITEQ | BUF_STACK)) std::cerr << "Prolog: " << s << "\n";
-    }
-    PL_cut_query(q);
-    return ok != 0;
+double seconds_of(term_t t) {
+    double s = 0;
+    check(PL_get_float(t, &s) != 0, "seconds");
+    return s;
 }
 
-void load_helpers() {
-    golem::Runtime::instance();
-    Frame frame;
-    term_t a = PL_new_term_refs(1);
-    check(PL_put_atom_chars(a, GOLEM_BENCH_DIR "/bench.pl") != 0, "path");
-    predicate_t use_module = PL_predicate("use_module", 1, "user");
-    qid_t q = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_NODEBUG, use_module, a);
-    check(PL_next_solution(q) != 0, "loading bench.pl");
-    PL_close_query(q);
-}
+void load_helpers() { Call("use_module", {In::atom(GOLEM_BENCH_DIR "/bench.pl")}, 0, Determinism::Det, "user"); }
 
 /// Median seconds per query over batches.
 double query_time(term_t situation, const char* kind, long reps, int batches) {
     std::vector<double> per_query;
     for (int b = 0; b < batches; ++b) {
-        Frame frame;
-        term_t a = PL_new_term_refs(5);
-        check(PL_put_atom_chars(a, kind) && PL_put_term(a + 1, situation) && PL_put_int64(a + 2, reps), "args");
-        check(call("bench_query", 5, a), "bench_query");
-        double s = 0;
-        check(PL_get_float(a + 3, &s) != 0, "seconds");
-        per_query.push_back(s / static_cast<double>(reps));
+        const Call timed("bench_query", {In::atom(kind), In::ref(situation), In::integer(reps)}, 2, Determinism::Det,
+                         kBench);
+        per_query.push_back(seconds_of(timed.out(0)) / static_cast<double>(reps));
     }
     return median(per_query);
 }
@@ -98,27 +78,20 @@ void queries(const golem::Domain& blocks, bool smoke) {
               << std::setw(9) << "ratio" << '\n';
     const std::vector<long> lengths = smoke ? std::vector<long>{10, 100} : std::vector<long>{10, 100, 1000, 10000};
     for (long length : lengths) {
-        Frame frame;
-        term_t a = PL_new_term_refs(4);
-        check(PL_put_atom_chars(a, blocks.module().c_str()) && PL_put_integer(a + 1, 7) && PL_put_int64(a + 2, length),
-              "args");
-        check(call("bench_history", 4, a), "bench_history");
-        term_t native = PL_new_term_refs(4);
-        term_t regression = PL_new_term_refs(4);
-        check(PL_put_atom_chars(native, blocks.module().c_str()) && PL_put_atom_chars(native + 1, "native") &&
-                  PL_put_term(native + 2, a + 3),
-              "args");
-        check(PL_put_atom_chars(regression, blocks.module().c_str()) && PL_put_atom_chars(regression + 1, "regression") &&
-                  PL_put_term(regression + 2, a + 3),
-              "args");
-        check(call("bench_situation", 4, native) && call("bench_situation", 4, regression), "bench_situation");
+        const Call history("bench_history", {In::atom(blocks.module()), In::integer(7), In::integer(length)}, 1,
+                           Determinism::Det, kBench);
+        const Call native("bench_situation", {In::atom(blocks.module()), In::atom("native"), In::ref(history.out())}, 1,
+                          Determinism::Det, kBench);
+        const Call regression("bench_situation",
+                              {In::atom(blocks.module()), In::atom("regression"), In::ref(history.out())}, 1,
+                              Determinism::Det, kBench);
         // repetitions: about 0.05 s a batch on this kind of machine
         const long native_reps = smoke ? 100 : 20000;
         const long regression_reps = smoke ? 10 : std::max(1L, 2000000L / (length * length / 10 + 100));
-        const double ng = query_time(native + 3, "ground", native_reps, 5);
-        const double rg = query_time(regression + 3, "ground", regression_reps, 5);
-        const double ne = query_time(native + 3, "enumerate", native_reps / 10, 5);
-        const double re = query_time(regression + 3, "enumerate", std::max(1L, regression_reps / 10), 5);
+        const double ng = query_time(native.out(), "ground", native_reps, 5);
+        const double rg = query_time(regression.out(), "ground", regression_reps, 5);
+        const double ne = query_time(native.out(), "enumerate", native_reps / 10, 5);
+        const double re = query_time(regression.out(), "enumerate", std::max(1L, regression_reps / 10), 5);
         std::cout << std::fixed << std::setprecision(2) << std::setw(8) << length << std::setw(16) << ng * 1e6
                   << std::setw(18) << rg * 1e6 << std::setw(8) << std::setprecision(0) << rg / ng << "x"
                   << std::setprecision(2) << std::setw(16) << ne * 1e6 << std::setw(18) << re * 1e6 << std::setw(8)
@@ -260,33 +233,14 @@ RecoveryTime time_recovery(const golem::Domain& d, std::size_t k, const char* ho
     std::string disturbance = "[";
     for (std::size_t i = 0; i < k; ++i) disturbance += (i ? "," : "") + std::string(tower[i]);
     disturbance += "]";
-    const std::string goal = "golem_bench:bench_recovery(" + d.module() + ", " + disturbance +
-                             ", (move(o2,m2) : pi(b3, ?(r(b3)) : move(b3, o2))), " + how + ", 5, T, P)";
     const auto before = golem::native_store_statistics(true);
-    Frame frame;
-    term_t t = PL_new_term_ref();
-    term_t vars = PL_new_term_ref();
-    check(PL_chars_to_term(("(" + goal + ", V = T-P)").c_str(), t) != 0, "recovery goal");
-    (void)vars;
-    predicate_t call1 = PL_predicate("call", 1, "user");
-    qid_t q = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_NODEBUG, call1, t);
-    check(PL_next_solution(q) != 0, "bench_recovery");
-    // T-P is the last argument of the conjunction's second goal
-    term_t second = PL_new_term_ref();
-    term_t eq = PL_new_term_ref();
-    term_t pair = PL_new_term_ref();
-    term_t seconds_t = PL_new_term_ref();
-    term_t plan_t = PL_new_term_ref();
-    check(PL_get_arg(2, t, second) && PL_get_arg(2, second, pair) && PL_get_arg(1, pair, seconds_t) &&
-              PL_get_arg(2, pair, plan_t),
-          "result");
-    (void)eq;
+    const Call timed("bench_recovery",
+                     {In::atom(d.module()), In::text(disturbance), In::text("move(o2,m2) : pi(b3, ?(r(b3)) : move(b3, o2))"),
+                      In::atom(how), In::integer(5)},
+                     2, Determinism::Det, kBench);
     RecoveryTime r;
-    check(PL_get_float(seconds_t, &r.seconds) != 0, "seconds");
-    char* plan = nullptr;
-    check(PL_get_chars(plan_t, &plan, CVT_WRITEQ | BUF_STACK) != 0, "plan");
-    r.plan = plan;
-    PL_close_query(q);
+    r.seconds = seconds_of(timed.out(0));
+    r.plan = golem::detail::writeq(timed.out(1));
     r.situations = golem::native_store_statistics(false).created_nodes - before.created_nodes;
     return r;
 }
@@ -342,15 +296,10 @@ void recoveries(bool smoke) {
 
 /// One off-line Do of `program` (seconds, timed inside Prolog).
 double offline_seconds(const golem::Domain& domain, const std::string& program, golem::Evaluator evaluator) {
-    Frame frame;
-    term_t a = PL_new_term_refs(4);
-    check(PL_put_atom_chars(a, domain.module().c_str()) && PL_put_string_chars(a + 1, program.c_str()) &&
-              PL_put_atom_chars(a + 2, evaluator == golem::Evaluator::Native ? "native" : "regression"),
-          "arguments");
-    check(call("bench_offline", 4, a), "bench_offline");
-    double s = 0;
-    check(PL_get_float(a + 3, &s) != 0, "seconds");
-    return s;
+    const Call timed("bench_offline",
+                     {In::atom(domain.module()), In::text(program), In::atom(golem::to_string(evaluator))}, 1,
+                     Determinism::Det, kBench);
+    return seconds_of(timed.out());
 }
 
 /// A whole cautious run of `program` without disturbances (seconds).
