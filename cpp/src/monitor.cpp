@@ -1,7 +1,9 @@
 #include "golem/monitor.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <csignal>
+#include <mutex>
 
 #include "golem/error.hpp"
 #include "golem/runtime.hpp"
@@ -51,30 +53,71 @@ detail::In witness_input(const Term& witness) {
 
 }  // namespace
 
-Monitor::Monitor(Program program, MonitorOptions options)
-    : initial_program_(program),
-      program_(std::move(program)),
-      options_(options),
-      context_(make_context(program_.domain(), options_)),
-      situation_(initial_situation(context_)),
-      source_(std::make_shared<NoExogenous>()),
-      executor_(std::make_shared<SimulatedExecutor>()) {
-    if (program_.role() != ProgramRole::Robot) throw UsageError("a monitor runs a robot program, not an exogenous one");
+/// What a Monitor holds; private, so that the header shows the API alone.
+struct Monitor::Impl {
+    Impl(Monitor& self, Program program, MonitorOptions options)
+        : self(self),
+          initial_program(program),
+          program(std::move(program)),
+          options(options),
+          context(make_context(this->program.domain(), this->options)),
+          situation(initial_situation(context)),
+          source(std::make_shared<NoExogenous>()),
+          executor(std::make_shared<SimulatedExecutor>()) {}
+
+    StepResult step();
+    StepResult take_step();
+    StepResult finish(Status status, std::string message, StepResult result);
+    std::string stop_reason();
+    Outcome outcome() const { return Outcome{status, steps, program, situation, message}; }
+
+    Monitor& self;  // for the observers' on_start
+    Program initial_program;
+    Program program;
+    MonitorOptions options;
+    Term context;
+    Situation situation;
+    Term witness;  // what the next step may reuse of the last search (golem_lookahead); empty: none
+    std::shared_ptr<ExogenousSource> source;
+    std::shared_ptr<ActionExecutor> executor;
+    std::vector<std::shared_ptr<Observer>> observers;
+    Status status = Status::Running;
+    std::string message;
+    std::size_t steps = 0;
+    bool started = false;
+    std::atomic<bool> stop_requested{false};
+    std::atomic<int> stepping_thread{-1};  // Prolog thread of a step in progress
+    std::mutex stop_mutex;                  // guards stop_reason and the interruption
+    std::string stop_reason_text;
+};
+
+Monitor::Monitor(Program program, MonitorOptions options) {
+    if (program.role() != ProgramRole::Robot) throw UsageError("a monitor runs a robot program, not an exogenous one");
+    impl_ = std::make_unique<Impl>(*this, std::move(program), options);
 }
 
 Monitor::~Monitor() = default;
 
 void Monitor::set_exogenous_source(std::shared_ptr<ExogenousSource> source) {
-    source_ = source ? std::move(source) : std::make_shared<NoExogenous>();
+    impl_->source = source ? std::move(source) : std::make_shared<NoExogenous>();
 }
 
 void Monitor::set_executor(std::shared_ptr<ActionExecutor> executor) {
-    executor_ = executor ? std::move(executor) : std::make_shared<SimulatedExecutor>();
+    impl_->executor = executor ? std::move(executor) : std::make_shared<SimulatedExecutor>();
 }
 
 void Monitor::add_observer(std::shared_ptr<Observer> observer) {
-    if (observer) observers_.push_back(std::move(observer));
+    if (observer) impl_->observers.push_back(std::move(observer));
 }
+
+const Domain& Monitor::domain() const noexcept { return impl_->program.domain(); }
+const MonitorOptions& Monitor::options() const noexcept { return impl_->options; }
+const Program& Monitor::initial_program() const noexcept { return impl_->initial_program; }
+const Program& Monitor::program() const noexcept { return impl_->program; }
+const Situation& Monitor::situation() const noexcept { return impl_->situation; }
+Status Monitor::status() const noexcept { return impl_->status; }
+std::size_t Monitor::steps() const noexcept { return impl_->steps; }
+Outcome Monitor::outcome() const { return impl_->outcome(); }
 
 namespace {
 
@@ -83,29 +126,30 @@ namespace {
 /// point in the stepping thread).
 constexpr int kStopSignal = SIGUSR2;
 
-/// The monitor whose step this thread is running, if any.
-thread_local Monitor* stepping_monitor = nullptr;
+/// The stop flag of the monitor whose step this thread is running, if any.
+thread_local const std::atomic<bool>* stepping_stop_flag = nullptr;
 
-/// Marks this thread as running a step of `m` for as long as it lives.
+/// Marks this thread as running a step of the monitor with stop flag
+/// `stop` for as long as it lives.
 struct SteppingScope {
-    explicit SteppingScope(Monitor* m) { stepping_monitor = m; }
-    ~SteppingScope() { stepping_monitor = nullptr; }
+    explicit SteppingScope(const std::atomic<bool>* stop) { stepping_stop_flag = stop; }
+    ~SteppingScope() { stepping_stop_flag = nullptr; }
     SteppingScope(const SteppingScope&) = delete;
     SteppingScope& operator=(const SteppingScope&) = delete;
 };
 
-}  // namespace
-
 /// Runs in the stepping thread at a safe point: turns the stop request
 /// into a Prolog exception that unwinds the step's search.
 void interrupt_handler(int) {
-    Monitor* m = stepping_monitor;
-    if (m == nullptr || !m->stop_requested_.load()) return;
+    const std::atomic<bool>* stop = stepping_stop_flag;
+    if (stop == nullptr || !stop->load()) return;
     term_t ex = PL_new_term_ref();
     if (PL_unify_term(ex, PL_FUNCTOR_CHARS, "error", 2, PL_FUNCTOR_CHARS, "golem_error", 2, PL_ATOM,
                       PL_new_atom("interrupted"), PL_CHARS, "stopped on request", PL_VARIABLE))
         PL_raise_exception(ex);
 }
+
+}  // namespace
 
 namespace detail {
 void install_interrupt_handler() {
@@ -117,52 +161,54 @@ void install_interrupt_handler() {
 }  // namespace detail
 
 void Monitor::request_stop(const std::string& reason) {
-    std::lock_guard<std::mutex> lock(stop_mutex_);
-    stop_reason_ = reason;
-    stop_requested_.store(true);
-    const int thread = stepping_thread_.load();
+    Impl& m = *impl_;
+    std::lock_guard<std::mutex> lock(m.stop_mutex);
+    m.stop_reason_text = reason;
+    m.stop_requested.store(true);
+    const int thread = m.stepping_thread.load();
     if (thread > 0) PL_thread_raise(thread, kStopSignal);
 }
 
 void Monitor::assign(Program next) {
-    if (status_ == Status::Running && started_)
+    Impl& m = *impl_;
+    if (m.status == Status::Running && m.started)
         throw UsageError("Monitor::assign: the current program is still running");
     if (next.role() != ProgramRole::Robot) throw UsageError("a monitor runs a robot program, not an exogenous one");
-    if (next.domain() != program_.domain()) throw UsageError("Monitor::assign: the program is of another domain");
-    program_ = std::move(next);
-    witness_ = Term();
-    status_ = Status::Running;
-    message_.clear();
-    stop_requested_.store(false);
+    if (next.domain() != m.program.domain()) throw UsageError("Monitor::assign: the program is of another domain");
+    m.program = std::move(next);
+    m.witness = Term();
+    m.status = Status::Running;
+    m.message.clear();
+    m.stop_requested.store(false);
 }
 
-Outcome Monitor::outcome() const { return Outcome{status_, steps_, program_, situation_, message_}; }
-
-StepResult Monitor::finish(Status status, std::string message, StepResult result) {
-    status_ = status;
-    message_ = std::move(message);
-    result.status = status;
-    result.message = message_;
+StepResult Monitor::Impl::finish(Status end_status, std::string end_message, StepResult result) {
+    status = end_status;
+    message = std::move(end_message);
+    result.status = end_status;
+    result.message = message;
     const Outcome end = outcome();
-    for (const auto& observer : observers_) observer->on_end(end);
+    for (const auto& observer : observers) observer->on_end(end);
     return result;
 }
 
-std::string Monitor::stop_reason() {
-    std::lock_guard<std::mutex> lock(stop_mutex_);
-    return stop_reason_.empty() ? "stopped on request" : stop_reason_;
+std::string Monitor::Impl::stop_reason() {
+    std::lock_guard<std::mutex> lock(stop_mutex);
+    return stop_reason_text.empty() ? "stopped on request" : stop_reason_text;
 }
 
-StepResult Monitor::step() {
-    if (status_ != Status::Running) return StepResult{status_, std::nullopt, std::nullopt, message_};
-    if (stop_requested_.load()) return finish(Status::Stopped, stop_reason(), {});
+StepResult Monitor::step() { return impl_->step(); }
+
+StepResult Monitor::Impl::step() {
+    if (status != Status::Running) return StepResult{status, std::nullopt, std::nullopt, message};
+    if (stop_requested.load()) return finish(Status::Stopped, stop_reason(), {});
     Runtime::instance();
-    if (!started_) {
-        started_ = true;
-        for (const auto& observer : observers_) observer->on_start(*this);
+    if (!started) {
+        started = true;
+        for (const auto& observer : observers) observer->on_start(self);
     }
-    SteppingScope scope(this);
-    stepping_thread_.store(PL_thread_self());
+    SteppingScope scope(&stop_requested);
+    stepping_thread.store(PL_thread_self());
     struct Done {
         std::atomic<int>& thread;
         std::mutex& mutex;
@@ -170,53 +216,53 @@ StepResult Monitor::step() {
             std::lock_guard<std::mutex> lock(mutex);  // no interruption is raised after this
             thread.store(-1);
         }
-    } done{stepping_thread_, stop_mutex_};
+    } done{stepping_thread, stop_mutex};
     try {
         return take_step();
     } catch (const Interrupted&) {
         return finish(Status::Stopped, stop_reason(), {});
     } catch (const Error& e) {
-        if (stop_requested_.load()) return finish(Status::Stopped, stop_reason(), {});
+        if (stop_requested.load()) return finish(Status::Stopped, stop_reason(), {});
         finish(Status::Failed, e.what(), {});
         throw;
     }
 }
 
-StepResult Monitor::take_step() {
-    const Domain& domain = program_.domain();
+StepResult Monitor::Impl::take_step() {
+    const Domain& domain = program.domain();
     using detail::field;
-    const detail::Call stepped("golem_step", {program_.term(), situation_.term(), witness_input(witness_), context_});
+    const detail::Call stepped("golem_step", {program.term(), situation.term(), witness_input(witness), context});
     const term_t answer = stepped.out();
-    witness_ = Term();
+    witness = Term();
     const std::string result = detail::atom_of(field(answer, "result"));
     if (result == "final") return finish(Status::Completed, detail::text_of(field(answer, "message")), {});
     if (result == "stuck") return finish(Status::Stuck, detail::text_of(field(answer, "message")), {});
 
     const bool is_action = detail::atom_of(field(answer, "kind")) == "action";
-    Step step{++steps_,
+    Step step{++steps,
               is_action ? StepKind::Action : StepKind::Test,
               std::nullopt,
               Program(domain, detail::record(field(answer, "program")), ProgramRole::Robot),
-              Situation(detail::record(field(answer, "situation")), context_)};
+              Situation(detail::record(field(answer, "situation")), context)};
     if (is_action) step.action = detail::record(field(answer, "action"));
     const Term step_witness = detail::record(field(answer, "witness"));
 
     StepResult out{Status::Running, step, std::nullopt, {}};
     if (step.action) {
-        const ExecutionResult done = executor_->execute(*step.action, situation_, step.situation);
+        const ExecutionResult done = executor->execute(*step.action, situation, step.situation);
         if (!done.ok) {
-            program_ = step.program;
-            situation_ = step.situation;
-            for (const auto& observer : observers_) observer->on_step(step);
+            program = step.program;
+            situation = step.situation;
+            for (const auto& observer : observers) observer->on_step(step);
             return finish(Status::Failed, "the executor could not perform " + step.action->to_string() +
                                               (done.message.empty() ? "" : ": " + done.message), out);
         }
     }
-    for (const auto& observer : observers_) observer->on_step(step);
+    for (const auto& observer : observers) observer->on_step(step);
 
-    const Program exogenous = source_->next(domain, step.situation, step.number);
+    const Program exogenous = source->next(domain, step.situation, step.number);
     const detail::Call monitored("golem_monitor", {exogenous.term(), step.program.term(), step.situation.term(),
-                                                   detail::In(step_witness), context_});
+                                                   detail::In(step_witness), context});
     const term_t report_dict = monitored.out();
     const std::string outcome_name = detail::atom_of(field(report_dict, "outcome"));
     const auto parsed_outcome = from_string<ExogenousOutcome>(outcome_name);
@@ -227,17 +273,17 @@ StepResult Monitor::take_step() {
                            detail::records(field(report_dict, "actions")),
                            detail::records(field(report_dict, "plan")),
                            Program(domain, detail::record(field(report_dict, "program")), ProgramRole::Robot),
-                           Situation(detail::record(field(report_dict, "situation")), context_),
+                           Situation(detail::record(field(report_dict, "situation")), context),
                            detail::atom_of(field(report_dict, "shortest")) == "true",
                            detail::text_of(field(report_dict, "reason"))};
-    witness_ = detail::record(field(report_dict, "witness"));
-    program_ = report.next_program;
-    situation_ = report.next_situation;
+    witness = detail::record(field(report_dict, "witness"));
+    program = report.next_program;
+    situation = report.next_situation;
     out.exogenous = report;
 
-    for (const auto& observer : observers_) observer->on_exogenous(step, report);
+    for (const auto& observer : observers) observer->on_exogenous(step, report);
     if (outcome == ExogenousOutcome::Recovered)
-        for (const auto& observer : observers_) observer->on_recovery(step, report);
+        for (const auto& observer : observers) observer->on_recovery(step, report);
     if (outcome == ExogenousOutcome::Unrecoverable)
         return finish(Status::Unrecoverable, detail::text_of(field(report_dict, "message")), out);
     return out;

@@ -2,10 +2,8 @@
 // stepped from C++ (Sections 4.1 and 4.2).
 #pragma once
 
-#include <atomic>
 #include <cstddef>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <optional>
 #include <vector>
@@ -70,42 +68,22 @@ public:
     /// the outcome's message.
     void request_stop(const std::string& reason = "stopped on request");
 
-    const Domain& domain() const noexcept { return program_.domain(); }
-    const MonitorOptions& options() const noexcept { return options_; }
+    const Domain& domain() const noexcept;
+    const MonitorOptions& options() const noexcept;
     /// The program given to the constructor.
-    const Program& initial_program() const noexcept { return initial_program_; }
+    const Program& initial_program() const noexcept;
     /// The program that remains.
-    const Program& program() const noexcept { return program_; }
+    const Program& program() const noexcept;
     /// The situation the robot believes it is in.
-    const Situation& situation() const noexcept { return situation_; }
-    Status status() const noexcept { return status_; }
-    std::size_t steps() const noexcept { return steps_; }
+    const Situation& situation() const noexcept;
+    Status status() const noexcept;
+    std::size_t steps() const noexcept;
     /// The outcome so far (status Running while the run goes on).
     Outcome outcome() const;
 
 private:
-    StepResult finish(Status status, std::string message, StepResult result);
-    std::string stop_reason();
-    StepResult take_step();
-
-    Program initial_program_;
-    Program program_;
-    MonitorOptions options_;
-    Term context_;
-    Situation situation_;
-    Term witness_;  // what the next step may reuse of the last search (golem_lookahead); empty: none
-    std::shared_ptr<ExogenousSource> source_;
-    std::shared_ptr<ActionExecutor> executor_;
-    std::vector<std::shared_ptr<Observer>> observers_;
-    Status status_ = Status::Running;
-    std::string message_;
-    std::size_t steps_ = 0;
-    bool started_ = false;
-    std::atomic<bool> stop_requested_{false};
-    std::atomic<int> stepping_thread_{-1};  // Prolog thread of a step in progress
-    std::mutex stop_mutex_;                  // guards stop_reason_ and the interruption
-    std::string stop_reason_;
-    friend void interrupt_handler(int);
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace golem
