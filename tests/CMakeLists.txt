@@ -27,6 +27,7 @@ add_executable(golem_tests
   test_recovery_search.cpp
   test_random_adversary.cpp
   test_stepping.cpp
+  test_term.cpp
   test_threads.cpp
   test_transitions.cpp)
 target_include_directories(golem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

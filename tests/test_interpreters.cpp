@@ -18,7 +18,7 @@ TEST_CASE("the brave interpreter commits to makeParis and reaches a dead end", "
     const golem::Outcome outcome = monitor.run();
     CHECK(outcome.status == golem::Status::Stuck);
     // s1 is the base; i1, r1 and a1 go on it; there is no p to finish "paris"
-    CHECK_TERMS(blocks, outcome.situation.actions(), {"move(i1,s1)", "move(r1,i1)", "move(a1,r1)"});
+    CHECK_TERMS(blocks, golem_test::texts(outcome.situation.actions()), {"move(i1,s1)", "move(r1,i1)", "move(a1,r1)"});
     CHECK_TERM(blocks, outcome.program.to_string(), "(nil : pi(b4, ?(p(b4)) : move(b4, a1))) : ?(goal)");
 }
 
@@ -30,7 +30,7 @@ TEST_CASE("the cautious interpreter looks ahead and builds rome", "[online]") {
     golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"));
     const golem::Outcome outcome = monitor.run();
     CHECK(outcome.status == golem::Status::Completed);
-    CHECK_TERMS(blocks, outcome.situation.actions(), {"move(m1,e1)", "move(o1,m1)", "move(r1,o1)"});
+    CHECK_TERMS(blocks, golem_test::texts(outcome.situation.actions()), {"move(m1,e1)", "move(o1,m1)", "move(r1,o1)"});
     CHECK(outcome.situation.holds("spellsRome"));
     CHECK_FALSE(outcome.situation.holds("spellsParis"));
 }

@@ -41,7 +41,7 @@ TEST_CASE("an exogenous program that does not matter causes no recovery", "[moni
     CHECK_FALSE(r.exogenous->relevant());
     CHECK(r.exogenous->plan.empty());
     CHECK(r.exogenous->next_program == r.step->program);
-    CHECK_TERMS(blocks, r.exogenous->next_situation.actions(), {"move(n,m1)"});
+    CHECK_TERMS(blocks, golem_test::texts(r.exogenous->next_situation.actions()), {"move(n,m1)"});
 }
 
 TEST_CASE("an exogenous program that blocks every completion is repaired by the shortest plan", "[monitor]") {
@@ -70,7 +70,7 @@ TEST_CASE("a disturbance that no plan within the bound repairs is unrecoverable"
     CHECK(r.exogenous->outcome == golem::ExogenousOutcome::Unrecoverable);
     CHECK(r.exogenous->relevant());
     CHECK(r.message.find("at most 1 action") != std::string::npos);
-    CHECK_TERMS(blocks, r.exogenous->next_situation.actions(), {"move(n,e1)", "move(f,n)"});
+    CHECK_TERMS(blocks, golem_test::texts(r.exogenous->next_situation.actions()), {"move(n,e1)", "move(f,n)"});
 }
 
 TEST_CASE("an exogenous program that cannot happen is ignored and leaves the model as it was", "[monitor]") {

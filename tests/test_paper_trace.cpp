@@ -130,7 +130,7 @@ TEST_CASE("Section 5.2 trace through the C++ API", "[paper]") {
     CHECK(recorder->outcomes[3] == golem::ExogenousOutcome::None);
 
     CHECK(outcome.status == golem::Status::Completed);
-    CHECK_TERMS(blocks, outcome.situation.actions(), kFinalSituation);
+    CHECK_TERMS(blocks, golem_test::texts(outcome.situation.actions()), kFinalSituation);
     CHECK(outcome.situation.holds("spellsRome"));
     CHECK(outcome.situation.holds("ontable(e1) & on(m2,e1) & on(o2,m2) & on(r1,o2) & clear(r1)"));
 }

@@ -105,7 +105,7 @@ TEST_CASE("the complete lookahead answers where depth-first search never returns
     golem::Monitor monitor(program, quick);
     const golem::Outcome outcome = monitor.run();
     CHECK(outcome.status == golem::Status::Completed);
-    CHECK(outcome.situation.actions() == std::vector<std::string>{"a", "a"});
+    CHECK(golem_test::texts(outcome.situation.actions()) == std::vector<std::string>{"a", "a"});
     // and it is still the listing's answer where the listing answers
     golem::MonitorOptions reference;
     reference.lookahead = golem::Lookahead::Reference;

@@ -25,7 +25,7 @@ namespace {
 /// Domains loaded so far, by absolute path: a file is loaded once.
 struct Registry {
     std::mutex mutex;
-    std::map<fs::path, std::shared_ptr<const Domain::Data>> loaded;
+    std::map<fs::path, Domain> loaded;
     std::size_t count = 0;
 };
 
@@ -66,7 +66,7 @@ Domain Domain::load(const fs::path& file) {
 
     Registry& reg = registry();
     std::lock_guard<std::mutex> lock(reg.mutex);
-    if (auto found = reg.loaded.find(path); found != reg.loaded.end()) return Domain(found->second);
+    if (auto found = reg.loaded.find(path); found != reg.loaded.end()) return found->second;
 
     auto data = std::make_shared<Data>();
     data->file = path;
@@ -84,8 +84,9 @@ Domain Domain::load(const fs::path& file) {
                                      "; this domain runs with the regression evaluator only");
         }
     }
-    reg.loaded.emplace(path, data);
-    return Domain(std::move(data));
+    const Domain domain(std::move(data));
+    reg.loaded.emplace(path, domain);
+    return domain;
 }
 
 const fs::path& Domain::file() const noexcept { return data_->file; }

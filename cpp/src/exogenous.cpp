@@ -1,5 +1,7 @@
 #include "golem/exogenous.hpp"
 
+#include <mutex>
+
 #include <fstream>
 #include <istream>
 #include <ostream>
@@ -47,9 +49,17 @@ Program ScriptedExogenous::next(const Domain& domain, const Situation&, std::siz
     return programs_[next_++];
 }
 
+struct QueueExogenous::Pending {
+    mutable std::mutex mutex;
+    std::vector<Program> programs;
+};
+
+QueueExogenous::QueueExogenous() : pending_(std::make_unique<Pending>()) {}
+QueueExogenous::~QueueExogenous() = default;
+
 void QueueExogenous::push(Program program) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    pending_.push_back(std::move(program));
+    std::lock_guard<std::mutex> lock(pending_->mutex);
+    pending_->programs.push_back(std::move(program));
 }
 
 void QueueExogenous::push(const Domain& domain, std::string_view text) {
@@ -57,15 +67,15 @@ void QueueExogenous::push(const Domain& domain, std::string_view text) {
 }
 
 std::size_t QueueExogenous::pending() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return pending_.size();
+    std::lock_guard<std::mutex> lock(pending_->mutex);
+    return pending_->programs.size();
 }
 
 Program QueueExogenous::next(const Domain& domain, const Situation&, std::size_t) {
     std::vector<Program> taken;
     {
-        std::lock_guard<std::mutex> lock(mutex_);
-        taken.swap(pending_);
+        std::lock_guard<std::mutex> lock(pending_->mutex);
+        taken.swap(pending_->programs);
     }
     return Program::sequence(domain, taken);
 }

@@ -43,12 +43,12 @@ Term make_context(const Domain& domain, const MonitorOptions& options) {
 }
 
 Situation initial_situation(const Term& context) {
-    return Situation(detail::record(detail::Call("golem_initial_situation", {context}).out()), context);
+    return detail::Access::situation(detail::record(detail::Call("golem_initial_situation", {context}).out()), context);
 }
 
 /// The witness a step passes on, or none.
 detail::In witness_input(const Term& witness) {
-    return witness.record() ? detail::In(witness) : detail::In::atom("none");
+    return detail::Access::empty(witness) ? detail::In::atom("none") : detail::In(witness);
 }
 
 }  // namespace
@@ -77,7 +77,7 @@ struct Monitor::Impl {
     MonitorOptions options;
     Term context;
     Situation situation;
-    Term witness;  // what the next step may reuse of the last search (golem_lookahead); empty: none
+    Term witness = detail::Access::none();  // what the next step may reuse (golem_lookahead); empty: none
     std::shared_ptr<ExogenousSource> source;
     std::shared_ptr<ActionExecutor> executor;
     std::vector<std::shared_ptr<Observer>> observers;
@@ -176,7 +176,7 @@ void Monitor::assign(Program next) {
     if (next.role() != ProgramRole::Robot) throw UsageError("a monitor runs a robot program, not an exogenous one");
     if (next.domain() != m.program.domain()) throw UsageError("Monitor::assign: the program is of another domain");
     m.program = std::move(next);
-    m.witness = Term();
+    m.witness = detail::Access::none();
     m.status = Status::Running;
     m.message.clear();
     m.stop_requested.store(false);
@@ -231,9 +231,9 @@ StepResult Monitor::Impl::step() {
 StepResult Monitor::Impl::take_step() {
     const Domain& domain = program.domain();
     using detail::field;
-    const detail::Call stepped("golem_step", {program.term(), situation.term(), witness_input(witness), context});
+    const detail::Call stepped("golem_step", {program.term(), detail::Access::term(situation), witness_input(witness), context});
     const term_t answer = stepped.out();
-    witness = Term();
+    witness = detail::Access::none();
     const std::string result = detail::atom_of(field(answer, "result"));
     if (result == "final") return finish(Status::Completed, detail::text_of(field(answer, "message")), {});
     if (result == "stuck") return finish(Status::Stuck, detail::text_of(field(answer, "message")), {});
@@ -242,8 +242,8 @@ StepResult Monitor::Impl::take_step() {
     Step step{++steps,
               is_action ? StepKind::Action : StepKind::Test,
               std::nullopt,
-              Program(domain, detail::record(field(answer, "program")), ProgramRole::Robot),
-              Situation(detail::record(field(answer, "situation")), context)};
+              detail::Access::program(domain, detail::record(field(answer, "program")), ProgramRole::Robot),
+              detail::Access::situation(detail::record(field(answer, "situation")), context)};
     if (is_action) step.action = detail::record(field(answer, "action"));
     const Term step_witness = detail::record(field(answer, "witness"));
 
@@ -261,7 +261,7 @@ StepResult Monitor::Impl::take_step() {
     for (const auto& observer : observers) observer->on_step(step);
 
     const Program exogenous = source->next(domain, step.situation, step.number);
-    const detail::Call monitored("golem_monitor", {exogenous.term(), step.program.term(), step.situation.term(),
+    const detail::Call monitored("golem_monitor", {exogenous.term(), step.program.term(), detail::Access::term(step.situation),
                                                    detail::In(step_witness), context});
     const term_t report_dict = monitored.out();
     const std::string outcome_name = detail::atom_of(field(report_dict, "outcome"));
@@ -272,8 +272,8 @@ StepResult Monitor::Impl::take_step() {
                            outcome,
                            detail::records(field(report_dict, "actions")),
                            detail::records(field(report_dict, "plan")),
-                           Program(domain, detail::record(field(report_dict, "program")), ProgramRole::Robot),
-                           Situation(detail::record(field(report_dict, "situation")), context),
+                           detail::Access::program(domain, detail::record(field(report_dict, "program")), ProgramRole::Robot),
+                           detail::Access::situation(detail::record(field(report_dict, "situation")), context),
                            detail::atom_of(field(report_dict, "shortest")) == "true",
                            detail::text_of(field(report_dict, "reason"))};
     witness = detail::record(field(report_dict, "witness"));

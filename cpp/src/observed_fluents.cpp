@@ -1,5 +1,6 @@
 #include "golem/observed_fluents.hpp"
 
+#include <mutex>
 #include <optional>
 
 #include "golem/error.hpp"
@@ -21,13 +22,21 @@ std::pair<std::string, std::size_t> indicator(const std::string& text) {
 
 }  // namespace
 
-ObservedFluents::ObservedFluents(std::vector<std::string> fluents, Sensor sensor) : sensor_(std::move(sensor)) {
+struct ObservedFluents::Reported {
+    std::mutex mutex;
+    std::optional<std::vector<std::string>> readings;
+};
+
+ObservedFluents::~ObservedFluents() = default;
+
+ObservedFluents::ObservedFluents(std::vector<std::string> fluents, Sensor sensor)
+    : sensor_(std::move(sensor)), reported_(std::make_unique<Reported>()) {
     for (const auto& f : fluents) fluents_.push_back(indicator(f));
 }
 
 void ObservedFluents::report(std::vector<std::string> true_atoms) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    reported_ = std::move(true_atoms);
+    std::lock_guard<std::mutex> lock(reported_->mutex);
+    reported_->readings = std::move(true_atoms);
 }
 
 Program ObservedFluents::next(const Domain& domain, const Situation& situation, std::size_t) {
@@ -35,8 +44,8 @@ Program ObservedFluents::next(const Domain& domain, const Situation& situation, 
     if (sensor_) {
         readings = sensor_();
     } else {
-        std::lock_guard<std::mutex> lock(mutex_);
-        readings.swap(reported_);
+        std::lock_guard<std::mutex> lock(reported_->mutex);
+        readings.swap(reported_->readings);
     }
     if (!readings) return Program::no_op(domain);
 
@@ -56,7 +65,7 @@ Program ObservedFluents::next(const Domain& domain, const Situation& situation, 
     }
     // The fictitious actions that explain the difference
     const detail::Call explain("golem_discrepancies",
-                               {situation.term(), detail::In::ref(atoms->out()), observed, situation.context()});
+                               {detail::Access::term(situation), detail::In::ref(atoms->out()), observed, detail::Access::context(situation)});
     return Program::from_term(domain, detail::record(explain.out()), ProgramRole::Exogenous);
 }
 

@@ -6,7 +6,7 @@ namespace golem::detail {
 
 using json = nlohmann::json;
 
-json options_json(const MonitorOptions& options) {
+nlohmann::ordered_json options_json(const MonitorOptions& options) {
     return {{"mode", to_string(options.mode)},
             {"evaluator", to_string(options.evaluator)},
             {"max_recovery", options.max_recovery},

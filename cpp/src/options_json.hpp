@@ -11,8 +11,9 @@
 
 namespace golem::detail {
 
-/// The options' fields of a start event.
-nlohmann::json options_json(const MonitorOptions& options);
+/// The options' fields of a start event, in the order the event writes
+/// them.
+nlohmann::ordered_json options_json(const MonitorOptions& options);
 
 /// The options a start event records, `defaults` for the fields it does
 /// not have.  Throws golem::Error naming `where` and the field when a

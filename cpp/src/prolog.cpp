@@ -63,7 +63,7 @@ std::size_t fetch_size(term_t t) {
 
 /// Throws the golem exception for a recorded Prolog exception.
 [[noreturn]] void throw_recorded_exception(record_t recorded) {
-    auto guard = std::make_unique<Term::Record>(recorded);  // erased on every path
+    const Term guard = Access::term(recorded);  // erased on every path
     Frame frame;
     Args a(5);
     PL_recorded(recorded, a[0]);
@@ -114,7 +114,7 @@ void put_atom(term_t t, std::string_view name) {
 }
 
 void put_term(term_t t, const Term& term) {
-    if (!PL_recorded(term.record()->handle, t)) throw PrologError("cannot restore a recorded term");
+    if (!PL_recorded(Access::handle(term), t)) throw PrologError("cannot restore a recorded term");
 }
 
 std::string text_of(term_t t) { return fetch_text(t); }
@@ -131,7 +131,7 @@ std::string writeq(term_t t) {
 Term record(term_t t) {
     record_t r = PL_record(t);
     if (r == nullptr) throw PrologError("cannot record a Prolog term");
-    return Term(std::make_shared<const Term::Record>(r));
+    return Access::term(r);
 }
 
 In::In(const Term& term) : put_([term](term_t t) { put_term(t, term); }) {}

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "golem/program.hpp"
+#include "golem/situation.hpp"
 #include "golem/term.hpp"
 
 namespace golem {
@@ -25,6 +27,22 @@ struct Term::Record {
 };
 
 namespace detail {
+
+/// The library's way into the private parts of its public classes
+/// (records behind terms, the evaluator's representation behind
+/// situations, programs made from checked terms).
+struct Access {
+    static Term term(record_t record) { return Term(std::make_shared<const Term::Record>(record)); }
+    static record_t handle(const Term& term) { return term.record_ ? term.record_->handle : nullptr; }
+    static bool empty(const Term& term) { return !term.record_; }
+    static Term none() { return Term(std::shared_ptr<const Term::Record>()); }
+    static Situation situation(Term situation, Term context) { return Situation(std::move(situation), std::move(context)); }
+    static const Term& term(const Situation& s) noexcept { return s.situation_; }
+    static const Term& context(const Situation& s) noexcept { return s.context_; }
+    static Program program(const Domain& domain, Term term, ProgramRole role) {
+        return Program(domain, std::move(term), role);
+    }
+};
 
 /// Attaches a Prolog engine to the calling thread unless it has one
 /// (Runtime::instance() does this too, after starting Prolog).

@@ -9,9 +9,9 @@ using detail::Call;
 using detail::Determinism;
 using detail::In;
 
-std::vector<std::string> Situation::actions() const {
+std::vector<Term> Situation::actions() const {
     const Call list("golem_situation_actions", {situation_, context_});
-    return detail::writeqs(list.out());
+    return detail::records(list.out());
 }
 
 Term Situation::do_term() const {
@@ -40,7 +40,7 @@ std::vector<Term> Situation::possible_actions(Actor actor) const {
 std::optional<Situation> Situation::after(const Term& action) const {
     const Call successor("golem_successor", {situation_, action, context_}, 1, Determinism::Semidet);
     if (!successor.succeeded()) return std::nullopt;
-    return Situation(detail::record(successor.out()), context_);
+    return detail::Access::situation(detail::record(successor.out()), context_);
 }
 
 }  // namespace golem

@@ -20,7 +20,6 @@ json strings(const std::vector<Term>& terms) {
     return list;
 }
 
-json strings(const std::vector<std::string>& texts) { return json(texts); }
 
 void emit(std::ostream& out, const json& event) {
     out << event.dump(-1, ' ', false, json::error_handler_t::replace) << '\n';
@@ -74,11 +73,13 @@ void TextTrace::on_end(const Outcome& outcome) {
 }
 
 void JsonlTrace::on_start(const Monitor& monitor) {
-    json event = detail::options_json(monitor.options());
-    event.update({{"event", "start"},
-                  {"domain", domain_name_},
-                  {"program", monitor.initial_program().to_string()},
-                  {"domain_file", monitor.domain().file().string()}});
+    json event{{"event", "start"}, {"domain", domain_name_}};
+    const json options = detail::options_json(monitor.options());
+    for (const auto& [name, value] : options.items()) {
+        event[name] = value;
+        if (name == "evaluator") event["program"] = monitor.initial_program().to_string();
+    }
+    event["domain_file"] = monitor.domain().file().string();
     if (!source_.empty()) event["exogenous_source"] = source_;
     emit(out_, event);
 }

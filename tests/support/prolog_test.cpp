@@ -32,6 +32,12 @@ void load_helpers() {
 
 std::string source_path(const std::string& relative) { return std::string(GOLEM_SOURCE_DIR) + "/" + relative; }
 
+std::vector<std::string> texts(const std::vector<golem::Term>& terms) {
+    std::vector<std::string> out;
+    for (const auto& t : terms) out.push_back(t.to_string());
+    return out;
+}
+
 golem::Domain blocks() { return golem::Domain::load(source_path("domains/blocks/blocks.pl")); }
 golem::Domain toy() { return golem::Domain::load(source_path("tests/domains/toy.pl")); }
 

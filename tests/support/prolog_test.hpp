@@ -19,6 +19,9 @@ namespace golem_test {
 /// A path under the source tree (e.g. "domains/blocks/blocks.pl").
 std::string source_path(const std::string& relative);
 
+/// Terms as writeq writes them (actions, plans).
+std::vector<std::string> texts(const std::vector<golem::Term>& terms);
+
 /// The blocks world of the paper and the toy domain of the tests.
 golem::Domain blocks();
 golem::Domain toy();

@@ -38,9 +38,8 @@ public:
     friend bool operator==(const Domain& a, const Domain& b) { return a.data_ == b.data_; }
     friend bool operator!=(const Domain& a, const Domain& b) { return !(a == b); }
 
-    struct Data;
-
 private:
+    struct Data;
     explicit Domain(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
     std::shared_ptr<const Data> data_;
 };

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <iosfwd>
-#include <mutex>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -59,6 +59,11 @@ private:
 /// the last call, in order, as one exogenous program.
 class QueueExogenous : public ExogenousSource {
 public:
+    QueueExogenous();
+    ~QueueExogenous() override;
+    QueueExogenous(const QueueExogenous&) = delete;
+    QueueExogenous& operator=(const QueueExogenous&) = delete;
+
     /// Adds an exogenous program (of the monitor's domain).
     void push(Program program);
     /// Reads and adds an exogenous program.  A bad one is refused with an
@@ -70,8 +75,8 @@ public:
     Program next(const Domain& domain, const Situation& situation, std::size_t step_number) override;
 
 private:
-    mutable std::mutex mutex_;
-    std::vector<Program> pending_;
+    struct Pending;  // the programs pushed, under a lock
+    std::unique_ptr<Pending> pending_;
 };
 
 /// The paper's interactive prompt on any stream pair: prints

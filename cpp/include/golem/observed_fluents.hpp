@@ -2,7 +2,7 @@
 #pragma once
 
 #include <functional>
-#include <mutex>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +29,9 @@ public:
     /// asked at each monitor call; without, report() gives the readings.
     /// Throws UsageError for a fluent not written name/arity.
     explicit ObservedFluents(std::vector<std::string> fluents = {}, Sensor sensor = nullptr);
+    ~ObservedFluents() override;
+    ObservedFluents(const ObservedFluents&) = delete;
+    ObservedFluents& operator=(const ObservedFluents&) = delete;
 
     /// Gives the latest readings (thread-safe); they are used at the next
     /// monitor call, and a call with no new readings sees nothing happen.
@@ -41,8 +44,8 @@ public:
 private:
     std::vector<std::pair<std::string, std::size_t>> fluents_;  // name, arity
     Sensor sensor_;
-    std::mutex mutex_;
-    std::optional<std::vector<std::string>> reported_;
+    struct Reported;  // the latest readings, under a lock
+    std::unique_ptr<Reported> reported_;
 };
 
 }  // namespace golem

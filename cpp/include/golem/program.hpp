@@ -55,7 +55,7 @@ public:
 private:
     Program(Domain domain, Term term, ProgramRole role)
         : domain_(std::move(domain)), term_(std::move(term)), role_(role) {}
-    friend class Monitor;
+    friend struct detail::Access;
     Domain domain_;
     Term term_;
     ProgramRole role_;

@@ -13,8 +13,9 @@ namespace golem {
 /// A situation (a history of actions from s0).  Cheap to copy.
 class Situation {
 public:
-    /// The actions from s0 on, oldest first, as writeq writes them.
-    std::vector<std::string> actions() const;
+    /// The actions from s0 on, oldest first (Term::to_string writes one
+    /// as writeq does).
+    std::vector<Term> actions() const;
     /// As the paper prints it: "do(move(i2,o3),do(move(f,n),s0))".
     std::string to_string() const;
     /// The situation as a do(A, S) term.
@@ -36,15 +37,14 @@ public:
     /// possible here.
     std::optional<Situation> after(const Term& action) const;
 
-    /// Internal: the evaluator's representation and its context.
-    Situation(Term situation, Term context) : situation_(std::move(situation)), context_(std::move(context)) {}
-    const Term& term() const noexcept { return situation_; }
-    const Term& context() const noexcept { return context_; }
-
     friend bool operator==(const Situation& a, const Situation& b) { return a.situation_ == b.situation_; }
     friend bool operator!=(const Situation& a, const Situation& b) { return !(a == b); }
 
 private:
+    friend struct detail::Access;
+    // The evaluator's representation of the situation, and the monitor's
+    // context that reads it.
+    Situation(Term situation, Term context) : situation_(std::move(situation)), context_(std::move(context)) {}
     Term situation_;
     Term context_;
 };
