@@ -51,6 +51,7 @@
 :- use_module(progression).
 :- use_module(interpreters, [offline/4]).
 :- use_module(situation_patterns, [history_dependent/1]).
+:- use_module(search_table).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 
@@ -184,8 +185,7 @@ side_by_side(Question, Answer, Ctx) :-
         ->  Identify = history
         ;   Identify = world
         ),
-        setup_call_cleanup(
-            golem_native:golem_native_search_begin([], Search),
+        with_search_table([], Search,
             setup_call_cleanup(
                 ( engine_create(Question-Answer0,
                                 listing(Question, slice(ticks(0), ListingSlice), Answer0, Ctx),
@@ -196,8 +196,7 @@ side_by_side(Question, Answer, Ctx) :-
                                 BreadthFirst)
                 ),
                 race(Listing, BreadthFirst, Winner),
-                ( engine_destroy(Listing), engine_destroy(BreadthFirst) )),
-            golem_native:golem_native_search_end(Search)),
+                ( engine_destroy(Listing), engine_destroy(BreadthFirst) ))),
         winner_answer(Winner, Question, S, Ctx, Answer)
     ;   listing(Question, none, Answer, Ctx)
     ).
@@ -265,7 +264,7 @@ configurations([P-S-First0|Rest], Next, Search, Ctx, First) :-
         Search = search(_, _, _, Tick),
         length(Steps, Made),
         ticks(Made, Tick),
-        foldl(new_configuration(Search, First0), Steps, Next, Next1),
+        foldl(met_configuration(Search, First0), Steps, Next, Next1),
         configurations(Rest, Next1, Search, Ctx, First)
     ).
 
@@ -273,15 +272,14 @@ configurations([P-S-First0|Rest], Next, Search, Ctx, First) :-
 ticks(Made, Tick) :-
     forall(between(0, Made, _), tick(Tick)).
 
-new_configuration(search(Identify, Search, Nodes, _), First0, P-'$golem_sit'(N), Next0, Next) :-
-    configuration_key(Identify, P, '$golem_sit'(N), Key),
-    golem_native:golem_native_search_visit_keyed(Search, N, Key, New),
-    (   New == true
+met_configuration(search(Identify, Search, Nodes, _), First0, P-S, Next0, Next) :-
+    configuration_key(Identify, P, S, Key),
+    (   new_configuration(Search, Key, S)
     ->  (   First0 == none
-        ->  First = P-'$golem_sit'(N)
+        ->  First = P-S
         ;   First = First0
         ),
-        Next = [P-'$golem_sit'(N)-First|Next0],
+        Next = [P-S-First|Next0],
         budget_left(Search, Nodes)
     ;   Next = Next0
     ).
@@ -296,9 +294,7 @@ configuration_key(history, P, S, Key) :-
     format(string(Key), "~w ~w", [Hash, S]).
 
 budget_left(Search, Nodes) :-
-    (   Nodes > 0,
-        golem_native:golem_native_search_count(Search, Count),
-        Count > Nodes
+    (   \+ within_node_budget(Search, Nodes)
     ->  format(string(Message),
                "the complete termination check stopped at its node budget of ~d configurations (the program's off-line search does not end within it)",
                [Nodes]),

@@ -35,6 +35,7 @@
 :- use_module(interpreters).
 :- use_module(lookahead).
 :- use_module(symmetry).
+:- use_module(search_table).
 :- use_module(situation_patterns, [history_dependent/1]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -71,27 +72,18 @@ breadth_first_plan(Prog, S1, Result, Ctx) :-
     ctx_budget(Ctx, budget(Nodes, Seconds, _)),
     program_classes(D, Prog, Classes),
     get_time(Start),
-    setup_call_cleanup(
-        golem_native:golem_native_search_begin(Classes, Search),
-        (   search_actions(Classes, D, Search, Symmetric),
-            levels(1, Bound, [S1-[]], Prog, limits(Nodes, Seconds, Start),
-                   search(Search, Symmetric), Ctx, Result)
-        ),
-        golem_native:golem_native_search_end(Search)).
+    with_search_table(Classes, Search,
+                      (   search_actions(Classes, D, Search, Symmetric),
+                          levels(1, Bound, [S1-[]], Prog, limits(Nodes, Seconds, Start),
+                                 search(Search, Symmetric), Ctx, Result)
+                      )).
 
 %   With interchangeable objects, and only ground primitive actions, the
-%   store filters the actions (see successors/4).  The store keeps a
-%   domain's actions for its later searches with the same classes.
+%   table filters the actions (see successors/4).
 search_actions(Classes, D, Search, Symmetric) :-
     (   Classes == []
     ->  Symmetric = false
-    ;   golem_native:golem_native_search_cached_actions(Search, D)
-    ->  Symmetric = true
-    ;   findall(A, D:primitive_action(A), Actions),
-        ground(Actions)
-    ->  golem_native:golem_native_search_actions(Search, D, Actions),
-        Symmetric = true
-    ;   Symmetric = false
+    ;   table_actions(Search, D, Symmetric)
     ).
 
 levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
@@ -113,10 +105,8 @@ levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
 %   path); Found is continue, or the result.
 expand([], _, _, _, _, Next, Next, continue).
 expand([S-Path|Rest], Prog, Limits, Search, Ctx, Next0, Next, Found) :-
-    S = '$golem_sit'(N),
     Search = search(Table, _),
-    golem_native:golem_native_search_visit(Table, N, New),
-    (   New == false
+    (   \+ new_world(Table, S)
     ->  expand(Rest, Prog, Limits, Search, Ctx, Next0, Next, Found)
     ;   successors(S, Search, Ctx, Actions),
         try_actions(Actions, S, Path, Prog, Limits, Search, Ctx, Next0, Next1, Found0),
@@ -149,9 +139,7 @@ possible_action(candidate(A), S, Ctx, A) :-
 
 %   Counts the situation about to be tested against the budgets.
 over_budget(limits(Nodes, Seconds, Start), search(Table, _), Over) :-
-    golem_native:golem_native_search_tick(Table, Count),
-    (   Nodes > 0,
-        Count > Nodes
+    (   \+ within_node_budget(Table, Nodes)
     ->  Over = budget(nodes, Nodes)
     ;   Seconds > 0,
         get_time(Now),
@@ -170,8 +158,7 @@ over_budget(limits(Nodes, Seconds, Start), search(Table, _), Over) :-
 %   its precondition holds only repeats a world already tested.)
 successors(S, search(Table, Symmetric), Ctx, Actions) :-
     (   Symmetric == true
-    ->  S = '$golem_sit'(N),
-        golem_native:golem_native_search_candidates(Table, N, Candidates),
+    ->  candidate_actions(Table, S, Candidates),
         maplist(tagged(candidate), Candidates, Actions)
     ;   ctx_domain(Ctx, D),
         findall(possible(A), ( D:primitive_action(A), possible(A, S, Ctx) ), Actions)

@@ -175,12 +175,10 @@ public:
                 return true;
             }
         bucket.push_back(std::move(flat));
-        ++count_;
         *is_new = true;
         return true;
     }
 
-    std::size_t count() const { return count_; }
 
     /// Counts one situation tested; how many so far.
     std::size_t tick() { return ++ticks_; }
@@ -408,7 +406,6 @@ private:
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::unordered_map<std::string, std::uint64_t> compounds_;
     std::unordered_map<std::size_t, std::vector<std::vector<std::uint64_t>>> seen_;
-    std::size_t count_ = 0;
     std::size_t ticks_ = 0;
     std::shared_ptr<const ActionTable> actions_;
 };
@@ -523,15 +520,9 @@ foreign_t pl_search_candidates(term_t search, term_t node, term_t actions) {
     return search_and_node(search, node, &t, &n) && t->candidates(n, actions);
 }
 
-/// golem_native_search_count(+Search, -Count): distinct worlds seen.
-foreign_t pl_search_count(term_t search, term_t count) {
-    SearchTable* t = table(search);
-    if (t == nullptr) return internal::raise("no such search");
-    return PL_unify_int64(count, static_cast<int64_t>(t->count()));
-}
-
-/// golem_native_search_tick(+Search, -Count): counts one situation tested
-/// (for the node budget); Count is how many so far.
+/// golem_native_search_tick(+Search, -Count): counts one thing examined
+/// (the node budget of either search: golem_search_table); Count is how
+/// many so far.
 foreign_t pl_search_tick(term_t search, term_t count) {
     SearchTable* t = table(search);
     if (t == nullptr) return internal::raise("no such search");
@@ -568,7 +559,6 @@ void register_predicates_of_search() {
         {"golem_native_search_cached_actions", 2, reinterpret_cast<pl_function_t>(pl_search_cached_actions)},
         {"golem_native_search_actions", 3, reinterpret_cast<pl_function_t>(pl_search_actions)},
         {"golem_native_search_candidates", 3, reinterpret_cast<pl_function_t>(pl_search_candidates)},
-        {"golem_native_search_count", 2, reinterpret_cast<pl_function_t>(pl_search_count)},
         {"golem_native_search_tick", 2, reinterpret_cast<pl_function_t>(pl_search_tick)},
         {"golem_native_search_end", 1, reinterpret_cast<pl_function_t>(pl_search_end)},
     };

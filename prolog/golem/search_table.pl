@@ -1,0 +1,79 @@
+/*  golem_search_table: what a breadth-first search has met.
+
+    Both breadth-first searches, fast recovery (golem_search, Section
+    4.2's Recover) and the complete lookahead (golem_lookahead, Section
+    3's "the rest still terminates"), identify what they meet in the
+    native store (cpp/src/native/search.cpp): a world up to
+    interchangeable objects, or a configuration (a key for the program
+    and the world).  This module is their one way into that table, and
+    their one budget counter: a search ticks once for each thing it
+    examines, and stops when the ticks pass its node budget.
+*/
+:- module(golem_search_table,
+          [ with_search_table/3,      % +Classes, -Table, :Goal
+            new_world/2,              % +Table, +NativeS
+            new_configuration/3,      % +Table, +Key, +NativeS
+            within_node_budget/2,     % +Table, +Nodes
+            table_actions/3,          % +Table, +Domain, -Symmetric
+            candidate_actions/3       % +Table, +NativeS, -Actions
+          ]).
+
+:- meta_predicate with_search_table(+, -, 0).
+
+%!  with_search_table(+Classes, -Table, :Goal) is semidet.
+%
+%   Goal runs with a fresh Table whose worlds count objects of each of
+%   Classes (lists of interchangeable atoms; [] for none) as one; the
+%   table is gone afterwards, however Goal ends.
+with_search_table(Classes, Table, Goal) :-
+    setup_call_cleanup(
+        golem_native:golem_native_search_begin(Classes, Table),
+        Goal,
+        golem_native:golem_native_search_end(Table)).
+
+%!  new_world(+Table, +NativeS) is semidet.
+%
+%   The world of NativeS was not met before (and now has been).
+new_world(Table, '$golem_sit'(Node)) :-
+    golem_native:golem_native_search_visit(Table, Node, true).
+
+%!  new_configuration(+Table, +Key, +NativeS) is semidet.
+%
+%   The pair of Key (text) and the world of NativeS was not met before.
+new_configuration(Table, Key, '$golem_sit'(Node)) :-
+    golem_native:golem_native_search_visit_keyed(Table, Node, Key, true).
+
+%!  within_node_budget(+Table, +Nodes) is semidet.
+%
+%   Counts one more thing examined; fails when that makes more than
+%   Nodes (0: no limit).
+within_node_budget(Table, Nodes) :-
+    golem_native:golem_native_search_tick(Table, Count),
+    (   Nodes =:= 0
+    ->  true
+    ;   Count =< Nodes
+    ).
+
+%!  table_actions(+Table, +Domain, -Symmetric) is det.
+%
+%   Gives Table the domain's ground primitive actions, in declaration
+%   order, so that it can filter them by symmetry (candidate_actions/3):
+%   Symmetric is true then, false when it cannot (no interchangeable
+%   objects, or actions that are not ground).  The store keeps a domain's
+%   actions for its later searches with the same classes.
+table_actions(Table, Domain, Symmetric) :-
+    (   golem_native:golem_native_search_cached_actions(Table, Domain)
+    ->  Symmetric = true
+    ;   findall(A, Domain:primitive_action(A), Actions),
+        ground(Actions)
+    ->  golem_native:golem_native_search_actions(Table, Domain, Actions),
+        Symmetric = true
+    ;   Symmetric = false
+    ).
+
+%!  candidate_actions(+Table, +NativeS, -Actions) is det.
+%
+%   The actions of table_actions/3, in declaration order, that no earlier
+%   action dominates in the world of NativeS.
+candidate_actions(Table, '$golem_sit'(Node), Actions) :-
+    golem_native:golem_native_search_candidates(Table, Node, Actions).
