@@ -1,4 +1,4 @@
-// The golem CLI's contract (DESIGN.md, "The run contract"): options,
+// The golem CLI's contract (docs/design.md, "The run contract"): options,
 // exit statuses, located errors, text and JSONL traces.
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 
     A domain is a plain Prolog file in the paper's style: primitive
     actions, Poss, successor-state axioms with the situation as last
-    argument, the initial situation, procedures (see DESIGN.md, "A
+    argument, the initial situation, procedures (see docs/design.md, "The
     domain file").  It is loaded into a module of its own, so that
     several domains live in one process without seeing each other.
     SWI-Prolog only prints the errors it meets while loading and carries

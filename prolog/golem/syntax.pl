@@ -1,6 +1,6 @@
 /*  golem_syntax: the operators of Golog programs and conditions.
 
-    Reiter's Golog operators for conditions (DESIGN.md, "Program syntax"):
+    Reiter's Golog operators for conditions (docs/design.md, "The domain file"):
     & (and), v (or), => (implies), <=> (equivalent).  Sequence ':' and
     choice '|' keep their standard Prolog priorities.  A module that
     imports this one can read and write programs in the paper's syntax.

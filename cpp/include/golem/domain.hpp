@@ -12,7 +12,7 @@ namespace golem {
 
 class Program;
 
-/// A domain loaded from a plain Prolog file (see DESIGN.md, "A domain
+/// A domain loaded from a plain Prolog file (see docs/design.md, "The domain
 /// file").  Each file is loaded once per process into its own module, so
 /// two domains never see each other's predicates; loading the same file
 /// again returns the same domain.  Cheap to copy.

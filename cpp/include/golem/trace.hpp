@@ -25,7 +25,7 @@ private:
     bool echo_;
 };
 
-/// One JSON object per line, flushed as it happens (DESIGN.md, "The run
+/// One JSON object per line, flushed as it happens (docs/design.md, "The run
 /// contract"): start, step, exogenous, recovery and end events.
 class JsonlTrace : public Observer {
 public:
