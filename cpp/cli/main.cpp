@@ -17,7 +17,7 @@ namespace {
 using golem_cli::RunOptions;
 
 void add_common_options(CLI::App& command, RunOptions& o) {
-    command.add_option("DOMAIN", o.domain, "Domain file (Prolog, see docs/design.md, "The domain file")")->required();
+    command.add_option("DOMAIN", o.domain, "Domain file (Prolog; see docs/design.md, The domain file)")->required();
     command.add_option("--program", o.program,
                        "Golog program to run, in the paper's syntax (default: the domain's default_program/1)");
 }
