@@ -23,6 +23,7 @@
 :- use_module(native, [native_clause/3]).
 :- use_module(symmetry, [static_classes/2]).
 :- use_module(situation_patterns).
+:- use_module(clause_goals).
 :- use_module(library(lists)).
 :- use_module(library(error)).
 
@@ -400,21 +401,6 @@ check_defined_calls(Module, Head, Body, Ref) :-
     ;   true
     ).
 
-called_goal(G, _) :- var(G), !, fail.
-called_goal((A, B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
-called_goal((A ; B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
-called_goal((A -> B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
-called_goal((A *-> B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
-called_goal(\+ A, G) :- !, called_goal(A, G).
-called_goal(not(A), G) :- !, called_goal(A, G).
-called_goal(once(A), G) :- !, called_goal(A, G).
-called_goal(ignore(A), G) :- !, called_goal(A, G).
-called_goal(forall(A, B), G) :- !, ( called_goal(A, G) ; called_goal(B, G) ).
-called_goal(findall(_, A, _), G) :- !, called_goal(A, G).
-called_goal(findall(_, A, _, _), G) :- !, called_goal(A, G).
-called_goal(aggregate_all(_, A, _), G) :- !, called_goal(A, G).
-called_goal(_:_, _) :- !, fail.                 % another module's business
-called_goal(G, G) :- callable(G).
 
 defined_goal(Module, Goal) :-
     (   predicate_property(Module:Goal, defined)

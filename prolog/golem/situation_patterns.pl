@@ -35,6 +35,7 @@
 
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(clause_goals).
 
 %!  situation_do(?S, ?A, ?S0) is semidet.
 %
@@ -189,7 +190,7 @@ clause_problem(Head, _, Why) :-
     !,
     format(string(Why), "the head argument ~q holds a situation term inside another term, which native situations cannot match", [Arg]).
 clause_problem(_, Body, Why) :-
-    body_goal(Body, Goal),
+    called_goal(Body, Goal),
     compound(Goal),
     Goal =.. [Op, X, Y],
     memberchk(Op, [==, \==, \=, =@=, \=@=, @<, @>, @=<, @>=]),
@@ -198,14 +199,6 @@ clause_problem(_, Body, Why) :-
     format(string(Why), "it compares a situation term with ~w (in ~q); native situations are not do/2 terms, so write the pattern in the head or with =",
            [Op, Goal]).
 
-body_goal(G, _) :- var(G), !, fail.
-body_goal((A, B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
-body_goal((A ; B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
-body_goal((A -> B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
-body_goal((A *-> B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
-body_goal(\+ A, G) :- !, body_goal(A, G).
-body_goal(not(A), G) :- !, body_goal(A, G).
-body_goal(G, G).
 
 %!  history_dependent(+Module) is semidet.
 %
