@@ -22,10 +22,11 @@
     Complete.  The listing's Do never returns on some programs that do
     terminate (star(a) : ?(C) where C needs two a's).  With lookahead
     complete, the listing's search runs alone for the context's budget of
-    inferences.  When it has not answered by then, it goes on in a Prolog
+    inferences.  When it has not answered by then, it starts again in a Prolog
     engine, side by side with a breadth-first search over configurations
     (program up to variable renaming, and world), each met once, in
-    another engine.  The depth-first one gets four fifths of the steps.
+    another engine.  The depth-first one gets sixteen steps for each
+    breadth-first one (a step: one Trans step made).
     Whichever answers first is the answer: the listing's step with its
     witness, or the first step of the shortest terminating execution.
     Either search exhausting its space is a definite no.  The
