@@ -28,9 +28,9 @@
 
 :- use_module(library(lists)).
 
-% Rows may come from other modules (a construct family of its own).
+% Rows may come from other modules (a construct family of its own), as
+% multifile clauses.
 :- multifile construct/2.
-:- dynamic construct/2.
 
 %!  construct(?Construct, ?ArgumentKinds) is nondet.
 %

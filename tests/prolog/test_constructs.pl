@@ -36,12 +36,13 @@ test(straight_line) :-
 :- end_tests(construct_table).
 
 % A construct added through the table alone: twice(P) (a program), and
-% each(V, P) (a binder).  Checking, printing and substitution handle
-% them with no other change.
-:- begin_tests(added_construct, [ setup(( assertz(golem_constructs:construct(twice(_), [program])),
-                                           assertz(golem_constructs:construct(each(_, _), [binder, program])) )),
-                                   cleanup(( retract(golem_constructs:construct(twice(_), [program])),
-                                             retract(golem_constructs:construct(each(_, _), [binder, program])) )) ]).
+% each(V, P) (a binder), as a module of constructs would add them.
+% Checking, printing and substitution handle them with no other change.
+:- multifile golem_constructs:construct/2.
+golem_constructs:construct(twice(_), [program]).
+golem_constructs:construct(each(_, _), [binder, program]).
+
+:- begin_tests(added_construct).
 
 test(checked_as_a_program) :-
     check_program(twice(put(x1) : a), toy_constructs, robot),
