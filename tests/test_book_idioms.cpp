@@ -61,7 +61,7 @@ TEST_CASE("nested do patterns, s0 heads, body unifications and a last-action hel
 
 TEST_CASE("native and regression agree on random histories of domains in the book's style",
           "[book][native][differential]") {
-    for (const char* name : {"history", "lamps", "small_planner"}) {
+    for (const char* name : {"history", "lamps", "small_planner", "styles"}) {
         INFO(name);
         std::string report;
         const bool agree = golem_test::evaluators_agree(book(name), 1, 300, 20, report);

@@ -149,6 +149,7 @@ TEST_CASE("fast recovery and the complete lookahead equal the listing on situati
         same_runs(golem::Program::parse(history, "tour : twice : bad_move"), 1, 60, 0.5, 2, lengths, evaluator);
         same_runs(golem::Program::parse(lamps, "all_off : light_one : ?(neg(dark)) : all_off : ?(dark)"), 1, 60, 0.5, 2,
                   lengths, evaluator);
+        same_runs(*book("styles").default_program(), 1, 60, 0.5, 1, lengths, evaluator);
         CHECK(lengths[1] > 0);
     }
 }
