@@ -27,6 +27,7 @@ add_executable(golem_tests
   test_recovery_search.cpp
   test_random_adversary.cpp
   test_stepping.cpp
+  test_long_runs.cpp
   test_term.cpp
   test_threads.cpp
   test_transitions.cpp)

@@ -98,9 +98,9 @@ int run(const RunOptions& o) {
         source = "interactive";
     }
     if (jsonl)
-        monitor.add_observer(std::make_shared<golem::JsonlTrace>(std::cout, o.domain, source));
+        monitor.add_observer(std::make_shared<golem::JsonlTrace>(std::cout, o.domain, source, o.situation_limit));
     else
-        monitor.add_observer(std::make_shared<golem::TextTrace>(std::cout, !o.interactive));
+        monitor.add_observer(std::make_shared<golem::TextTrace>(std::cout, !o.interactive, o.situation_limit));
     return run_monitor(monitor);
 }
 
@@ -131,11 +131,17 @@ struct RecordedRun {
     std::string domain;
     std::string program;
     golem::MonitorOptions options;
+    std::size_t situation_limit = 0;  // traces before the field listed every situation in full
 };
 
 RecordedRun recorded_run(const json& start, const std::string& where) {
     RecordedRun run{field(start, "domain_file", field(start, "domain")), field(start, "program"),
                     golem::detail::options_from_json(start, golem::MonitorOptions{}, where)};
+    if (const auto limit = start.find("situation_limit"); limit != start.end()) {
+        if (!limit->is_number_unsigned())
+            throw golem::Error(where + ": the start event's situation_limit is not a number of 0 or more");
+        run.situation_limit = limit->get<std::size_t>();
+    }
     if (run.domain.empty() || run.program.empty())
         throw golem::Error(where + ": the start event does not say which domain and program were run");
     return run;
@@ -183,7 +189,7 @@ int replay(const RunOptions& r) {
     golem::Monitor monitor(program_of(domain, run.program), run.options);
     monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(std::move(programs)));
     std::ostringstream out;
-    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, field(start, "domain")));
+    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, field(start, "domain"), "", run.situation_limit));
     monitor.run();
 
     std::istringstream replayed_lines(out.str());

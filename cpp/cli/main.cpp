@@ -60,6 +60,11 @@ int main(int argc, char** argv) {
     run_command->add_option("--trace", o.trace, "Trace format: text (as the paper prints) or jsonl")
         ->check(CLI::IsMember({"text", "jsonl"}))
         ->capture_default_str();
+    run_command->add_option("--situation-limit", o.situation_limit,
+                            "Newest actions of a situation each step of the trace prints (longer ones are "
+                            "abbreviated; the final situation prints in full; 0: no limit)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     run_command->add_option("--max-recovery", o.max_recovery, "Longest recovery plan to search for")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();

@@ -21,6 +21,7 @@ struct RunOptions {
     bool interactive = false;
     std::string evaluator;  // empty: native when the domain allows it
     std::string trace = "text";
+    std::size_t situation_limit = golem::kTraceSituationLimit;
     std::size_t max_recovery = golem::MonitorOptions{}.max_recovery;
     std::string recovery = "fast";
     std::string lookahead = "complete";

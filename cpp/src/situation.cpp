@@ -19,7 +19,22 @@ Term Situation::do_term() const {
     return detail::record(term.out());
 }
 
-std::string Situation::to_string() const { return do_term().to_string(); }
+std::size_t Situation::length() const { return recent(0).earlier; }
+
+Situation::Recent Situation::recent(std::size_t limit) const {
+    const Call recent("golem_situation_recent", {situation_, In::integer(static_cast<long long>(limit)), context_}, 2);
+    Recent out{detail::records(recent.out(0)), 0};
+    const Term length = detail::record(recent.out(1));
+    out.earlier = static_cast<std::size_t>(length.integer().value_or(0)) - out.actions.size();
+    return out;
+}
+
+std::string Situation::to_string() const { return to_string(0); }
+
+std::string Situation::to_string(std::size_t limit) const {
+    const Call text("golem_situation_text", {situation_, In::integer(static_cast<long long>(limit)), context_});
+    return detail::text_of(text.out());
+}
 
 bool Situation::holds(const std::string& condition) const {
     return Call("golem_holds_text", {In::text(condition), situation_, context_}, 0, Determinism::Semidet).succeeded();

@@ -4,8 +4,10 @@
 
 #include <ostream>
 
+#include "golem/error.hpp"
 #include "golem/monitor.hpp"
 #include "options_json.hpp"
+#include "prolog.hpp"
 
 namespace golem {
 
@@ -21,6 +23,20 @@ json strings(const std::vector<Term>& terms) {
 }
 
 
+/// The situation's last `limit` actions as writeq writes them (0: all),
+/// and how many came before them.
+std::pair<json, std::size_t> situation_json(const Situation& situation, std::size_t limit) {
+    const detail::Call texts("golem_situation_texts",
+                             {detail::Access::term(situation), detail::In::integer(static_cast<long long>(limit)),
+                              detail::Access::context(situation)},
+                             2);
+    json list = json::array();
+    detail::for_each_element(texts.out(0), [&](term_t text) { list.push_back(detail::text_of(text)); });
+    int64_t earlier = 0;
+    if (!PL_get_int64(texts.out(1), &earlier)) throw golem::PrologError("internal error: golem_situation_texts gave no count");
+    return {list, static_cast<std::size_t>(earlier)};
+}
+
 void emit(std::ostream& out, const json& event) {
     out << event.dump(-1, ' ', false, json::error_handler_t::replace) << '\n';
     out.flush();
@@ -30,7 +46,7 @@ void emit(std::ostream& out, const json& event) {
 
 void TextTrace::on_step(const Step& step) {
     out_ << "Program state = " << step.program.paper_text() << '\n'
-         << "Current situation: " << step.situation.to_string() << '\n';
+         << "Current situation: " << step.situation.to_string(situation_limit_) << '\n';
     out_.flush();
 }
 
@@ -81,16 +97,20 @@ void JsonlTrace::on_start(const Monitor& monitor) {
     }
     event["domain_file"] = monitor.domain().file().string();
     if (!source_.empty()) event["exogenous_source"] = source_;
+    event["situation_limit"] = situation_limit_;
     emit(out_, event);
 }
 
 void JsonlTrace::on_step(const Step& step) {
-    emit(out_, {{"event", "step"},
-                {"n", step.number},
-                {"kind", step.kind == StepKind::Action ? "action" : "test"},
-                {"action", step.action ? json(step.action->to_string()) : json(nullptr)},
-                {"program", step.program.to_string()},
-                {"situation", strings(step.situation.actions())}});
+    auto [situation, earlier] = situation_json(step.situation, situation_limit_);
+    json event{{"event", "step"},
+               {"n", step.number},
+               {"kind", step.kind == StepKind::Action ? "action" : "test"},
+               {"action", step.action ? json(step.action->to_string()) : json(nullptr)},
+               {"program", step.program.to_string()},
+               {"situation", std::move(situation)}};
+    if (earlier > 0) event["situation_earlier"] = earlier;
+    emit(out_, event);
 }
 
 void JsonlTrace::on_exogenous(const Step& step, const ExogenousReport& report) {
@@ -115,7 +135,7 @@ void JsonlTrace::on_recovery(const Step& step, const ExogenousReport& report) {
 void JsonlTrace::on_end(const Outcome& outcome) {
     emit(out_, {{"event", "end"},
                 {"status", to_string(outcome.status)},
-                {"situation", strings(outcome.situation.actions())},
+                {"situation", situation_json(outcome.situation, 0).first},
                 {"steps", outcome.steps},
                 {"message", outcome.message}});
 }

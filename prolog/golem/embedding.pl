@@ -174,6 +174,49 @@ outcome_situation(unrecoverable(S1, _), S1).
 golem_situation_actions(S, Ctx, Actions) :-
     situation_actions(S, Actions, Ctx).
 
+golem_situation_recent(S, Limit, Ctx, Recent, Length) :-
+    situation_recent(S, Limit, Recent, Length, Ctx).
+
+%!  golem_situation_texts(+S, +Limit, +Ctx, -Texts, -Earlier) is det.
+%
+%   Texts are the last Limit actions of S (all for Limit 0), oldest
+%   first, as writeq writes them; Earlier is how many come before them.
+golem_situation_texts(S, Limit, Ctx, Texts, Earlier) :-
+    situation_recent_limited(S, Limit, Ctx, Recent, Earlier),
+    maplist(action_writeq, Recent, Texts).
+
+action_writeq(A, Text) :-
+    format(string(Text), "~q", [A]).
+
+%!  golem_situation_text(+S, +Limit, +Ctx, -Text) is det.
+%
+%   S in the paper's form, do(A, S) down to s0, of its last Limit actions
+%   (all for Limit 0); "[N earlier actions]" stands for s0 when there are
+%   more.  Built as text, so a history of any length prints.
+golem_situation_text(S, Limit, Ctx, Text) :-
+    situation_recent_limited(S, Limit, Ctx, Recent, Earlier),
+    (   Earlier =:= 0
+    ->  Innermost = "s0"
+    ;   format(string(Innermost), "[~d earlier actions]", [Earlier])
+    ),
+    reverse(Recent, Newest),
+    maplist(do_opening, Newest, Openings),
+    length(Recent, Count),
+    length(Closings, Count),
+    maplist(=(")"), Closings),
+    append([Openings, [Innermost], Closings], Parts),
+    atomics_to_string(Parts, Text).
+
+do_opening(A, Text) :-
+    format(string(Text), "do(~W,", [A, [quoted(true), priority(999)]]).
+
+situation_recent_limited(S, 0, Ctx, Recent, 0) :- !,
+    situation_actions(S, Recent, Ctx).
+situation_recent_limited(S, Limit, Ctx, Recent, Earlier) :-
+    situation_recent(S, Limit, Recent, Length, Ctx),
+    length(Recent, Count),
+    Earlier is Length - Count.
+
 golem_situation_term(S, Ctx, Term) :-
     situation_term(S, Term, Ctx).
 

@@ -15,7 +15,8 @@
             fluent_holds/3,           % +FluentAtom, +S, +Ctx
             last_action/4,            % +S1, +S, -Action, +Ctx
             situation_actions/3,      % +S, -Actions, +Ctx
-            situation_term/3          % +S, -DoTerm, +Ctx
+            situation_term/3,         % +S, -DoTerm, +Ctx
+            situation_recent/5        % +S, +Limit, -Recent, -Length, +Ctx
           ]).
 
 :- use_module(context).
@@ -66,6 +67,14 @@ last_action(S1, S, A, Ctx) :-
 %   The actions of the history S, oldest first.
 situation_actions(S, Actions, Ctx) :-
     ctx_evaluator(Ctx, E), E:situation_actions(S, Actions, Ctx).
+
+%!  situation_recent(+S, +Limit, -Recent, -Length, +Ctx) is det.
+%
+%   Recent are the last Limit actions of the history S (all of them when
+%   it has fewer), oldest first, and Length is how many it has.  A trace
+%   of a long run prints only these at each step.
+situation_recent(S, Limit, Recent, Length, Ctx) :-
+    ctx_evaluator(Ctx, E), E:situation_recent(S, Limit, Recent, Length, Ctx).
 
 %!  situation_term(+S, -Term, +Ctx) is det.
 %

@@ -42,6 +42,9 @@ last_action('$golem_sit'(Node1), '$golem_sit'(Node), A, _) :-
 situation_actions('$golem_sit'(Node), Actions, _) :-
     golem_native_history(Node, Actions).
 
+situation_recent('$golem_sit'(Node), Limit, Recent, Length, _) :-
+    golem_native_recent(Node, Limit, Recent, Length).
+
 situation_term('$golem_sit'(Node), Term, _) :-
     golem_native_history(Node, Actions),
     foldl(do_action, Actions, s0, Term).

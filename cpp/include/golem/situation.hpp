@@ -2,6 +2,7 @@
 // the fluent evaluator holds it.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,8 +17,23 @@ public:
     /// The actions from s0 on, oldest first (Term::to_string writes one
     /// as writeq does).
     std::vector<Term> actions() const;
-    /// As the paper prints it: "do(move(i2,o3),do(move(f,n),s0))".
+    /// How many actions the history has.
+    std::size_t length() const;
+    /// The newest actions of a history (at most `limit` of them, oldest
+    /// first), and how many came before them; without reading the whole
+    /// history, so a trace of a long run stays linear.
+    struct Recent {
+        std::vector<Term> actions;
+        std::size_t earlier = 0;
+    };
+    Recent recent(std::size_t limit) const;
+    /// As the paper prints it: "do(move(i2,o3),do(move(f,n),s0))".  Any
+    /// length prints (the text is built without recursion).
     std::string to_string() const;
+    /// The paper's form of the last `limit` actions; when there are more,
+    /// "[N earlier actions]" stands where s0 would, e.g.
+    /// "do(tick,do(tick,[49998 earlier actions]))".  0: no limit.
+    std::string to_string(std::size_t limit) const;
     /// The situation as a do(A, S) term.
     Term do_term() const;
     /// Whether Condition (in program syntax, e.g. "on(r1, o2)") holds

@@ -504,6 +504,25 @@ foreign_t pl_history(term_t node, term_t actions) {
     return PL_unify(actions, list);
 }
 
+/// golem_native_recent(+Node, +Limit, -Actions, -Length): the last Limit
+/// actions (all when fewer), oldest first, and how many actions the
+/// history has; without walking the whole history.
+foreign_t pl_recent(term_t node, term_t limit, term_t actions, term_t length) {
+    Node* n = nullptr;
+    if (!get_node(node, &n)) return type_error("golem_situation", node);
+    size_t wanted = 0;
+    if (!PL_get_size_ex(limit, &wanted)) return FALSE;
+    term_t list = PL_new_term_ref();
+    term_t a = PL_new_term_ref();
+    PL_put_nil(list);
+    // the list is built from its end, so the walk from the newest gives its last cells first
+    std::vector<Node*> kept;
+    for (Node* m = n; m->parent != nullptr && kept.size() < wanted; m = m->parent) kept.push_back(m);
+    for (auto m = kept.begin(); m != kept.end(); ++m)
+        if (!PL_recorded((*m)->action, a) || !PL_cons_list(list, a, list)) return FALSE;
+    return PL_unify(actions, list) && PL_unify_uint64(length, n->depth);
+}
+
 }  // namespace internal
 
 using namespace internal;
@@ -518,6 +537,8 @@ void register_predicates() {
     PL_register_foreign_in_module("golem_native", "golem_native_parent", 3, reinterpret_cast<pl_function_t>(pl_parent), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_history", 2,
                                   reinterpret_cast<pl_function_t>(pl_history), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_recent", 4,
+                                  reinterpret_cast<pl_function_t>(pl_recent), 0);
     register_predicates_of_search();
 }
 
