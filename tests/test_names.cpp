@@ -28,7 +28,7 @@ TEST_CASE("every option enum's names read back as the value they print", "[names
     round_trips({golem::Recovery::Fast, golem::Recovery::Reference, golem::Recovery::UndoFirst});
     round_trips({golem::Lookahead::Complete, golem::Lookahead::Reference});
     round_trips({golem::Status::Running, golem::Status::Completed, golem::Status::Stuck, golem::Status::Unrecoverable,
-                 golem::Status::Stopped, golem::Status::Failed});
+                 golem::Status::Stopped, golem::Status::Failed, golem::Status::BudgetExhausted});
     round_trips({golem::ExogenousOutcome::None, golem::ExogenousOutcome::Irrelevant, golem::ExogenousOutcome::Recovered,
                  golem::ExogenousOutcome::Unrecoverable, golem::ExogenousOutcome::Impossible});
 }

@@ -51,7 +51,7 @@ TEST_CASE("a node budget stops the recovery search with a message naming it", "[
     golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
     monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
     const golem::Outcome outcome = monitor.run();
-    CHECK(outcome.status == golem::Status::Unrecoverable);
+    CHECK(outcome.status == golem::Status::BudgetExhausted);
     CHECK(outcome.message.find("node budget of 5 situations tested") != std::string::npos);
 }
 
@@ -62,7 +62,7 @@ TEST_CASE("a time budget stops the recovery search with a message naming it", "[
     golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
     monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
     const golem::Outcome outcome = monitor.run();
-    CHECK(outcome.status == golem::Status::Unrecoverable);
+    CHECK(outcome.status == golem::Status::BudgetExhausted);
     CHECK(outcome.message.find("time budget") != std::string::npos);
 }
 
@@ -121,8 +121,9 @@ TEST_CASE("a lookahead with no end is stopped by its budget with a message namin
     options.recovery_nodes = 2000;
     // the counter grows without end: neither search can finish
     golem::Monitor monitor(golem::Program::parse(toy, "while(true, a)"), options);
-    CHECK_THROWS_WITH(monitor.run(), Catch::Contains("node budget of 2000 configurations"));
-    CHECK(monitor.status() == golem::Status::Failed);
+    const golem::Outcome outcome = monitor.run();
+    CHECK(outcome.status == golem::Status::BudgetExhausted);
+    CHECK_THAT(outcome.message, Catch::Contains("node budget of 2000 configurations"));
 }
 
 // Configurations are keyed by their program up to variable renaming: a

@@ -35,6 +35,7 @@ int exit_status(golem::Status status) {
         case golem::Status::Stuck:
         case golem::Status::Unrecoverable:
         case golem::Status::Stopped: return kNotCompleted;
+        case golem::Status::BudgetExhausted: return kBudgetExhausted;
         case golem::Status::Failed:
         case golem::Status::Running: return kBadInput;
     }

@@ -11,7 +11,7 @@ namespace golem_cli {
 
 /// Exit statuses of the run contract (docs/design.md), and 130 for a run
 /// interrupted by SIGINT.
-enum ExitStatus : int { kCompleted = 0, kNotCompleted = 1, kBadInput = 2, kInterrupted = 130 };
+enum ExitStatus : int { kCompleted = 0, kNotCompleted = 1, kBadInput = 2, kBudgetExhausted = 3, kInterrupted = 130 };
 
 struct RunOptions {
     std::string domain;

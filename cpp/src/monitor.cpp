@@ -221,6 +221,9 @@ StepResult Monitor::Impl::step() {
         return take_step();
     } catch (const Interrupted&) {
         return finish(Status::Stopped, stop_reason(), {});
+    } catch (const BudgetError& e) {
+        if (stop_requested.load()) return finish(Status::Stopped, stop_reason(), {});
+        return finish(Status::BudgetExhausted, e.what(), {});
     } catch (const Error& e) {
         if (stop_requested.load()) return finish(Status::Stopped, stop_reason(), {});
         finish(Status::Failed, e.what(), {});
@@ -285,7 +288,9 @@ StepResult Monitor::Impl::take_step() {
     if (outcome == ExogenousOutcome::Recovered)
         for (const auto& observer : observers) observer->on_recovery(step, report);
     if (outcome == ExogenousOutcome::Unrecoverable)
-        return finish(Status::Unrecoverable, detail::text_of(field(report_dict, "message")), out);
+        return finish(detail::atom_of(field(report_dict, "budget")) == "none" ? Status::Unrecoverable
+                                                                                : Status::BudgetExhausted,
+                      detail::text_of(field(report_dict, "message")), out);
     return out;
 }
 

@@ -13,7 +13,8 @@ struct Name {
 
 constexpr Name<Status> kStatus[] = {{Status::Running, "running"},     {Status::Completed, "completed"},
                                     {Status::Stuck, "stuck"},         {Status::Unrecoverable, "unrecoverable"},
-                                    {Status::Stopped, "stopped"},     {Status::Failed, "failed"}};
+                                    {Status::Stopped, "stopped"},     {Status::Failed, "failed"},
+                                    {Status::BudgetExhausted, "budget_exhausted"}};
 constexpr Name<Mode> kMode[] = {{Mode::Cautious, "cautious"}, {Mode::Brave, "brave"}};
 constexpr Name<Evaluator> kEvaluator[] = {{Evaluator::Native, "native"}, {Evaluator::Regression, "regression"}};
 constexpr Name<ExogenousOutcome> kOutcome[] = {{ExogenousOutcome::None, "none"},

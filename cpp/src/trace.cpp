@@ -82,6 +82,7 @@ void TextTrace::on_end(const Outcome& outcome) {
         case Status::Unrecoverable: out_ << "Unrecoverable: " << outcome.message << ".\n"; break;
         case Status::Stopped: out_ << "Stopped: " << outcome.message << ".\n"; break;
         case Status::Failed: out_ << "Error: " << outcome.message << '\n'; break;
+        case Status::BudgetExhausted: out_ << "Out of budget: " << outcome.message << ".\n"; break;
         case Status::Running: break;
     }
     out_ << "Final situation: " << outcome.situation.to_string() << '\n';

@@ -131,7 +131,16 @@ golem_monitor(Exo, Prog, S, Witness0, Ctx, Report) :-
     ),
     exogenous_actions(Outcome, S, Actions, Ctx),
     outcome_report(Outcome, Exo, Prog, S, Report0),
-    Report = Report0.put(_{actions: Actions, witness: Witness}).
+    outcome_budget(Outcome, Budget),
+    Report = Report0.put(_{actions: Actions, witness: Witness, budget: Budget}).
+
+%   The budget (nodes or seconds) at which the recovery search stopped
+%   without an answer, or none.
+outcome_budget(Outcome, Budget) :-
+    (   Outcome = unrecoverable(_, budget(Which, _))
+    ->  Budget = Which
+    ;   Budget = none
+    ).
 
 outcome_report(no_exogenous, _, Prog, S,
                _{outcome: none, program: Prog, situation: S, plan: [], shortest: true, reason: "", message: ""}).

@@ -46,7 +46,9 @@ enum class Status {
     Stuck,          ///< no step the interpreter may commit to
     Unrecoverable,  ///< a relevant disturbance no plan within the bound repairs
     Stopped,        ///< request_stop() ended the run
-    Failed          ///< an executor reported failure or an error was raised
+    Failed,         ///< an executor reported failure or an error was raised
+    BudgetExhausted ///< a search (recovery, termination check, exogenous program) stopped at its budget
+                    ///< before it had an answer; the message names the budget
 };
 
 /// What the monitor made of the exogenous program after a step.
