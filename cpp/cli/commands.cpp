@@ -18,11 +18,16 @@ void print_warnings(const golem::Domain& domain) {
     for (const auto& warning : domain.warnings()) std::cerr << "warning: " << warning << '\n';
 }
 
-golem::Program program_of(const golem::Domain& domain, const std::string& text) {
-    try {
-        if (!text.empty()) return golem::Program::parse(domain, text);
-    } catch (const golem::ProgramError& e) {
-        throw golem::ProgramError(std::string("--program: ") + e.what());
+golem::Program program_of(const golem::Domain& domain, const std::optional<std::string>& text) {
+    if (text) {
+        if (text->find_first_not_of(" \t\r\n") == std::string::npos)
+            throw golem::ProgramError("--program: the program is empty (leave the option out to run the domain's "
+                                      "default_program/1)");
+        try {
+            return golem::Program::parse(domain, *text);
+        } catch (const golem::ProgramError& e) {
+            throw golem::ProgramError(std::string("--program: ") + e.what());
+        }
     }
     if (auto program = domain.default_program()) return *program;
     throw golem::ProgramError(domain.file().string() +
@@ -108,7 +113,7 @@ int run(const RunOptions& o) {
 int check(const RunOptions& o) {
     const golem::Domain domain = golem::Domain::load(o.domain);
     print_warnings(domain);
-    if (!o.program.empty()) program_of(domain, o.program);
+    if (o.program) program_of(domain, o.program);
     if (!o.exo_file.empty()) golem::ScriptedExogenous::from_file(domain, o.exo_file);
     std::cout << domain.file().string() << ": ok";
     if (domain.native_problem()) std::cout << " (regression evaluator only)";
@@ -187,7 +192,7 @@ int replay(const RunOptions& r) {
     const golem::Domain domain = golem::Domain::load(run.domain);
     std::vector<golem::Program> programs;
     for (const auto& text : exogenous) programs.push_back(golem::Program::parse_exogenous(domain, text));
-    golem::Monitor monitor(program_of(domain, run.program), run.options);
+    golem::Monitor monitor(program_of(domain, std::optional<std::string>(run.program)), run.options);
     monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(std::move(programs)));
     std::ostringstream out;
     monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, field(start, "domain"), "", run.situation_limit));

@@ -120,12 +120,14 @@ void put_term(term_t t, const Term& term) {
 std::string text_of(term_t t) { return fetch_text(t); }
 
 std::string writeq(term_t t) {
-    StringBuffers buffers;
-    char* s = nullptr;
-    size_t len = 0;
-    if (!PL_get_nchars(t, &len, &s, CVT_WRITEQ | BUF_STACK | REP_UTF8))
-        throw PrologError("cannot write a Prolog term");
-    return std::string(s, len);
+    // SWI-Prolog's writer recurses in C: a term built at run time may be
+    // deeper than its stack, so the writer is bounded (golem_input_limits).
+    static const predicate_t bounded = PL_predicate("bounded_writeq", 2, "golem_input_limits");
+    const Frame frame;
+    const term_t args = PL_new_term_refs(2);
+    if (!PL_put_term(args, t)) throw PrologError("cannot write a Prolog term");
+    call_det(bounded, args, "bounded_writeq/2");
+    return fetch_text(args + 1);
 }
 
 Term record(term_t t) {

@@ -226,6 +226,8 @@ readable_domain_file(File, Path) :-
     ->  Path = Path0
     ;   exists_file(File)
     ->  load_error(File, 0, "cannot read the domain file (permission denied)")
+    ;   access_file(File, exist)
+    ->  load_error(File, 0, "is not a regular file (a device, FIFO or socket); a domain file must be a regular file")
     ;   load_error(File, 0, "no such domain file")
     ).
 

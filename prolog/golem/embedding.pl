@@ -42,6 +42,7 @@
           ]).
 
 :- use_module(syntax).
+:- use_module(input_limits).
 :- use_module(context).
 
 % Programs and conditions are written (writeq, traces) with the paper's
@@ -195,7 +196,7 @@ golem_situation_texts(S, Limit, Ctx, Texts, Earlier) :-
     maplist(action_writeq, Recent, Texts).
 
 action_writeq(A, Text) :-
-    format(string(Text), "~q", [A]).
+    bounded_writeq(A, Text).
 
 %!  golem_situation_text(+S, +Limit, +Ctx, -Text) is det.
 %
@@ -217,7 +218,8 @@ golem_situation_text(S, Limit, Ctx, Text) :-
     atomics_to_string(Parts, Text).
 
 do_opening(A, Text) :-
-    format(string(Text), "do(~W,", [A, [quoted(true), priority(999)]]).
+    max_term_depth(Limit),
+    format(string(Text), "do(~W,", [A, [quoted(true), priority(999), max_depth(Limit)]]).
 
 situation_recent_limited(S, 0, Ctx, Recent, 0) :- !,
     situation_actions(S, Recent, Ctx).

@@ -25,6 +25,7 @@
 :- use_module(syntax).
 :- use_module(conditions).
 :- use_module(constructs).
+:- use_module(input_limits).
 :- use_module(observation, [sensed_action/1]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -39,7 +40,7 @@
 %   error(golem_error(program, Msg), _).
 read_program_text(Text, Domain, Role, Prog) :-
     text_to_string(Text, String0),
-    normalize_space(string(String), String0),
+    trimmed(String0, String),                   % the inside as written: quoted atoms keep their spaces
     (   String == ""
     ->  golem_throw(syntax, "empty program")
     ;   true
@@ -53,10 +54,13 @@ read_program_text(Text, Domain, Role, Prog) :-
 %   Cond is the condition written in Text, checked by check_condition/2.
 read_condition_text(Text, Domain, Cond) :-
     text_to_string(Text, String0),
-    normalize_space(string(String), String0),
+    trimmed(String0, String),
     with_full_stop(String, Clause),
     read_single_term(Clause, Domain, Cond),
     check_condition(Cond, Domain).
+
+trimmed(String0, String) :-
+    split_string(String0, "", " \t\r\n", [String]).
 
 with_full_stop(String, Clause) :-
     (   sub_string(String, _, 1, 0, "."),
@@ -66,6 +70,10 @@ with_full_stop(String, Clause) :-
     ).
 
 read_single_term(Clause, Domain, Term) :-
+    (   text_nesting_problem(Clause, Nesting)
+    ->  golem_throw(syntax, Nesting)
+    ;   true
+    ),
     setup_call_cleanup(
         open_string(Clause, Stream),
         catch(( read_term(Stream, Term, [module(Domain), syntax_errors(error)]),
@@ -77,6 +85,10 @@ read_single_term(Clause, Domain, Term) :-
     (   Next == end_of_file
     ->  true
     ;   golem_throw(syntax, "more than one term (a program is one term)")
+    ),
+    (   term_depth_problem(Term, Deep)
+    ->  golem_throw(syntax, Deep)
+    ;   true
     ).
 
 syntax_failure(What, Where) :-
@@ -388,7 +400,7 @@ declaration(default_program, 1).
 %   variable used as a program written as what it stands for.
 program_writeq(Prog, String) :-
     without_program_variables(Prog, Plain),
-    format(string(String), "~q", [Plain]).
+    bounded_writeq(Plain, String).
 
 without_program_variables(T, T1) :-
     (   var(T)
@@ -428,7 +440,8 @@ write_program(P, _) :-                          % any other construct, from the 
     write_arguments(Kinds, Args),
     write(')').
 write_program(P, Max) :-
-    write_term(P, [quoted(true), priority(Max)]).
+    max_term_depth(Limit),
+    write_term(P, [quoted(true), priority(Max), max_depth(Limit)]).
 
 write_arguments([Kind|Kinds], [Arg|Args]) :-
     write_argument(Kind, Arg),
@@ -441,7 +454,8 @@ write_arguments([Kind|Kinds], [Arg|Args]) :-
 write_argument(program, P) :- !,
     write_program(P, 999).
 write_argument(_, T) :-
-    write_term(T, [quoted(true), priority(999)]).
+    max_term_depth(Limit),
+    write_term(T, [quoted(true), priority(999), max_depth(Limit)]).
 
 % Both operators are xfy: the left operand binds tighter than the
 % operator, the right one may be the same operator.
