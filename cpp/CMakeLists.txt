@@ -15,6 +15,7 @@ add_library(golem ${golem_library_type}
   src/native/search.cpp
   src/native/store.cpp
   src/observed_fluents.cpp
+  src/input_files.cpp
   src/options_json.cpp
   src/program.cpp
   src/prolog.cpp

@@ -6,6 +6,7 @@ add_executable(golem_tests
   support/prolog_test.cpp
   test_bad_input.cpp
   test_book_idioms.cpp
+  test_budgets.cpp
   test_build.cpp
   test_cli.cpp
   test_conditions.cpp

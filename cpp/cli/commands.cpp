@@ -8,6 +8,7 @@
 
 #include "interrupt.hpp"
 #include "options.hpp"
+#include "input_files.hpp"
 #include "options_json.hpp"
 
 namespace golem_cli {
@@ -125,10 +126,11 @@ namespace {
 
 using json = nlohmann::json;
 
-std::string field(const json& start, const char* name, const std::string& fallback = "") {
+std::string field(const json& start, const char* name, const std::string& where, const std::string& fallback = "") {
     const auto it = start.find(name);
     if (it == start.end()) return fallback;
-    return it->is_string() ? it->get<std::string>() : it->dump();
+    if (!it->is_string()) throw golem::Error(where + ": the start event's " + name + " is not a string");
+    return it->get<std::string>();
 }
 
 /// The recorded run: its domain, program and options, from its start
@@ -141,7 +143,7 @@ struct RecordedRun {
 };
 
 RecordedRun recorded_run(const json& start, const std::string& where) {
-    RecordedRun run{field(start, "domain_file", field(start, "domain")), field(start, "program"),
+    RecordedRun run{field(start, "domain_file", where, field(start, "domain", where)), field(start, "program", where),
                     golem::detail::options_from_json(start, golem::MonitorOptions{}, where)};
     if (const auto limit = start.find("situation_limit"); limit != start.end()) {
         if (!limit->is_number_unsigned())
@@ -156,6 +158,8 @@ RecordedRun recorded_run(const json& start, const std::string& where) {
 }  // namespace
 
 int replay(const RunOptions& r) {
+    if (const auto problem = golem::detail::input_file_problem(r.trace_file))
+        throw golem::Error(r.trace_file + ": the trace " + *problem);
     std::ifstream in(r.trace_file);
     if (!in) throw golem::Error(r.trace_file + ": cannot read the trace");
     std::vector<std::string> recorded;  // every event but the start
@@ -164,18 +168,31 @@ int replay(const RunOptions& r) {
     std::string line;
     std::size_t number = 0;
     std::size_t start_line = 0;
-    while (std::getline(in, line)) {
+    for (;;) {
+        const golem::detail::LineRead read = golem::detail::read_bounded_line(in, line);
+        if (read == golem::detail::LineRead::End) break;
         ++number;
+        const std::string where = r.trace_file + ":" + std::to_string(number);
+        if (read == golem::detail::LineRead::TooLong)
+            throw golem::Error(where + ": the line is longer than " +
+                               std::to_string(golem::detail::kMaxLineBytes >> 20) + " MiB");
         if (line.empty()) continue;
+        if (golem::detail::json_too_deep(line))
+            throw golem::Error(where + ": the event nests deeper than " +
+                               std::to_string(golem::detail::kMaxJsonNesting) + " levels");
         json event;
         try {
             event = json::parse(line);
         } catch (const json::exception& e) {
             // a run killed mid-write leaves a partial last line
             if (in.peek() == EOF) break;
-            throw golem::Error(r.trace_file + ":" + std::to_string(number) + ": not a JSON event: " + e.what());
+            throw golem::Error(where + ": not a JSON event: " + e.what());
         }
-        const std::string kind = event.value("event", "");
+        if (!event.is_object()) throw golem::Error(where + ": not a JSON event (an object)");
+        const auto kind_field = event.find("event");
+        if (kind_field == event.end() || !kind_field->is_string())
+            throw golem::Error(where + ": the event has no \"event\" field naming its kind");
+        const std::string kind = kind_field->get<std::string>();
         if (kind == "start") {
             start = event;
             start_line = number;
@@ -183,7 +200,12 @@ int replay(const RunOptions& r) {
         }
         if (start.is_null())
             throw golem::Error(r.trace_file + ":" + std::to_string(number) + ": events before the start event");
-        if (kind == "exogenous") exogenous.push_back(event.value("program", "noOp"));
+        if (kind == "exogenous") {
+            const auto program = event.find("program");
+            if (program == event.end() || !program->is_string())
+                throw golem::Error(where + ": the exogenous event's program is not a string");
+            exogenous.push_back(program->get<std::string>());
+        }
         recorded.push_back(event.dump());
     }
     if (start.is_null()) throw golem::Error(r.trace_file + ": no start event");
@@ -195,7 +217,7 @@ int replay(const RunOptions& r) {
     golem::Monitor monitor(program_of(domain, std::optional<std::string>(run.program)), run.options);
     monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(std::move(programs)));
     std::ostringstream out;
-    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, field(start, "domain"), "", run.situation_limit));
+    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, field(start, "domain", r.trace_file), "", run.situation_limit));
     monitor.run();
 
     std::istringstream replayed_lines(out.str());

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "golem/error.hpp"
+#include "input_files.hpp"
 
 namespace golem {
 
@@ -25,13 +26,20 @@ bool is_comment_or_blank(const std::string& text) { return text.empty() || text[
 }  // namespace
 
 ScriptedExogenous ScriptedExogenous::from_file(const Domain& domain, const std::filesystem::path& file) {
+    if (const auto problem = detail::input_file_problem(file))
+        throw ExogenousError(file.string(), 0, "the exogenous file " + *problem);
     std::ifstream in(file);
     if (!in) throw ExogenousError(file.string(), 0, "cannot read the exogenous file");
     std::vector<Program> programs;
     std::string line;
     std::size_t number = 0;
-    while (std::getline(in, line)) {
+    for (;;) {
+        const detail::LineRead read = detail::read_bounded_line(in, line);
+        if (read == detail::LineRead::End) break;
         ++number;
+        if (read == detail::LineRead::TooLong)
+            throw ExogenousError(file.string(), number,
+                                 "the line is longer than " + std::to_string(detail::kMaxLineBytes >> 20) + " MiB");
         const std::string text = trimmed(line);
         if (is_comment_or_blank(text)) continue;
         try {
@@ -84,7 +92,14 @@ Program InteractiveExogenous::next(const Domain& domain, const Situation&, std::
     for (;;) {
         out_ << ">Enter: an exogenous program or noOp if none occurs." << std::endl;
         std::string line;
-        if (!std::getline(in_, line)) return Program::no_op(domain);
+        const detail::LineRead read = detail::read_bounded_line(in_, line);
+        if (read == detail::LineRead::End) return Program::no_op(domain);
+        if (read == detail::LineRead::TooLong) {
+            out_ << "Refused: the line is longer than " << (detail::kMaxLineBytes >> 20) << " MiB" << std::endl;
+            while (detail::read_bounded_line(in_, line) == detail::LineRead::TooLong) {
+            }
+            continue;
+        }
         const std::string text = trimmed(line);
         if (text.empty()) continue;
         try {

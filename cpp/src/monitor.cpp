@@ -262,10 +262,19 @@ StepResult Monitor::Impl::take_step() {
         }
     }
     for (const auto& observer : observers) observer->on_step(step);
+    // The step is done: a run stopped from here on ends after it.
+    program = step.program;
+    situation = step.situation;
 
     const Program exogenous = source->next(domain, step.situation, step.number);
-    const detail::Call monitored("golem_monitor", {exogenous.term(), step.program.term(), detail::Access::term(step.situation),
-                                                   detail::In(step_witness), context});
+    const detail::Call occurred("golem_exogenous_occurrence",
+                                {exogenous.term(), detail::Access::term(step.situation), context});
+    const Term occurrence = detail::record(occurred.out());
+    if (occurrence.name() == "occurred")  // the disturbance is done too: the world is where it led
+        situation = detail::Access::situation(occurrence.arguments().at(0), context);
+    const detail::Call monitored("golem_monitor", {exogenous.term(), detail::In(occurrence), step.program.term(),
+                                                   detail::Access::term(step.situation), detail::In(step_witness),
+                                                   context});
     const term_t report_dict = monitored.out();
     const std::string outcome_name = detail::atom_of(field(report_dict, "outcome"));
     const auto parsed_outcome = from_string<ExogenousOutcome>(outcome_name);

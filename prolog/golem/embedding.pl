@@ -5,7 +5,7 @@
     time, because between the Trans step and the monitor it performs the
     action in the world and asks its exogenous source what happened.
     golem_step/5 is the committed Trans step of the on-line interpreter
-    (brave or cautious), golem_monitor/6 the monitor for a given
+    (brave or cautious), golem_exogenous_occurrence/4 and golem_monitor/7 the monitor for a given
     exogenous program; together they are transEM/5 of golem_monitor.
 
     Every predicate here takes its inputs first and its outputs last (the
@@ -22,7 +22,8 @@
             golem_make_context/2,     % +Options, -Ctx
             golem_initial_situation/2,% +Ctx, -S0
             golem_step/5,             % +Prog, +S, +Witness0, +Ctx, -Step
-            golem_monitor/6,          % +Exo, +Prog, +S, +Witness0, +Ctx, -Report
+            golem_exogenous_occurrence/4,% +Exo, +S, +Ctx, -Occurrence
+            golem_monitor/7,          % +Exo, +Occurrence, +Prog, +S, +Witness0, +Ctx, -Report
             golem_situation_actions/3,% +S, +Ctx, -Actions
             golem_situation_term/3,   % +S, +Ctx, -Term
             golem_program_text/2,     % +Prog, -String
@@ -107,10 +108,11 @@ golem_step(Prog, S, Witness0, Ctx, Step) :-
 stuck_message(cautious, "no step of the program leads to a terminating execution").
 stuck_message(brave, "no step of the program is possible (the brave interpreter reached a dead end)").
 
-%!  golem_monitor(+Exo, +Prog, +S, +Witness0, +Ctx, -Report) is det.
+%!  golem_monitor(+Exo, +Occurrence, +Prog, +S, +Witness0, +Ctx, -Report) is det.
 %
-%   The monitor for exogenous program Exo after a step that left
-%   (Prog, S).  Report is a dict:
+%   The monitor for exogenous program Exo, which did Occurrence
+%   (golem_exogenous_occurrence/4), after a step that left (Prog, S).
+%   Report is a dict:
 %     - outcome: none, irrelevant, recovered, unrecoverable or impossible
 %       (monitor_exogenous/6)
 %     - actions: the actions Exo performed (a list)
@@ -124,8 +126,17 @@ stuck_message(brave, "no step of the program is possible (the brave interpreter 
 %     - witness: what the next step may reuse: Witness0 when nothing
 %       happened, the relevance check's after an irrelevant disturbance,
 %       otherwise none.
-golem_monitor(Exo, Prog, S, Witness0, Ctx, Report) :-
-    monitor_exogenous(Exo, Prog, S, Outcome, Witness1, Ctx),
+%!  golem_exogenous_occurrence(+Exo, +S, +Ctx, -Occurrence) is det.
+%
+%   What exogenous program Exo did in S (exogenous_occurrence/4): none,
+%   occurred(S1) or impossible(Why).  The monitor asks this first, so
+%   that a run stopped while it checks relevance or recovers ends in the
+%   situation the disturbance led to.
+golem_exogenous_occurrence(Exo, S, Ctx, Occurrence) :-
+    exogenous_occurrence(Exo, S, Occurrence, Ctx).
+
+golem_monitor(Exo, Occurrence, Prog, S, Witness0, Ctx, Report) :-
+    occurrence_outcome(Occurrence, Prog, S, Outcome, Witness1, Ctx),
     (   Outcome == no_exogenous
     ->  Witness = Witness0
     ;   Witness = Witness1

@@ -206,7 +206,9 @@ question_configuration(exists(Prog, S), Prog, S).
 question_configuration(step(Prog, S), Prog, S).
 
 %   Turns until one engine answers (listing(Question-Answer) or
-%   breadth_first(First)) or fails (no terminating execution).
+%   breadth_first(First)) or fails (no terminating execution).  A
+%   depth-first search that runs out of stack on a path without end
+%   leaves the question to the breadth-first one, which is complete.
 race(Listing, BreadthFirst, Winner) :-
     engine_next_reified(Listing, R1),
     (   R1 = the(tick)
@@ -215,8 +217,20 @@ race(Listing, BreadthFirst, Winner) :-
         ->  race(Listing, BreadthFirst, Winner)
         ;   outcome(R2, breadth_first, Winner)
         )
+    ;   out_of_stack(R1)
+    ->  alone(BreadthFirst, Winner)
     ;   outcome(R1, listing, Winner)
     ).
+
+alone(BreadthFirst, Winner) :-
+    engine_next_reified(BreadthFirst, R),
+    (   R = the(tick)
+    ->  alone(BreadthFirst, Winner)
+    ;   outcome(R, breadth_first, Winner)
+    ).
+
+out_of_stack(exception(error(resource_error(_), _))).
+out_of_stack(throw(error(resource_error(_), _))).
 
 outcome(the(Answer), Who, Winner) :-
     Winner =.. [Who, Answer].

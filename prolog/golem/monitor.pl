@@ -21,6 +21,8 @@
             monitor/5,                % +Prog, +S, -Prog1, -S1, +Ctx
             monitor_exogenous/5,      % +Exo, +Prog, +S, -Outcome, +Ctx
             monitor_exogenous/6,      % +Exo, +Prog, +S, -Outcome, -Witness, +Ctx
+            exogenous_occurrence/4,   % +Exo, +S, -Occurrence, +Ctx
+            occurrence_outcome/6,     % +Occurrence, +Prog, +S, -Outcome, -Witness, +Ctx
             relevant/4,               % +Prog, +S, +S1, +Ctx
             outcome_configuration/5   % +Outcome, +Prog, +S, -Prog1, -S1
           ]).
@@ -87,15 +89,40 @@ monitor_exogenous(Exo, Prog, S, Outcome, Ctx) :-
 %   As monitor_exogenous/5; Witness is the execution by which Relevant
 %   found an irrelevant disturbance harmless (golem_lookahead), for the
 %   next cautious step, or none.
-monitor_exogenous(noOp, _, _, no_exogenous, none, _).
 monitor_exogenous(Exo, Prog, S, Outcome, Witness, Ctx) :-
-    Exo \== noOp,
-    (   once(offline(Exo, S, S1, Ctx))
-    ->  discrepancy_outcome(Prog, S, S1, Outcome, Witness, Ctx)
+    exogenous_occurrence(Exo, S, Occurrence, Ctx),
+    occurrence_outcome(Occurrence, Prog, S, Outcome, Witness, Ctx).
+
+%!  exogenous_occurrence(+Exo, +S, -Occurrence, +Ctx) is det.
+%
+%   What exogenous program Exo did in S: none (noOp), occurred(S1) with
+%   S1 the situation its first execution leads to, or impossible(Why).
+%   An execution that has not ended within the context's inference
+%   budget is a budget error: an exogenous program is what happened, so
+%   it must end (while(true, ?(true)) does not).
+exogenous_occurrence(noOp, _, none, _) :- !.
+exogenous_occurrence(Exo, S, Occurrence, Ctx) :-
+    ctx_budget(Ctx, budget(_, _, Inferences)),
+    (   call_with_inference_limit(once(offline(Exo, S, S1, Ctx)), Inferences, Result)
+    ->  (   Result == inference_limit_exceeded
+        ->  format(string(Message),
+                   "the exogenous program's execution stopped at its budget of ~d inferences without ending",
+                   [Inferences]),
+            throw(error(golem_error(budget, Message), _))
+        ;   Occurrence = occurred(S1)
+        )
     ;   impossibility(Exo, S, Why, Ctx),
-        Outcome = impossible(Why),
-        Witness = none
+        Occurrence = impossible(Why)
     ).
+
+%!  occurrence_outcome(+Occurrence, +Prog, +S, -Outcome, -Witness, +Ctx) is det.
+%
+%   The monitor's outcome (as monitor_exogenous/6) once the exogenous
+%   program's Occurrence in S is known.
+occurrence_outcome(none, _, _, no_exogenous, none, _).
+occurrence_outcome(impossible(Why), _, _, impossible(Why), none, _).
+occurrence_outcome(occurred(S1), Prog, S, Outcome, Witness, Ctx) :-
+    discrepancy_outcome(Prog, S, S1, Outcome, Witness, Ctx).
 
 discrepancy_outcome(Prog, S, S1, Outcome, Witness, Ctx) :-
     (   relevance(Prog, S1, Irrelevant, Ctx),
