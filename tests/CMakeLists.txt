@@ -12,6 +12,7 @@ add_executable(golem_tests
   test_conditions.cpp
   test_domain_loading.cpp
   test_errors.cpp
+  test_input_limits.cpp
   test_interactive_exogenous.cpp
   test_interpreters.cpp
   test_monitor.cpp

@@ -66,7 +66,7 @@ with_full_stop(String, Clause) :-
     (   sub_string(String, _, 1, 0, "."),
         \+ sub_string(String, _, 2, 0, "..")
     ->  Clause = String
-    ;   string_concat(String, " .", Clause)
+    ;   string_concat(String, "\n.", Clause)     % on a line of its own: after a % comment too
     ).
 
 read_single_term(Clause, Domain, Term) :-
