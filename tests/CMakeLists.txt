@@ -28,6 +28,7 @@ add_executable(golem_tests
   test_replay.cpp
   test_recovery_search.cpp
   test_random_adversary.cpp
+  test_signals.cpp
   test_stepping.cpp
   test_long_runs.cpp
   test_term.cpp

@@ -179,5 +179,5 @@ TEST_CASE("SIGINT stops the CLI within a second with the trace complete and exit
     while (std::getline(in, line)) last = line;
     CHECK(last.find("\"event\":\"end\"") != std::string::npos);
     CHECK(last.find("\"status\":\"stopped\"") != std::string::npos);
-    CHECK(last.find("interrupted by a signal") != std::string::npos);
+    CHECK(last.find("interrupted by SIGINT") != std::string::npos);
 }

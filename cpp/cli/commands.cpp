@@ -1,5 +1,10 @@
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -81,7 +86,44 @@ golem::MonitorOptions monitor_options(const RunOptions& o, const golem::Domain& 
     return options;
 }
 
+namespace {
+
+/// Where a run's trace goes: standard output, or a file it writes and
+/// syncs to disk when the run ends.
+class TraceOutput {
+public:
+    explicit TraceOutput(const std::string& path) : path_(path) {
+        if (path_.empty()) return;
+        file_.open(path_, std::ios::out | std::ios::trunc);
+        if (!file_) throw golem::Error(path_ + ": cannot write the trace file (" + std::strerror(errno) + ")");
+    }
+    std::ostream& stream() { return path_.empty() ? std::cout : file_; }
+    /// Flushed and on disk; throws golem::Error when it could not be written.
+    void finish() {
+        stream().flush();
+        const bool written = static_cast<bool>(stream());
+        if (!path_.empty()) {
+            file_.close();
+            const int fd = ::open(path_.c_str(), O_RDONLY);
+            const bool synced = fd >= 0 && ::fsync(fd) == 0;
+            if (fd >= 0) ::close(fd);
+            if (!written || file_.fail() || !synced)
+                throw golem::Error(path_ + ": the trace could not be written in full");
+        } else if (!written) {
+            throw golem::Error("the trace could not be written to standard output (" + std::string(std::strerror(errno)) +
+                               ")");
+        }
+    }
+
+private:
+    std::string path_;
+    std::ofstream file_;
+};
+
+}  // namespace
+
 int run(const RunOptions& o) {
+    TraceOutput trace(o.trace_output);
     const golem::Domain domain = golem::Domain::load(o.domain);
     print_warnings(domain);
     golem::Monitor monitor(program_of(domain, o.program), monitor_options(o, domain));
@@ -98,17 +140,23 @@ int run(const RunOptions& o) {
         source = "exo(" + o.exo_file + ")";
         monitor.set_exogenous_source(
             std::make_shared<golem::ScriptedExogenous>(golem::ScriptedExogenous::from_file(domain, o.exo_file)));
-    } else if (o.interactive) {
+    }
+    InterruptibleStdin input_buffer;
+    std::istream input(&input_buffer);
+    if (o.interactive) {
         // With a JSONL trace on stdout, the prompt goes to stderr.
-        monitor.set_exogenous_source(
-            std::make_shared<golem::InteractiveExogenous>(std::cin, jsonl ? std::cerr : std::cout));
+        monitor.set_exogenous_source(std::make_shared<golem::InteractiveExogenous>(
+            input, jsonl && o.trace_output.empty() ? std::cerr : std::cout));
         source = "interactive";
     }
+    std::ostream& out = trace.stream();
     if (jsonl)
-        monitor.add_observer(std::make_shared<golem::JsonlTrace>(std::cout, o.domain, source, o.situation_limit));
+        monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, o.domain, source, o.situation_limit));
     else
-        monitor.add_observer(std::make_shared<golem::TextTrace>(std::cout, !o.interactive, o.situation_limit));
-    return run_monitor(monitor);
+        monitor.add_observer(std::make_shared<golem::TextTrace>(out, !o.interactive, o.situation_limit));
+    const int status = run_monitor(monitor);
+    trace.finish();
+    return status;
 }
 
 int check(const RunOptions& o) {

@@ -1,31 +1,103 @@
 #include "interrupt.hpp"
 
+#include <poll.h>
 #include <pthread.h>
+#include <signal.h>
+#include <unistd.h>
 
-#include <ctime>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <mutex>
+#include <thread>
+
+#include "golem/error.hpp"
+#include "options.hpp"
 
 namespace golem_cli {
 
-StopOnSignal::StopOnSignal(golem::Monitor& monitor) {
-    sigemptyset(&signals_);
-    sigaddset(&signals_, SIGINT);
-    sigaddset(&signals_, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &signals_, &previous_);
-    watcher_ = std::thread([this, &monitor] {
-        const timespec tick{0, 100 * 1000 * 1000};  // look at done_ ten times a second
-        while (!done_.load()) {
-            if (sigtimedwait(&signals_, nullptr, &tick) > 0) {
-                signalled_.store(true);
-                monitor.request_stop("interrupted by a signal (SIGINT or SIGTERM)");
-            }
+namespace {
+
+/// What the watcher thread acts on; process-wide, as signals are.
+struct Watch {
+    std::mutex mutex;                 // guards monitor
+    golem::Monitor* monitor = nullptr;  // the run a signal stops, if any
+    std::atomic<bool> signalled{false};
+    int wake[2] = {-1, -1};           // written once a signal arrived (for InterruptibleStdin)
+};
+
+Watch& watch() {
+    static Watch w;
+    return w;
+}
+
+const char* signal_name(int signal) { return signal == SIGTERM ? "SIGTERM" : "SIGINT"; }
+
+void watch_signals(sigset_t signals) {
+    Watch& w = watch();
+    for (;;) {
+        int signal = 0;
+        if (sigwait(&signals, &signal) != 0) continue;
+        const bool first = !w.signalled.exchange(true);
+        if (first && w.wake[1] >= 0) {
+            const char byte = 1;
+            [[maybe_unused]] const auto written = ::write(w.wake[1], &byte, 1);
         }
-    });
+        std::lock_guard<std::mutex> lock(w.mutex);
+        if (w.monitor != nullptr) {
+            if (first) w.monitor->request_stop(std::string("interrupted by ") + signal_name(signal));
+            continue;  // the run ends and writes its trace; further signals are the same request
+        }
+        // Nothing to finish: loading a domain or reading input.
+        const std::string message = std::string("golem: interrupted by ") + signal_name(signal) + '\n';
+        [[maybe_unused]] const auto written = ::write(STDERR_FILENO, message.data(), message.size());
+        ::_exit(kInterrupted);
+    }
+}
+
+}  // namespace
+
+void SignalWatcher::start() {
+    ::signal(SIGPIPE, SIG_IGN);
+    sigset_t signals;
+    sigemptyset(&signals);
+    sigaddset(&signals, SIGINT);
+    sigaddset(&signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+    if (::pipe(watch().wake) != 0) watch().wake[0] = watch().wake[1] = -1;
+    std::thread(watch_signals, signals).detach();  // blocked in sigwait() until the process ends
+}
+
+StopOnSignal::StopOnSignal(golem::Monitor& monitor) {
+    std::lock_guard<std::mutex> lock(watch().mutex);
+    watch().monitor = &monitor;
+    // a signal that came before the run began still stops it
+    if (watch().signalled.load()) monitor.request_stop("interrupted by a signal");
 }
 
 StopOnSignal::~StopOnSignal() {
-    done_.store(true);
-    watcher_.join();
-    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+    std::lock_guard<std::mutex> lock(watch().mutex);
+    watch().monitor = nullptr;
+}
+
+bool StopOnSignal::signalled() const noexcept { return watch().signalled.load(); }
+
+InterruptibleStdin::int_type InterruptibleStdin::underflow() {
+    if (gptr() < egptr()) return traits_type::to_int_type(*gptr());
+    for (;;) {
+        pollfd fds[2] = {{STDIN_FILENO, POLLIN, 0}, {watch().wake[0], POLLIN, 0}};
+        if (watch().signalled.load()) throw golem::Interrupted("interrupted by a signal while waiting for input");
+        if (::poll(fds, watch().wake[0] >= 0 ? 2 : 1, -1) < 0) {
+            if (errno == EINTR) continue;
+            return traits_type::eof();
+        }
+        if ((fds[1].revents & POLLIN) != 0) continue;  // the check above throws
+        const ssize_t n = ::read(STDIN_FILENO, buffer_, sizeof buffer_);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return traits_type::eof();
+        setg(buffer_, buffer_, buffer_ + n);
+        return traits_type::to_int_type(*gptr());
+    }
 }
 
 }  // namespace golem_cli

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "golem/golem.hpp"
+#include "interrupt.hpp"
 #include "options.hpp"
 
 namespace {
@@ -25,6 +26,7 @@ void add_common_options(CLI::App& command, RunOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    golem_cli::SignalWatcher::start();  // before any other thread starts, so that all inherit the mask
     CLI::App app{"golem: Golog programs on-line under an execution monitor (De Giacomo, Reiter & Soutchanski, KR'98)"};
     app.require_subcommand(1);
     RunOptions o;
@@ -60,6 +62,9 @@ int main(int argc, char** argv) {
     run_command->add_option("--trace", o.trace, "Trace format: text (as the paper prints) or jsonl")
         ->check(CLI::IsMember({"text", "jsonl"}))
         ->capture_default_str();
+    run_command->add_option("--trace-file", o.trace_output,
+                            "Write the trace to this file (flushed after every line, synced to disk at the end) "
+                            "instead of standard output");
     run_command->add_option("--situation-limit", o.situation_limit,
                             "Newest actions of a situation each step of the trace prints (longer ones are "
                             "abbreviated; the final situation prints in full; 0: no limit)")

@@ -31,7 +31,8 @@ struct RunOptions {
     std::optional<std::uint64_t> adversary_seed;
     double adversary_rate = 0.25;
     std::size_t adversary_length = 3;
-    std::string trace_file;  // replay: the recorded trace
+    std::string trace_file;    // replay: the recorded trace
+    std::string trace_output;  // run: where the trace goes (empty: stdout)
 };
 
 /// The monitor options of a run (the evaluator defaults to native when the

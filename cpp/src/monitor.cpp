@@ -51,6 +51,30 @@ detail::In witness_input(const Term& witness) {
     return detail::Access::empty(witness) ? detail::In::atom("none") : detail::In(witness);
 }
 
+/// The stop flag of the monitor whose step this thread is running, if any.
+thread_local const std::atomic<bool>* stepping_stop_flag = nullptr;
+
+/// Marks this thread as running a step of the monitor with stop flag
+/// `stop` for as long as it lives.
+struct SteppingScope {
+    explicit SteppingScope(const std::atomic<bool>* stop) { stepping_stop_flag = stop; }
+    ~SteppingScope() { stepping_stop_flag = nullptr; }
+    SteppingScope(const SteppingScope&) = delete;
+    SteppingScope& operator=(const SteppingScope&) = delete;
+};
+
+/// While alive, a stop request does not interrupt this thread's Prolog
+/// calls (observers write the trace whole; the next phase of the step
+/// checks the request itself).  A stop signal still queued when the step
+/// ends is taken here, harmlessly.
+struct Uninterrupted {
+    Uninterrupted() : saved(stepping_stop_flag) { stepping_stop_flag = nullptr; }
+    ~Uninterrupted() { stepping_stop_flag = saved; }
+    Uninterrupted(const Uninterrupted&) = delete;
+    Uninterrupted& operator=(const Uninterrupted&) = delete;
+    const std::atomic<bool>* saved;
+};
+
 }  // namespace
 
 /// What a Monitor holds; private, so that the header shows the API alone.
@@ -67,6 +91,15 @@ struct Monitor::Impl {
 
     StepResult step();
     StepResult take_step();
+    /// Tells every observer, uninterrupted.
+    template <typename F>
+    void notify(F&& tell) {
+        const Uninterrupted writing;
+        for (const auto& observer : observers) tell(*observer);
+    }
+    void throw_if_stopped() const {
+        if (stop_requested.load()) throw Interrupted("stopped on request");
+    }
     StepResult finish(Status status, std::string message, StepResult result);
     std::string stop_reason();
     Outcome outcome() const { return Outcome{status, steps, program, situation, message}; }
@@ -126,18 +159,6 @@ namespace {
 /// point in the stepping thread).
 constexpr int kStopSignal = SIGUSR2;
 
-/// The stop flag of the monitor whose step this thread is running, if any.
-thread_local const std::atomic<bool>* stepping_stop_flag = nullptr;
-
-/// Marks this thread as running a step of the monitor with stop flag
-/// `stop` for as long as it lives.
-struct SteppingScope {
-    explicit SteppingScope(const std::atomic<bool>* stop) { stepping_stop_flag = stop; }
-    ~SteppingScope() { stepping_stop_flag = nullptr; }
-    SteppingScope(const SteppingScope&) = delete;
-    SteppingScope& operator=(const SteppingScope&) = delete;
-};
-
 /// Runs in the stepping thread at a safe point: turns the stop request
 /// into a Prolog exception that unwinds the step's search.
 void interrupt_handler(int) {
@@ -163,6 +184,7 @@ void install_interrupt_handler() {
 void Monitor::request_stop(const std::string& reason) {
     Impl& m = *impl_;
     std::lock_guard<std::mutex> lock(m.stop_mutex);
+    if (m.stop_requested.load()) return;  // one request: raising again would interrupt the unwinding
     m.stop_reason_text = reason;
     m.stop_requested.store(true);
     const int thread = m.stepping_thread.load();
@@ -187,6 +209,7 @@ StepResult Monitor::Impl::finish(Status end_status, std::string end_message, Ste
     message = std::move(end_message);
     result.status = end_status;
     result.message = message;
+    const Uninterrupted writing;
     const Outcome end = outcome();
     for (const auto& observer : observers) observer->on_end(end);
     return result;
@@ -205,6 +228,7 @@ StepResult Monitor::Impl::step() {
     Runtime::instance();
     if (!started) {
         started = true;
+        const Uninterrupted writing;
         for (const auto& observer : observers) observer->on_start(self);
     }
     SteppingScope scope(&stop_requested);
@@ -256,22 +280,25 @@ StepResult Monitor::Impl::take_step() {
         if (!done.ok) {
             program = step.program;
             situation = step.situation;
-            for (const auto& observer : observers) observer->on_step(step);
+            notify([&](Observer& observer) { observer.on_step(step); });
             return finish(Status::Failed, "the executor could not perform " + step.action->to_string() +
                                               (done.message.empty() ? "" : ": " + done.message), out);
         }
     }
-    for (const auto& observer : observers) observer->on_step(step);
     // The step is done: a run stopped from here on ends after it.
     program = step.program;
     situation = step.situation;
+    notify([&](Observer& observer) { observer.on_step(step); });
 
+    throw_if_stopped();
     const Program exogenous = source->next(domain, step.situation, step.number);
+    throw_if_stopped();
     const detail::Call occurred("golem_exogenous_occurrence",
                                 {exogenous.term(), detail::Access::term(step.situation), context});
     const Term occurrence = detail::record(occurred.out());
     if (occurrence.name() == "occurred")  // the disturbance is done too: the world is where it led
         situation = detail::Access::situation(occurrence.arguments().at(0), context);
+    throw_if_stopped();
     const detail::Call monitored("golem_monitor", {exogenous.term(), detail::In(occurrence), step.program.term(),
                                                    detail::Access::term(step.situation), detail::In(step_witness),
                                                    context});
@@ -293,9 +320,8 @@ StepResult Monitor::Impl::take_step() {
     situation = report.next_situation;
     out.exogenous = report;
 
-    for (const auto& observer : observers) observer->on_exogenous(step, report);
-    if (outcome == ExogenousOutcome::Recovered)
-        for (const auto& observer : observers) observer->on_recovery(step, report);
+    notify([&](Observer& observer) { observer.on_exogenous(step, report); });
+    if (outcome == ExogenousOutcome::Recovered) notify([&](Observer& observer) { observer.on_recovery(step, report); });
     if (outcome == ExogenousOutcome::Unrecoverable)
         return finish(detail::atom_of(field(report_dict, "budget")) == "none" ? Status::Unrecoverable
                                                                                 : Status::BudgetExhausted,

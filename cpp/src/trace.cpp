@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
+#include <cstring>
 #include <ostream>
 
 #include "golem/error.hpp"
@@ -37,9 +39,20 @@ std::pair<json, std::size_t> situation_json(const Situation& situation, std::siz
     return {list, static_cast<std::size_t>(earlier)};
 }
 
+/// Flushes the trace; a trace that cannot be written is an error, not
+/// a silent loss (disk full, output closed, reader gone).
+void flush(std::ostream& out) {
+    out.flush();
+    if (!out) {
+        const int error = errno;
+        throw Error(std::string("the trace could not be written") +
+                    (error != 0 ? std::string(" (") + std::strerror(error) + ")" : std::string()));
+    }
+}
+
 void emit(std::ostream& out, const json& event) {
     out << event.dump(-1, ' ', false, json::error_handler_t::replace) << '\n';
-    out.flush();
+    flush(out);
 }
 
 }  // namespace
@@ -47,7 +60,7 @@ void emit(std::ostream& out, const json& event) {
 void TextTrace::on_step(const Step& step) {
     out_ << "Program state = " << step.program.paper_text() << '\n'
          << "Current situation: " << step.situation.to_string(situation_limit_) << '\n';
-    out_.flush();
+    flush(out_);
 }
 
 void TextTrace::on_exogenous(const Step&, const ExogenousReport& report) {
@@ -70,7 +83,7 @@ void TextTrace::on_exogenous(const Step&, const ExogenousReport& report) {
             out_ << "Refused: " << report.reason << "; the model is left as it was.\n";
             break;
     }
-    out_.flush();
+    flush(out_);
 }
 
 void TextTrace::on_end(const Outcome& outcome) {
@@ -86,7 +99,7 @@ void TextTrace::on_end(const Outcome& outcome) {
         case Status::Running: break;
     }
     out_ << "Final situation: " << outcome.situation.to_string() << '\n';
-    out_.flush();
+    flush(out_);
 }
 
 void JsonlTrace::on_start(const Monitor& monitor) {

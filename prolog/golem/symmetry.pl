@@ -23,6 +23,8 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
+:- use_module(library(assoc)).
+:- use_module(library(ordsets)).
 
 %!  static_classes(+Module, -Classes) is det.
 %
@@ -32,11 +34,15 @@ static_classes(Module, Classes) :-
     findall(Fact, static_fact(Module, Fact), Facts),
     findall(O, ( member(F, Facts), F =.. [_|Args], member(O, Args), atom(O) ), Os0),
     list_to_set(Os0, Objects),
-    named_in_rules(Module, Named),
-    exclude(member_of(Named), Objects, Candidates),
-    maplist(profile(Facts), Candidates, Keyed),
+    named_in_rules(Module, Named0),
+    sort(Named0, Named),
+    exclude(ord_member_of(Named), Objects, Candidates),
+    profiles(Facts, Profiles),
+    maplist(keyed_by_profile(Profiles), Candidates, Keyed),
     group_by_profile(Keyed, Groups),
     include(longer_than_one, Groups, Classes).
+
+ord_member_of(Set, X) :- ord_memberchk(X, Set).
 
 %!  program_classes(+Module, +Prog, -Classes) is det.
 %
@@ -106,12 +112,25 @@ named_clause(Module, Head, true) :-
     Situation \== s0,
     \+ memberchk(Name/Arity, [fluent/1, defined_fluent/1, primitive_action/1, exogenous_action/1]).
 
-%   The facts an object is in, with the object blanked.
-profile(Facts, Object, Profile-Object) :-
-    findall(Blanked, ( member(F, Facts), F =.. [P|Args], memberchk(Object, Args),
-                       maplist(blank(Object), Args, BArgs), Blanked =.. [P|BArgs] ),
-            Profile0),
-    msort(Profile0, Profile).
+%   Profiles is an assoc from each object to its profile: the facts it is
+%   in, with the object blanked, sorted.  One pass over the facts, so that
+%   a domain of many facts loads in time near linear in their number.
+profiles(Facts, Profiles) :-
+    findall(Object-Blanked,
+            ( member(F, Facts), F =.. [P|Args], sort(Args, Distinct),
+              member(Object, Distinct), atom(Object),
+              maplist(blank(Object), Args, BArgs), Blanked =.. [P|BArgs] ),
+            Pairs),
+    keysort(Pairs, Sorted),
+    group_pairs_by_key(Sorted, ByObject),
+    maplist(sorted_value, ByObject, Sorted1),
+    list_to_assoc(Sorted1, Profiles).
+
+sorted_value(Key-Values, Key-Sorted) :-
+    msort(Values, Sorted).
+
+keyed_by_profile(Profiles, Object, Profile-Object) :-
+    (   get_assoc(Object, Profiles, Profile) -> true ; Profile = [] ).
 
 blank(Object, Arg, Blanked) :-
     (   Arg == Object
@@ -119,17 +138,26 @@ blank(Object, Arg, Blanked) :-
     ;   Blanked = Arg
     ).
 
+% Groups objects of equal profile, classes and members in first-seen
+% order: sorted by profile (stable, so members stay in order), then the
+% groups by their first member's place.
 group_by_profile(Keyed, Groups) :-
-    group_keep_order(Keyed, Groups).
+    numbered(Keyed, 0, Numbered),
+    keysort(Numbered, ByProfile),
+    group_pairs_by_key(ByProfile, Grouped),
+    pairs_values(Grouped, Members),
+    maplist(first_place, Members, Placed),
+    keysort(Placed, InOrder),
+    pairs_values(InOrder, Numbered1),
+    maplist(pairs_values, Numbered1, Groups).
 
-% Groups objects of equal profile, classes and members in first-seen order.
-group_keep_order([], []).
-group_keep_order([P-O|Rest], [[O|Same]|Groups]) :-
-    partition(same_profile(P), Rest, SameKeyed, Others),
-    pairs_values(SameKeyed, Same),
-    group_keep_order(Others, Groups).
+numbered([], _, []).
+numbered([Profile-Object|Rest], I, [Profile-(I-Object)|Numbered]) :-
+    I1 is I + 1,
+    numbered(Rest, I1, Numbered).
 
-same_profile(P, Q-_) :- Q == P.
+first_place(Members, First-Members) :-
+    Members = [First-_|_].
 
 %!  term_atoms(+Term, -Atoms) is det.
 term_atoms(Term, Atoms) :-
