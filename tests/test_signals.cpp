@@ -145,7 +145,7 @@ TEST_CASE("a trace that cannot be written is an error on stderr with exit status
     }
 }
 
-TEST_CASE("--trace-file writes the trace standard output would have had", "[cli][output]") {
+TEST_CASE("a run with a trace file writes there the trace standard output would have had", "[cli][output]") {
     const std::string blocks = golem_test::source_path("domains/blocks/blocks.pl");
     const std::string paper = golem_test::source_path("domains/blocks/paper-5.2.exo");
     const std::string file = work_path("trace-file.txt");
