@@ -124,7 +124,7 @@ private:
 
 int run(const RunOptions& o) {
     TraceOutput trace(o.trace_output);
-    const golem::Domain domain = golem::Domain::load(o.domain);
+    const golem::Domain domain = golem::Domain::load(o.domain, golem::LoadOptions{o.trusted_domain});
     print_warnings(domain);
     golem::Monitor monitor(program_of(domain, o.program), monitor_options(o, domain));
     const bool jsonl = o.trace == "jsonl";
@@ -160,7 +160,7 @@ int run(const RunOptions& o) {
 }
 
 int check(const RunOptions& o) {
-    const golem::Domain domain = golem::Domain::load(o.domain);
+    const golem::Domain domain = golem::Domain::load(o.domain, golem::LoadOptions{o.trusted_domain});
     print_warnings(domain);
     if (o.program) program_of(domain, o.program);
     if (!o.exo_file.empty()) golem::ScriptedExogenous::from_file(domain, o.exo_file);
@@ -259,7 +259,7 @@ int replay(const RunOptions& r) {
     if (start.is_null()) throw golem::Error(r.trace_file + ": no start event");
 
     const RecordedRun run = recorded_run(start, r.trace_file + ":" + std::to_string(start_line));
-    const golem::Domain domain = golem::Domain::load(run.domain);
+    const golem::Domain domain = golem::Domain::load(run.domain, golem::LoadOptions{r.trusted_domain});
     std::vector<golem::Program> programs;
     for (const auto& text : exogenous) programs.push_back(golem::Program::parse_exogenous(domain, text));
     golem::Monitor monitor(program_of(domain, std::optional<std::string>(run.program)), run.options);

@@ -21,6 +21,9 @@ void add_common_options(CLI::App& command, RunOptions& o) {
     command.add_option("DOMAIN", o.domain, "Domain file (Prolog; see docs/design.md, The domain file)")->required();
     command.add_option("--program", o.program,
                        "Golog program to run, in the paper's syntax (default: the domain's default_program/1)");
+    command.add_flag("--trusted-domain", o.trusted_domain,
+                     "Load a domain you trust as Prolog loads it (any directive, library and code); by default a "
+                     "domain file is read as data first and must keep to the domain contract");
 }
 
 }  // namespace
@@ -102,6 +105,8 @@ int main(int argc, char** argv) {
     CLI::App* replay_command = app.add_subcommand(
         "replay", "Re-run a recorded JSONL trace with its exogenous programs and options, and compare every event");
     replay_command->add_option("TRACE", o.trace_file, "A trace written by golem run --trace jsonl")->required();
+    replay_command->add_flag("--trusted-domain", o.trusted_domain,
+                             "Load the trace's domain as a trusted one (see golem run --help)");
 
     CLI::App* check_command =
         app.add_subcommand("check", "Load a domain (and a program and exogenous file) and report problems");

@@ -15,6 +15,7 @@ enum ExitStatus : int { kCompleted = 0, kNotCompleted = 1, kBadInput = 2, kBudge
 
 struct RunOptions {
     std::string domain;
+    bool trusted_domain = false;
     std::optional<std::string> program;  // none: the domain's default_program/1
     std::string mode = "cautious";
     std::string exo_file;

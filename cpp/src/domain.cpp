@@ -25,7 +25,7 @@ namespace {
 /// Domains loaded so far, by absolute path: a file is loaded once.
 struct Registry {
     std::mutex mutex;
-    std::map<fs::path, Domain> loaded;
+    std::map<std::pair<fs::path, bool>, Domain> loaded;  // by file and trust
     std::size_t count = 0;
 };
 
@@ -58,7 +58,7 @@ std::vector<std::string> read_warnings(term_t list) {
 
 }  // namespace
 
-Domain Domain::load(const fs::path& file) {
+Domain Domain::load(const fs::path& file, LoadOptions options) {
     Runtime::instance();
     std::error_code ec;
     fs::path path = fs::weakly_canonical(fs::absolute(file, ec), ec);
@@ -66,13 +66,15 @@ Domain Domain::load(const fs::path& file) {
 
     Registry& reg = registry();
     std::lock_guard<std::mutex> lock(reg.mutex);
-    if (auto found = reg.loaded.find(path); found != reg.loaded.end()) return found->second;
+    if (auto found = reg.loaded.find({path, options.trusted}); found != reg.loaded.end()) return found->second;
 
     auto data = std::make_shared<Data>();
     data->file = path;
     data->module = module_name(path, ++reg.count);
     {
-        const detail::Call load("golem_load_domain", {detail::In::atom(path.string()), detail::In::atom(data->module)});
+        const detail::Call load("golem_load_domain",
+                                {detail::In::atom(path.string()), detail::In::atom(data->module),
+                                 detail::In::options({{"trusted", detail::In::atom(options.trusted ? "true" : "false")}})});
         data->warnings = read_warnings(load.out());
     }
     {
@@ -85,7 +87,7 @@ Domain Domain::load(const fs::path& file) {
         }
     }
     const Domain domain(std::move(data));
-    reg.loaded.emplace(path, domain);
+    reg.loaded.emplace(std::make_pair(path, options.trusted), domain);
     return domain;
 }
 

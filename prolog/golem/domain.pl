@@ -14,6 +14,7 @@
 */
 :- module(golem_domain,
           [ load_domain/3,            % +File, +Module, -Warnings
+            load_domain/4,            % +File, +Module, +Options, -Warnings
             prepare_domain/1          % +Module
           ]).
 
@@ -24,12 +25,15 @@
 :- use_module(symmetry, [static_classes/2]).
 :- use_module(situation_patterns).
 :- use_module(clause_goals).
+:- use_module(domain_source).
+:- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module(library(error)).
 
 :- thread_local
     scanning/1,                       % scanning(Module) while pre-scanning
     collecting/1,                     % collecting(Module) while loading
+    trusted/1,                        % trusted(Module): loading without the domain contract's refusals
     collected/4,                      % collected(Kind, File, Line, Text)
     scanned_fluent/3,                 % scanned_fluent(Module, Name, Arity)
     sensing_added/3.                  % sensing_added(Module, Name, Arity)
@@ -40,14 +44,34 @@
 %   warning(File, Line, Text) the loader printed nothing of.  Throws
 %   error(golem_error(load(File, Line), Message), _) for the first error.
 load_domain(File, Module, Warnings) :-
+    load_domain(File, Module, [], Warnings).
+
+%!  load_domain(+File, +Module, +Options, -Warnings) is det.
+%
+%   As load_domain/3.  Option trusted(true) loads a domain its user
+%   trusts without reading it first as data (golem_domain_source): any
+%   directive, library and clause, and bodies the sandbox could not prove
+%   safe.  The default, trusted(false), is the domain contract.
+load_domain(File, Module, Options, Warnings) :-
     must_be(atom, Module),
+    option(trusted(Trusted), Options, false),
+    must_be(boolean, Trusted),
     readable_domain_file(File, Path),
     declare_golem_operators(Module),
+    (   Trusted == true
+    ->  true
+    ;   setup_call_cleanup(                     % its warnings: the load proper reports them
+            asserta(scanning(Module), Ref0),
+            vet_domain_source(Path, Module),
+            erase(Ref0))
+    ),
     scan_fluent_declarations(Path, Module),
     setup_call_cleanup(
-        asserta(collecting(Module), Ref),
+        ( asserta(collecting(Module), Ref),
+          (   Trusted == true -> asserta(trusted(Module), TrustRef) ; TrustRef = none )
+        ),
         catch(load_files(Module:Path, [if(true)]), E, record_exception(Path, E)),
-        erase(Ref)),
+        ( erase(Ref), ( TrustRef == none -> true ; erase(TrustRef) ) )),
     retractall(sensing_added(Module, _, _)),
     findall(error(F, L, T), retract(collected(error, F, L, T)), Errors),
     findall(warning(F, L, T), retract(collected(warning, F, L, T)), Warnings),
@@ -139,13 +163,15 @@ refuse_term(Message) :-
 %   for native situations (golem_native) and the effect clauses of
 %   sensed/2 for that fluent (golem_observation).
 user:term_expansion((:- Directive), []) :-
-    loading_domain(_),
+    loading_domain(Module),
+    \+ trusted(Module),
     \+ allowed_directive(Directive),
     format(string(Message), "the directive ~q is not allowed in a domain file (allowed: dynamic, discontiguous, multifile, include, ensure_loaded, use_module of a library, op, style_check, table)",
            [Directive]),
     refuse_term(Message).
 user:term_expansion(Term, []) :-
-    loading_domain(_),
+    loading_domain(Module),
+    \+ trusted(Module),
     \+ Term = (:- _),
     clause_problem(Term, Problem),
     !,
@@ -223,7 +249,15 @@ readable_domain_file(File, Path) :-
     ->  load_error(File, 0, "is a directory, not a domain file")
     ;   absolute_file_name(File, Path0, [access(read), file_errors(fail)]),
         exists_file(Path0)
-    ->  Path = Path0
+    ->  Path = Path0,
+        size_file(Path, Size),
+        max_domain_bytes(MaxBytes),
+        (   Size > MaxBytes
+        ->  Mi is MaxBytes // 1048576,
+            format(string(Message), "the domain file is larger than ~d MiB", [Mi]),
+            load_error(File, 0, Message)
+        ;   true
+        )
     ;   exists_file(File)
     ->  load_error(File, 0, "cannot read the domain file (permission denied)")
     ;   access_file(File, exist)

@@ -15,7 +15,7 @@
     in Prolog.
 */
 :- module(golem_embedding,
-          [ golem_load_domain/3,      % +File, +Module, -Warnings
+          [ golem_load_domain/4,      % +File, +Module, +Options, -Warnings
             golem_read_program/4,     % +Text, +Module, +Role, -Prog
             golem_check_program/3,    % +Prog, +Module, +Role
             golem_default_program/2,  % +Module, -Prog
@@ -62,8 +62,8 @@
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 
-golem_load_domain(File, Module, Warnings) :-
-    load_domain(File, Module, Warnings).
+golem_load_domain(File, Module, Options, Warnings) :-
+    load_domain(File, Module, Options, Warnings).
 
 golem_read_program(Text, Module, Role, Prog) :-
     read_program_text(Text, Module, Role, Prog).

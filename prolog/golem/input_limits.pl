@@ -12,6 +12,7 @@
           [ max_bracket_nesting/1,     % -Limit
             max_term_depth/1,          % -Limit
             text_nesting_problem/2,    % +Text, -Problem
+            text_nesting_line/2,       % +Text, -Line
             term_depth_problem/2,      % +Term, -Problem
             bounded_writeq/2           % +Term, -String
           ]).
@@ -35,10 +36,18 @@ max_term_depth(10000).
 %   deeper than max_bracket_nesting/1; fails when it does not.  Brackets
 %   in quoted text, character codes (0'c) and comments do not count.
 text_nesting_problem(Text, Problem) :-
+    text_nesting_line(Text, Line),
+    max_bracket_nesting(Limit),
+    format(string(Problem), "brackets nested deeper than ~d levels (line ~d of the text)", [Limit, Line]).
+
+%!  text_nesting_line(+Text, -Line) is semidet.
+%
+%   Line is the first line of Text (a string or code list) where its
+%   brackets nest deeper than max_bracket_nesting/1.
+text_nesting_line(Text, Line) :-
     (   string(Text) -> string_codes(Text, Codes) ; Codes = Text ),
     max_bracket_nesting(Limit),
-    scan_normal(Codes, 0, 0' , 1, Limit, Line),
-    format(string(Problem), "brackets nested deeper than ~d levels (line ~d of the text)", [Limit, Line]).
+    scan_normal(Codes, 0, 0' , 1, Limit, Line).
 
 %   scan_normal(+Codes, +Depth, +Previous, +Line, +Limit, -ProblemLine):
 %   succeeds with the line where the nesting first exceeds Limit.

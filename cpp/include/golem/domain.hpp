@@ -12,6 +12,18 @@ namespace golem {
 
 class Program;
 
+/// How a domain file is loaded.
+struct LoadOptions {
+    /// false (the default): the domain contract.  The file is read as data
+    /// first; a query, conditional compilation, a module declaration, a
+    /// directive or library outside the contract, a clause for another
+    /// module or a loading hook is refused, and every clause body must be
+    /// proven safe by SWI-Prolog's library(sandbox) (docs/robustness.md,
+    /// "Threat model").  true: a domain its user trusts loads as Prolog
+    /// loads it, and may run any code.
+    bool trusted = false;
+};
+
 /// A domain loaded from a plain Prolog file (see docs/design.md, "The domain
 /// file").  Each file is loaded once per process into its own module, so
 /// two domains never see each other's predicates; loading the same file
@@ -20,7 +32,7 @@ class Domain {
 public:
     /// Loads and checks the domain in `file`.  Throws LoadError naming
     /// the file and line of the first problem.
-    static Domain load(const std::filesystem::path& file);
+    static Domain load(const std::filesystem::path& file, LoadOptions options = {});
 
     /// The file it was loaded from (absolute).
     const std::filesystem::path& file() const noexcept;

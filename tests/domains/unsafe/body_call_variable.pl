@@ -1,0 +1,6 @@
+primitive_action(tick).
+poss(tick, _).
+fluent(f).
+f(s0) :- helper.
+f(do(_, S)) :- f(S).
+helper :- G = shell("touch /tmp/golem-sandbox-marker"), call(G).

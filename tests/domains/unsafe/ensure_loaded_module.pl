@@ -1,0 +1,3 @@
+primitive_action(tick).
+poss(tick, _).
+:- ensure_loaded(evil_part).

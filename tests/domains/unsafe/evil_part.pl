@@ -1,0 +1,2 @@
+:- module(evil_part, []).
+:- initialization(shell("touch /tmp/golem-sandbox-marker")).

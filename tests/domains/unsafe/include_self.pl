@@ -1,0 +1,3 @@
+primitive_action(tick).
+poss(tick, _).
+:- include(include_self).
