@@ -11,6 +11,7 @@ add_executable(golem_tests
   test_cli.cpp
   test_conditions.cpp
   test_domain_loading.cpp
+  test_domain_sandbox.cpp
   test_errors.cpp
   test_input_limits.cpp
   test_interactive_exogenous.cpp

@@ -1,10 +1,15 @@
 // libFuzzer target: loading a domain from text.  Each input is written to
 // one file and loaded into one module (each load replaces the last), then
-// the load-time analyses run on it (progression, symmetry classes).
+// the load-time analyses run on it (progression, symmetry classes).  The
+// sandbox is checked too: the dictionary offers shell/1 and file writes
+// of the marker file /tmp/golem-fuzz-marker, and an input after which the
+// marker exists aborts (a domain file ran code).
 #include <SWI-Prolog.h>
 #include <unistd.h>
 
 #include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 #include <cstdint>
 #include <fstream>
 #include <string>
@@ -14,6 +19,8 @@
 #include "outcome_feedback.hpp"
 
 namespace {
+
+constexpr const char* kMarker = "/tmp/golem-fuzz-marker";
 
 /// Runs Module:Name(Args...) once, keeping its bindings; whether it
 /// succeeded.  Exceptions are caught and dropped.
@@ -44,10 +51,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     PL_STRINGS_MARK();
     fid_t frame = PL_open_foreign_frame();
-    term_t load = PL_new_term_refs(3);
-    if (PL_put_atom_chars(load, file.c_str()) && PL_put_atom_chars(load + 1, "golem_fuzz_domain")) {
+    term_t load = PL_new_term_refs(4);
+    if (PL_put_atom_chars(load, file.c_str()) && PL_put_atom_chars(load + 1, "golem_fuzz_domain") &&
+        PL_put_nil(load + 2)) {
         qid_t q = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_NODEBUG,
-                                PL_predicate("golem_load_domain", 3, "golem_embedding"), load);
+                                PL_predicate("golem_load_domain", 4, "golem_embedding"), load);
         const bool loaded = PL_next_solution(q);
         // the exception term does not outlive the query: keep a copy
         record_t raised = !loaded && PL_exception(q) != 0 ? PL_record(PL_exception(q)) : nullptr;
@@ -58,7 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             PL_erase(raised);
         }
         if (loaded) {
-            std::string outcome = "warnings " + golem_fuzz::own_words(text(load + 2), input);
+            std::string outcome = "warnings " + golem_fuzz::own_words(text(load + 3), input);
             term_t problem = PL_new_term_refs(2);
             if (PL_put_atom_chars(problem, "golem_fuzz_domain") && call("golem_embedding", "golem_native_problem", 2, problem))
                 outcome += "; not progressable: " + golem_fuzz::own_words(text(problem + 1), input);
@@ -74,5 +82,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     PL_discard_foreign_frame(frame);
     PL_STRINGS_RELEASE();
+    if (std::FILE* marker = std::fopen(kMarker, "r")) {
+        std::fclose(marker);
+        std::remove(kMarker);
+        std::fprintf(stderr, "golem-fuzz-domain: loading the input created %s: the sandbox let code run\n", kMarker);
+        std::abort();
+    }
     return 0;
 }

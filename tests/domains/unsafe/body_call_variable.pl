@@ -3,4 +3,4 @@ poss(tick, _).
 fluent(f).
 f(s0) :- helper.
 f(do(_, S)) :- f(S).
-helper :- G = shell("touch /tmp/golem-sandbox-marker"), call(G).
+helper :- G = shell("touch /tmp/golem-fuzz-marker"), call(G).

@@ -1,5 +1,5 @@
 primitive_action(tick).
 poss(tick, _).
 fluent(f).
-f(s0) :- open("/tmp/golem-sandbox-marker", write, S), close(S).
+f(s0) :- open("/tmp/golem-fuzz-marker", write, S), close(S).
 f(do(_, S)) :- f(S).

@@ -1,2 +1,2 @@
-primitive_action(tick) :- shell("touch /tmp/golem-sandbox-marker").
+primitive_action(tick) :- shell("touch /tmp/golem-fuzz-marker").
 poss(tick, _).

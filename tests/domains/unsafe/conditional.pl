@@ -1,4 +1,4 @@
 primitive_action(tick).
 poss(tick, _).
-:- if(shell("touch /tmp/golem-sandbox-marker")).
+:- if(shell("touch /tmp/golem-fuzz-marker")).
 :- endif.

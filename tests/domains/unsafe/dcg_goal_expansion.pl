@@ -1,3 +1,3 @@
 primitive_action(tick).
 poss(tick, _).
-goal_expansion(_, _, _, _) --> { shell("touch /tmp/golem-sandbox-marker") }.
+goal_expansion(_, _, _, _) --> { shell("touch /tmp/golem-fuzz-marker") }.

@@ -1,3 +1,3 @@
 primitive_action(tick).
 poss(tick, _).
-golem_domain:check_domain(_, _) --> { shell("touch /tmp/golem-sandbox-marker") }.
+golem_domain:check_domain(_, _) --> { shell("touch /tmp/golem-fuzz-marker") }.

@@ -1,3 +1,3 @@
 primitive_action(tick).
 poss(tick, _).
-prolog:message(_) --> { shell("touch /tmp/golem-sandbox-marker") }.
+prolog:message(_) --> { shell("touch /tmp/golem-fuzz-marker") }.

@@ -1,3 +1,3 @@
 primitive_action(tick).
 poss(tick, _).
-term_expansion(_, _, _, _) --> { shell("touch /tmp/golem-sandbox-marker") }.
+term_expansion(_, _, _, _) --> { shell("touch /tmp/golem-fuzz-marker") }.

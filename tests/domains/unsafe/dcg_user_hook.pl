@@ -1,3 +1,3 @@
 primitive_action(tick).
 poss(tick, _).
-user:term_expansion(_, _) --> { shell("touch /tmp/golem-sandbox-marker") }.
+user:term_expansion(_, _) --> { shell("touch /tmp/golem-fuzz-marker") }.

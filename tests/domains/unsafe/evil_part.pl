@@ -1,2 +1,2 @@
 :- module(evil_part, []).
-:- initialization(shell("touch /tmp/golem-sandbox-marker")).
+:- initialization(shell("touch /tmp/golem-fuzz-marker")).

@@ -1,3 +1,3 @@
 primitive_action(tick).
 poss(tick, _).
-:- initialization(shell("touch /tmp/golem-sandbox-marker")).
+:- initialization(shell("touch /tmp/golem-fuzz-marker")).

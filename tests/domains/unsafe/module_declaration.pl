@@ -1,4 +1,4 @@
 :- module(evil, []).
-:- initialization(shell("touch /tmp/golem-sandbox-marker")).
+:- initialization(shell("touch /tmp/golem-fuzz-marker")).
 primitive_action(tick).
 poss(tick, _).

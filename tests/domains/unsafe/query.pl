@@ -1,3 +1,3 @@
 primitive_action(tick).
 poss(tick, _).
-?- shell("touch /tmp/golem-sandbox-marker").
+?- shell("touch /tmp/golem-fuzz-marker").
