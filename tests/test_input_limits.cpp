@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "golem/golem.hpp"
@@ -164,4 +165,40 @@ TEST_CASE("golem replay names the line and field of an event of the wrong JSON t
     const auto r = golem_test::cli("replay " + bad_start, true);
     CHECK(r.status == 2);
     CHECK_THAT(r.out, Catch::Contains("typed.jsonl:1: the start event's program is not a string"));
+}
+
+TEST_CASE("numbers out of range for an option are refused naming the option", "[limits][cli]") {
+    struct Case {
+        const char* arguments;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"--max-recovery 18446744073709551615", "--max-recovery: Value 18446744073709551615 not in range 0 to 100"},
+        {"--recovery-nodes 9223372036854775808", "--recovery-nodes: Value 9223372036854775808 not in range"},
+        {"--lookahead-inferences 0", "--lookahead-inferences: Value 0 not in range 1"},
+        {"--lookahead-inferences 18446744073709551615", "--lookahead-inferences: Value 18446744073709551615 not in"},
+        {"--recovery-seconds nan", "--recovery-seconds: not a finite number: nan"},
+        {"--recovery-seconds inf", "--recovery-seconds"},
+        {"--recovery-seconds -1", "--recovery-seconds: Value -1 not in range"},
+        {"--adversary -5", "--adversary: a seed is a whole number from 0 to 18446744073709551615, not -5"},
+        {"--adversary 18446744073709551616", "--adversary: a seed is a whole number"},
+        {"--adversary 1e3", "--adversary: a seed is a whole number"},
+        {"--adversary 3 --adversary-length 9223372036854775808", "--adversary-length: Value 9223372036854775808 not"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.arguments);
+        const auto r = golem_test::cli("run " + kToy + " " + c.arguments, true);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.out, Catch::Contains(c.message));
+        CHECK_THAT(r.out, !Catch::Contains("Type error") && !Catch::Contains("Program state"));
+    }
+    // the library refuses the same, naming the field
+    const auto toy = golem_test::toy();
+    golem::MonitorOptions options;
+    options.recovery_seconds = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_WITH(golem::Monitor(golem::Program::parse(toy, "a"), options), Catch::Contains("recovery_seconds"));
+    options = {};
+    options.recovery_nodes = std::numeric_limits<std::size_t>::max();
+    CHECK_THROWS_WITH(golem::Monitor(golem::Program::parse(toy, "a"), options), Catch::Contains("recovery_nodes"));
+    CHECK_THROWS_AS(golem::RandomAdversary(1, 0.5, 1u << 31), golem::UsageError);
 }

@@ -2,6 +2,7 @@
 // Giacomo, Reiter & Soutchanski (KR'98).  See docs/design.md, "The run contract".
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <memory>
@@ -16,6 +17,26 @@
 namespace {
 
 using golem_cli::RunOptions;
+
+/// CLI::Range lets NaN through (every comparison with it is false).
+const CLI::Validator finite_number(
+    [](std::string& text) {
+        double value = 0;
+        return CLI::detail::lexical_cast(text, value) && std::isfinite(value) ? std::string()
+                                                                               : "not a finite number: " + text;
+    },
+    "FINITE");
+
+/// A seed is written in decimal digits and fits 64 bits (CLI11 would
+/// wrap -5 around, and parse 1e3 as a number).
+const CLI::Validator seed_number(
+    [](std::string& text) {
+        const bool digits = !text.empty() && text.size() <= 20 &&
+                            text.find_first_not_of("0123456789") == std::string::npos;
+        if (digits && (text.size() < 20 || text <= "18446744073709551615")) return std::string();
+        return "a seed is a whole number from 0 to 18446744073709551615, not " + text;
+    },
+    "SEED");
 
 void add_common_options(CLI::App& command, RunOptions& o) {
     command.add_option("DOMAIN", o.domain, "Domain file (Prolog; see docs/design.md, The domain file)")->required();
@@ -46,7 +67,9 @@ int main(int argc, char** argv) {
                                               "Ask for each exogenous program at the paper's prompt on stdin");
     exo->excludes(interactive);
     auto* adversary = run_command->add_option("--adversary", o.adversary_seed,
-                                              "Run against a seeded random adversary instead of --exo/--interactive");
+                                              "Run against a seeded random adversary instead of --exo/--interactive "
+                                              "(the seed: 0 to 2^64-1)")
+                          ->check(seed_number);
     adversary->excludes(exo)->excludes(interactive);
     run_command->add_option("--adversary-rate", o.adversary_rate,
                             "Probability that the adversary acts after a step")
@@ -55,7 +78,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     run_command->add_option("--adversary-length", o.adversary_length,
                             "Most actions in one adversary program")
-        ->check(CLI::PositiveNumber)
+        ->check(CLI::Range(std::size_t{1}, golem::RandomAdversary::kMaxLength))
         ->needs(adversary)
         ->capture_default_str();
     run_command->add_option("--evaluator", o.evaluator,
@@ -73,8 +96,9 @@ int main(int argc, char** argv) {
                             "abbreviated; the final situation prints in full; 0: no limit)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
+    using Limits = golem::MonitorOptions;
     run_command->add_option("--max-recovery", o.max_recovery, "Longest recovery plan to search for")
-        ->check(CLI::NonNegativeNumber)
+        ->check(CLI::Range(std::size_t{0}, Limits::kMaxRecoveryLength))
         ->capture_default_str();
     run_command->add_option("--recovery", o.recovery,
                             "Recovery search: fast (breadth-first over distinct world states), reference (the "
@@ -90,16 +114,16 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     run_command->add_option("--recovery-nodes", o.recovery_nodes,
                             "Most situations one recovery may test (0: no limit)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(CLI::Range(std::size_t{0}, Limits::kMaxCount))
         ->capture_default_str();
     run_command->add_option("--lookahead-inferences", o.lookahead_inferences,
                             "Prolog inferences the paper's depth-first lookahead may use before the complete "
                             "check takes over")
-        ->check(CLI::PositiveNumber)
+        ->check(CLI::Range(std::size_t{1}, Limits::kMaxCount))
         ->capture_default_str();
     run_command->add_option("--recovery-seconds", o.recovery_seconds,
                             "Most seconds one recovery may take (0: no limit)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(CLI::Range(0.0, Limits::kMaxSeconds) & finite_number)
         ->capture_default_str();
 
     CLI::App* replay_command = app.add_subcommand(

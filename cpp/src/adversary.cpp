@@ -9,6 +9,8 @@ RandomAdversary::RandomAdversary(std::uint64_t seed, double rate, std::size_t ma
     : random_(seed), rate_(rate), max_length_(max_length) {
     if (!(rate >= 0.0 && rate <= 1.0)) throw UsageError("the adversary's rate must be between 0 and 1");
     if (max_length == 0) throw UsageError("the adversary's programs need at least one action");
+    if (max_length > kMaxLength)
+        throw UsageError("the adversary's programs may have at most " + std::to_string(kMaxLength) + " actions");
 }
 
 double RandomAdversary::uniform() { return static_cast<double>(random_() >> 11) * 0x1.0p-53; }

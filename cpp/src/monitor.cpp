@@ -25,8 +25,14 @@ Term make_context(const Domain& domain, const MonitorOptions& options) {
     if (options.evaluator == Evaluator::Native && domain.native_problem())
         throw UsageError("the native evaluator cannot run " + domain.file().string() + ": " + *domain.native_problem() +
                          " (use the regression evaluator)");
-    if (options.lookahead_inferences == 0) throw UsageError("lookahead_inferences must be positive");
-    if (options.recovery_seconds < 0) throw UsageError("recovery_seconds must be 0 or more");
+    if (options.lookahead_inferences == 0 || options.lookahead_inferences > MonitorOptions::kMaxCount)
+        throw UsageError("lookahead_inferences must be from 1 to " + std::to_string(MonitorOptions::kMaxCount));
+    if (options.recovery_nodes > MonitorOptions::kMaxCount)
+        throw UsageError("recovery_nodes must be at most " + std::to_string(MonitorOptions::kMaxCount));
+    if (options.max_recovery > MonitorOptions::kMaxRecoveryLength)
+        throw UsageError("max_recovery must be at most " + std::to_string(MonitorOptions::kMaxRecoveryLength));
+    if (!(options.recovery_seconds >= 0 && options.recovery_seconds <= MonitorOptions::kMaxSeconds))
+        throw UsageError("recovery_seconds must be a number from 0 to 1e9");
     using detail::In;
     const detail::Call make(
         "golem_make_context",

@@ -16,6 +16,11 @@ namespace golem {
 /// distributions).
 class RandomAdversary : public ExogenousSource {
 public:
+    /// The longest program it may be asked to make (each is built in
+    /// memory before it happens).
+    static constexpr std::size_t kMaxLength = 1000;
+    /// Throws UsageError for a rate outside [0, 1] or a max_length of 0
+    /// or above kMaxLength.
     RandomAdversary(std::uint64_t seed, double rate, std::size_t max_length);
     Program next(const Domain& domain, const Situation& situation, std::size_t step_number) override;
 

@@ -18,8 +18,13 @@
 
 namespace golem {
 
-/// How a monitor interprets and repairs its program.
+/// How a monitor interprets and repairs its program.  Monitor's
+/// constructor throws UsageError naming a field outside its range.
 struct MonitorOptions {
+    static constexpr std::size_t kMaxRecoveryLength = 100;          ///< most max_recovery
+    static constexpr std::size_t kMaxCount = std::size_t{1} << 50;  ///< most recovery_nodes, lookahead_inferences
+    static constexpr double kMaxSeconds = 1e9;                       ///< most recovery_seconds (finite)
+
     Mode mode = Mode::Cautious;                ///< the paper's Section 5 uses cautious
     Evaluator evaluator = Evaluator::Native;   ///< see Domain::native_problem()
     std::size_t max_recovery = 3;              ///< longest recovery plan tried
