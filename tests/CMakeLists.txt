@@ -27,6 +27,7 @@ add_executable(golem_tests
   test_queue_exogenous.cpp
   test_recovery_differential.cpp
   test_replay.cpp
+  test_runaways.cpp
   test_recovery_search.cpp
   test_random_adversary.cpp
   test_signals.cpp

@@ -26,6 +26,7 @@
 :- use_module(situation_patterns).
 :- use_module(clause_goals).
 :- use_module(domain_source).
+:- use_module(procedure_calls).
 :- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module(library(error)).
@@ -74,7 +75,7 @@ load_domain(File, Module, Options, Warnings) :-
         ( erase(Ref), ( TrustRef == none -> true ; erase(TrustRef) ) )),
     retractall(sensing_added(Module, _, _)),
     findall(error(F, L, T), retract(collected(error, F, L, T)), Errors),
-    findall(warning(F, L, T), retract(collected(warning, F, L, T)), Warnings),
+    findall(warning(F, L, T), retract(collected(warning, F, L, T)), LoadWarnings),
     (   Errors = [error(F, L, T)|More]
     ->  unload_file(Path),
         retractall(scanned_fluent(Module, _, _)),
@@ -85,9 +86,21 @@ load_domain(File, Module, Options, Warnings) :-
     ),
     prepare_domain(Module),
     catch(check_domain(Path, Module), E2, (unload_file(Path), throw(E2))),
+    findall(W, procedure_cycle_warning(Module, W), CycleWarnings),
+    append(LoadWarnings, CycleWarnings, Warnings),
     retractall(scanned_fluent(Module, _, _)),
     note_static_classes(Module),
     note_history_dependence(Module).
+
+procedure_cycle_warning(Module, warning(File, Line, Text)) :-
+    initial_call_cycle(Module, Head, Cycle),
+    functor(Head, Name, Arity),
+    (   clause(Module:proc(Head, _), true, Ref) -> clause_location(Ref, File, Line) ; File = unknown, Line = 0 ),
+    maplist([N/A, T]>>format(atom(T), "~w/~d", [N, A]), Cycle, Steps),
+    atomic_list_concat(Steps, ' -> ', Path),
+    format(string(Text),
+           "procedure ~w/~d can call itself before any action or test (~w): if it does, Trans never makes a step and the run stops at its inference budget",
+           [Name, Arity, Path]).
 
 errors_message(First, 0, First) :- !.
 errors_message(First, 1, Message) :- !,
@@ -361,7 +374,7 @@ optional_declaration(default_program, 1).
 %!  check_domain(+File, +Module) is det.
 check_domain(File, Module) :-
     (   current_predicate(Module:primitive_action/1),
-        \+ \+ catch(Module:primitive_action(_), _, fail)
+        answers(File, Module, primitive_action(_))
     ->  true
     ;   load_error(File, 0, "the domain declares no primitive actions (primitive_action/1)")
     ),
@@ -369,8 +382,8 @@ check_domain(File, Module) :-
     ->  true
     ;   load_error(File, 0, "the domain has no precondition axioms (poss/2)")
     ),
-    (   ( catch(Module:primitive_action(sensed(_, _)), _, fail)
-        ; catch(Module:exogenous_action(sensed(_, _)), _, fail)
+    (   ( answers(File, Module, primitive_action(sensed(_, _)))
+        ; answers(File, Module, exogenous_action(sensed(_, _)))
         )
     ->  load_error(File, 0, "sensed/2 is golem's fictitious action for observed fluents (footnote 7); name the domain's action otherwise")
     ;   true
@@ -385,6 +398,21 @@ check_domain(File, Module) :-
            check_procedure(Module, Head, Body, Ref)),
     forall(clause(Module:default_program(Prog), true, Ref),
            check_default_program(Module, Prog, Ref)).
+
+%   Module:Goal has a solution, found within a budget: a declaration that
+%   loops is a load error naming it, not a check that never ends.
+answers(File, Module, Goal) :-
+    check_inferences(Limit),
+    catch(call_with_inference_limit(Module:Goal, Limit, Result), E, (Result = raised(E))),
+    (   Result == inference_limit_exceeded
+    ->  functor(Goal, Name, Arity),
+        format(string(Message), "~w/~d did not answer within ~D inferences (does it loop?)", [Name, Arity, Limit]),
+        load_error(File, 0, Message)
+    ;   Result \= raised(_)
+    ),
+    !.
+
+check_inferences(10000000).
 
 declared_fluent(Module, fluent, Pattern) :-
     clause(Module:fluent(Pattern), true).

@@ -92,7 +92,7 @@ golem_initial_situation(Ctx, S0) :-
 %       witness (what the next step may reuse; see golem_lookahead).
 %   Witness0 is what the previous step or monitor left (none at first).
 golem_step(Prog, S, Witness0, Ctx, Step) :-
-    (   final(Prog, S, Ctx)
+    (   bounded_final(Prog, S, Ctx)
     ->  Step = _{result: final, message: "the program terminated"}
     ;   online_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
     ->  (   last_action(S1, S, A, Ctx)

@@ -21,7 +21,7 @@
 :- use_module(context).
 :- use_module(evaluator).
 :- use_module(transitions).
-:- use_module(lookahead, [cautious_step/7, terminates/3]).
+:- use_module(lookahead, [cautious_step/7, terminates/3, bounded_trans/5]).
 
 %!  offline(+Prog, +S0, -Sf, +Ctx) is nondet.
 %
@@ -53,7 +53,7 @@ online(Prog, S0, Witness0, Sf, Ctx) :-
 online_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx) :-
     (   ctx_mode(Ctx, cautious)
     ->  cautious_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
-    ;   once(trans(Prog, S, Prog1, S1, Ctx)),
+    ;   once(bounded_trans(Prog, S, Prog1, S1, Ctx)),
         Witness = none
     ).
 
@@ -67,7 +67,7 @@ online_trans(Prog, S, Prog1, S1, Ctx) :-
     mode_trans(Mode, Prog, S, Prog1, S1, Ctx).
 
 mode_trans(brave, Prog, S, Prog1, S1, Ctx) :-
-    trans(Prog, S, Prog1, S1, Ctx).
+    bounded_trans(Prog, S, Prog1, S1, Ctx).
 mode_trans(cautious, Prog, S, Prog1, S1, Ctx) :-
     ctx_lookahead(Ctx, How),
     cautious_trans(How, Prog, S, Prog1, S1, Ctx).
@@ -82,5 +82,5 @@ cautious_trans(reference, Prog, S, Prog1, S1, Ctx) :-
     trans(Prog, S, Prog1, S1, Ctx),
     offline(Prog1, S1, _, Ctx).                   % the rest terminates
 cautious_trans(complete, Prog, S, Prog1, S1, Ctx) :-
-    trans(Prog, S, Prog1, S1, Ctx),
+    bounded_trans(Prog, S, Prog1, S1, Ctx),
     terminates(Prog1, S1, Ctx).

@@ -43,6 +43,8 @@
             terminates/4,             % +Prog, +S, -Witness, +Ctx
             cautious_step/7,          % +Prog, +S, +Witness0, -Prog1, -S1, -Witness, +Ctx
             native_available/0,
+            bounded_trans/5,          % +Prog, +S, -Prog1, -S1, +Ctx
+            bounded_final/3,          % +Prog, +S, +Ctx
             native_context/4          % +S, +Ctx, -NativeS, -NativeCtx
           ]).
 
@@ -55,6 +57,37 @@
 :- use_module(search_table).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
+
+% ---------------------------------------------------------------------------
+% One step, bounded
+
+%!  bounded_trans(+Prog, +S, -Prog1, -S1, +Ctx) is nondet.
+%!  bounded_final(+Prog, +S, +Ctx) is semidet.
+%
+%   Trans and Final as golem_transitions defines them, each solution
+%   within the context's inference budget: a fluent, condition or
+%   procedure of the domain that loops, or a pi whose test enumerates
+%   without end, ends the search with a budget error instead of running
+%   forever.  The searches and the on-line step call these; the paper's
+%   own Do (offline/4, the reference lookahead) does not.
+bounded_trans(Prog, S, Prog1, S1, Ctx) :-
+    ctx_budget(Ctx, budget(_, _, Inferences)),
+    call_with_inference_limit(trans(Prog, S, Prog1, S1, Ctx), Inferences, Result),
+    within_step_budget(Result, Inferences).
+
+bounded_final(Prog, S, Ctx) :-
+    ctx_budget(Ctx, budget(_, _, Inferences)),
+    call_with_inference_limit(final(Prog, S, Ctx), Inferences, Result),
+    within_step_budget(Result, Inferences).
+
+within_step_budget(Result, Inferences) :-
+    (   Result == inference_limit_exceeded
+    ->  format(string(Message),
+               "one Trans or Final step of the program did not end within the inference budget of ~d (does a fluent, condition or procedure of the domain loop, or a pi test enumerate without end?)",
+               [Inferences]),
+        throw(error(golem_error(budget, Message), _))
+    ;   true
+    ).
 
 % ---------------------------------------------------------------------------
 % The questions
@@ -117,8 +150,8 @@ distinct_variables(Vars) :-
 %   Vars1 the variables of Prog1 when the search reached it.  Tick counts
 %   the steps (see tick/1).
 execution(Prog, S, Steps, Tick, Ctx) :-
-    final(Prog, S, Ctx), Steps = []
-    ;   trans(Prog, S, Prog1, S1, Ctx),
+    bounded_final(Prog, S, Ctx), Steps = []
+    ;   bounded_trans(Prog, S, Prog1, S1, Ctx),
         tick(Tick),
         term_variables(Prog1, Vars1),
         Steps = [step(Prog1, S1, Vars1)|Rest],
@@ -129,7 +162,7 @@ listing(exists(Prog, S), Tick, witness(Prog, S, Vars, Steps), Ctx) :-
     term_variables(Prog, Vars),
     once(execution(Prog, S, Steps, Tick, Ctx)).
 listing(step(Prog, S), Tick, step(Prog1, S1, witness(Prog1, S1, Vars1, Steps)), Ctx) :-
-    once(( trans(Prog, S, Prog1, S1, Ctx),
+    once(( bounded_trans(Prog, S, Prog1, S1, Ctx),
            tick(Tick),
            term_variables(Prog1, Vars1),
            execution(Prog1, S1, Steps, Tick, Ctx)
@@ -273,9 +306,11 @@ configurations([], Next, Search, Ctx, First) :- !,
     reverse(Next, Level),
     configurations(Level, [], Search, Ctx, First).
 configurations([P-S-First0|Rest], Next, Search, Ctx, First) :-
-    (   final(P, S, Ctx)
+    (   bounded_final(P, S, Ctx)
     ->  First = First0
-    ;   findall(P1-S1, trans(P, S, P1, S1, Ctx), Steps),
+    ;   ctx_budget(Ctx, budget(_, _, Inferences)),
+        call_with_inference_limit(findall(P1-S1, trans(P, S, P1, S1, Ctx), Steps), Inferences, Result),
+        within_step_budget(Result, Inferences),
         Search = search(_, _, _, Tick),
         length(Steps, Made),
         ticks(Made, Tick),

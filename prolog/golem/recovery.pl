@@ -17,6 +17,7 @@
           ]).
 
 :- use_module(context).
+:- use_module(library(time)).
 :- use_module(evaluator).
 :- use_module(interpreters).
 :- use_module(lookahead).
@@ -50,15 +51,41 @@ recovery_result(budget(Which, Limit), _, none(budget(Which, Limit)), _).
 %!  reference_plan(+Prog, +S1, -Result, +Ctx) is det.
 %
 %   The paper's iterative deepening over action sequences.
+%   It honours the node and time budgets as the fast search does: each
+%   plan whose rest is tested counts, and the clock bounds the whole.
 reference_plan(Prog, S1, Result, Ctx) :-
+    ctx_budget(Ctx, budget(_, Seconds, _)),
+    (   Seconds > 0
+    ->  catch(call_with_time_limit(Seconds, reference_plan_within(Prog, S1, Result, Ctx)),
+              time_limit_exceeded, Result = budget(seconds, Seconds))
+    ;   reference_plan_within(Prog, S1, Result, Ctx)
+    ).
+
+reference_plan_within(Prog, S1, Result, Ctx) :-
     ctx_max_recovery(Ctx, Bound),
+    ctx_budget(Ctx, budget(Nodes, Seconds, _)),
+    get_time(Start),
+    Tested = tested(0),
     (   once(( between(1, Bound, Length),
                length(Plan, Length),
                possible_actions(Plan, S1, S2, Ctx),
-               offline(Prog, S2, _, Ctx)
+               (   reference_over_budget(Tested, Nodes, Seconds, Start, Over)
+               ->  true
+               ;   offline(Prog, S2, _, Ctx)
+               )
              ))
-    ->  Result = plan(Plan, true)
+    ->  (   nonvar(Over) -> Result = Over ; Result = plan(Plan, true) )
     ;   Result = none
+    ).
+
+reference_over_budget(Tested, Nodes, Seconds, Start, Over) :-
+    arg(1, Tested, N0),
+    N is N0 + 1,
+    nb_setarg(1, Tested, N),
+    (   Nodes > 0, N > Nodes
+    ->  Over = budget(nodes, Nodes)
+    ;   Seconds > 0, get_time(Now), Now - Start > Seconds
+    ->  Over = budget(seconds, Seconds)
     ).
 
 %!  possible_actions(?Actions, +S, -Sn, +Ctx) is nondet.

@@ -1,0 +1,2 @@
+primitive_action(A) :- primitive_action(A).
+poss(_, _).
