@@ -34,34 +34,35 @@ nlohmann::json end_event(const std::string& jsonl) {
     return end;
 }
 
+/// Runs `program` of the toy domain with `options`, `exogenous` happening
+/// after the first step.
+golem::Outcome toy_run(const std::string& program, const std::string& exogenous, const golem::MonitorOptions& options) {
+    const auto toy = golem_test::toy();
+    golem::Monitor monitor(golem::Program::parse(toy, program), options);
+    auto queue = std::make_shared<golem::QueueExogenous>();
+    queue->push(toy, exogenous);
+    monitor.set_exogenous_source(queue);
+    return monitor.run();
+}
+
 }  // namespace
 
 TEST_CASE("an exogenous program that never ends stops at its budget, after the step it followed", "[budget]") {
-    const auto toy = golem_test::toy();
     golem::MonitorOptions options;
     options.lookahead_inferences = 200000;
-    golem::Monitor monitor(golem::Program::parse(toy, "a : a"), options);
-    auto queue = std::make_shared<golem::QueueExogenous>();
-    queue->push(toy, "while(true, ?(true))");
-    monitor.set_exogenous_source(queue);
-    const golem::Outcome outcome = monitor.run();
+    const golem::Outcome outcome = toy_run("a : a", "while(true, ?(true))", options);
     CHECK(outcome.status == golem::Status::BudgetExhausted);
     CHECK_THAT(outcome.message, Catch::Contains("exogenous program") && Catch::Contains("200000 inferences"));
     CHECK(golem_test::texts(outcome.situation.actions()) == std::vector<std::string>{"a"});
 }
 
 TEST_CASE("a run stopped at a budget while it checks a disturbance ends where the disturbance led", "[budget]") {
-    const auto toy = golem_test::toy();
     golem::MonitorOptions options;
     options.lookahead_inferences = 10000;
     options.recovery_nodes = 200;
     // after a : a the counter is 3 and raise_to(2) can never end: neither
     // lookahead can say so, and the complete one stops at its node budget
-    golem::Monitor monitor(golem::Program::parse(toy, "raise_to(2)"), options);
-    auto queue = std::make_shared<golem::QueueExogenous>();
-    queue->push(toy, "a : a");
-    monitor.set_exogenous_source(queue);
-    const golem::Outcome outcome = monitor.run();
+    const golem::Outcome outcome = toy_run("raise_to(2)", "a : a", options);
     CHECK(outcome.status == golem::Status::BudgetExhausted);
     CHECK_THAT(outcome.message, Catch::Contains("node budget of 200 configurations"));
     CHECK(golem_test::texts(outcome.situation.actions()) == std::vector<std::string>{"a", "a", "a"});
