@@ -78,3 +78,13 @@ TEST_CASE("the reference recovery keeps to the node and time budgets", "[runaway
         CHECK_THAT(outcome.message, Catch::Contains(by_time ? "time budget" : "node budget of 5"));
     }
 }
+
+TEST_CASE("a cyclic default program is an error, under golem check and golem run", "[runaway][program]") {
+    const std::string file = golem_test::source_path("tests/domains/runaway/cyclic_default_program.pl");
+    for (const char* command : {"check ", "run "}) {
+        INFO(command);
+        const auto r = golem_test::cli(command + file, true);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.out, Catch::Contains("the program is a cyclic term"));
+    }
+}

@@ -162,7 +162,10 @@ int run(const RunOptions& o) {
 int check(const RunOptions& o) {
     const golem::Domain domain = golem::Domain::load(o.domain, golem::LoadOptions{o.trusted_domain});
     print_warnings(domain);
-    if (o.program) program_of(domain, o.program);
+    if (o.program)
+        program_of(domain, o.program);
+    else
+        (void)domain.default_program();  // reads and checks the one the domain gives, if any
     if (!o.exo_file.empty()) golem::ScriptedExogenous::from_file(domain, o.exo_file);
     std::cout << domain.file().string() << ": ok";
     if (domain.native_problem()) std::cout << " (regression evaluator only)";

@@ -114,7 +114,9 @@ lines_text(Lines, Text) :-
 %   naming the first offence.
 check_program(Prog, Domain, Role) :-
     must_be(oneof([robot, exogenous]), Role),
-    (   Role == exogenous, Prog == noOp
+    (   \+ acyclic_term(Prog)                   % built by a rule: checking it would never end
+    ->  golem_throw(program, "the program is a cyclic term (a rule built it from itself)")
+    ;   Role == exogenous, Prog == noOp
     ->  true
     ;   check_program(Prog, Domain, Role, [])
     ).
