@@ -38,16 +38,19 @@ void watch_signals(sigset_t signals) {
     for (;;) {
         int signal = 0;
         if (sigwait(&signals, &signal) != 0) continue;
-        const bool first = !w.signalled.exchange(true);
-        if (first && w.wake[1] >= 0) {
-            const char byte = 1;
-            [[maybe_unused]] const auto written = ::write(w.wake[1], &byte, 1);
-        }
         std::lock_guard<std::mutex> lock(w.mutex);
+        const bool first = !w.signalled.load();
         if (w.monitor != nullptr) {
+            // the reason first: the prompt, woken next, ends the run with it
             if (first) w.monitor->request_stop(std::string("interrupted by ") + signal_name(signal));
+            w.signalled.store(true);
+            if (first && w.wake[1] >= 0) {
+                const char byte = 1;
+                [[maybe_unused]] const auto written = ::write(w.wake[1], &byte, 1);
+            }
             continue;  // the run ends and writes its trace; further signals are the same request
         }
+        w.signalled.store(true);
         // Nothing to finish: loading a domain or reading input.
         const std::string message = std::string("golem: interrupted by ") + signal_name(signal) + '\n';
         [[maybe_unused]] const auto written = ::write(STDERR_FILENO, message.data(), message.size());
