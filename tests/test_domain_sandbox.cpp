@@ -42,6 +42,9 @@ const Unsafe kUnsafe[] = {
     {"body_open.pl", "body_open.pl:4", "f/1 calls open/3"},
     {"body_qualified.pl", "body_qualified.pl:4", "f/1 calls shell/1"},
     {"body_call_variable.pl", "body_call_variable.pl:4", "a goal only known at run time"},
+    // the sandbox stops at a predicate without clauses: what comes after it is checked too
+    {"after_multifile.pl", "after_multifile.pl:5", "f/1 calls shell/2"},
+    {"after_undefined.pl", "after_undefined.pl:4", "f/1 calls shell/2"},
     {"include_self.pl", "include_self.pl:3", "includes itself (a cycle)"},
     {"cycle_a.pl", "cycle_b.pl:1", "includes itself (a cycle)"},
     {"include_missing.pl", "include_missing.pl:3", "include(missing_part): no such file"},

@@ -267,15 +267,30 @@ check_bodies(Clauses, Scratch) :-
         load_error(File, Line, Message)
     ).
 
-%   An undefined predicate runs nothing: golem_domain's own check names
-%   it ("... which is not defined").
-unsafe_body(Goal, Culprit) :-
-    catch(( safe_goal(Goal) -> fail ; Culprit = unknown ), E, culprit(E, Culprit)),
-    Culprit \== undefined.
+%   The sandbox stops at the first predicate that is not defined.  One of
+%   the domain's own (defined by no clause here: declared multifile, or
+%   really missing, which golem_domain's own check then names) is made an
+%   empty one and the check goes on, so that nothing after it in the body
+%   goes unchecked.  One of another module runs nothing: it cannot exist.
+unsafe_body(Scratch:Goal, Culprit) :-
+    catch(( safe_goal(Scratch:Goal) -> Result = safe ; Result = unsafe(unknown) ), E, Result = raised(E)),
+    (   Result == safe
+    ->  fail
+    ;   Result = raised(error(existence_error(procedure, Scratch:Missing), _)),
+        callable(Missing)
+    ->  functor(Missing, Name, Arity),
+        \+ current_predicate(Scratch:Name/Arity),
+        dynamic(Scratch:Name/Arity),
+        unsafe_body(Scratch:Goal, Culprit)
+    ;   Result = raised(error(existence_error(_, _), _))
+    ->  fail
+    ;   Result = raised(E)
+    ->  culprit(E, Culprit)
+    ;   Result = unsafe(Culprit)
+    ).
 
 culprit(error(permission_error(_, _, Goal), _), Culprit) :- !,
     unqualified(Goal, Culprit).
-culprit(error(existence_error(_, _), _), undefined) :- !.
 culprit(error(instantiation_error, _), "a goal only known at run time (call/1 of a variable)") :- !.
 culprit(E, E).
 
