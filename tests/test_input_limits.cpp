@@ -64,10 +64,12 @@ TEST_CASE("programs nested too deep are refused, whatever nests them", "[limits]
 
 TEST_CASE("brackets inside quotes, character codes and comments do not count as nesting", "[limits][program]") {
     const auto toy = golem_test::toy();
-    // each would be 2,000 deep if its brackets counted
+    // each would be 2,000 deep if its brackets counted (character codes
+    // such as 0'( are tested in tests/prolog/test_input_limits.pl: a long
+    // list of them makes SWI-Prolog 9.0.4's reader read freed memory)
     for (const std::string& text :
          {"?(item('" + repeated("(", 2000) + "')) | a", "?(item(\"" + repeated("[", 2000) + "\")) | a",
-          "?(item(`" + repeated("{", 2000) + "`)) | a", "?(member(X, [" + repeated("0'(, ", 2000) + "0'a])) | a",
+          "?(item(`" + repeated("{", 2000) + "`)) | a",
           "a /* " + repeated("(", 2000) + " */", "a % " + repeated("(", 2000)}) {
         INFO(text.substr(0, 40));
         CHECK_NOTHROW(golem::Program::parse(toy, text));
@@ -77,7 +79,7 @@ TEST_CASE("brackets inside quotes, character codes and comments do not count as 
     CHECK_NOTHROW(golem::Program::parse(toy, "a" + repeated(" : a", 5000)));
 }
 
-TEST_CASE("a deep exogenous line is refused with its file and line; at the prompt it is asked again",
+TEST_CASE("a deep exogenous line is refused with its file and line, and at the prompt it is asked again",
           "[limits][exogenous]") {
     const auto toy = golem_test::toy();
     for (const auto& deep : deep_programs()) {

@@ -12,4 +12,8 @@ const char* __ubsan_default_options() { return "print_stacktrace=1:halt_on_error
 // crash), so SWI-Prolog's own allocations, and those of the GMP library it
 // keeps big integers in, are still there at exit; they are not golem's.
 const char* __lsan_default_suppressions() { return "leak:libswipl.so\nleak:libgmp.so\n"; }
+
+// Without this, a process with suppressed leaks prints a table of them on
+// stderr at exit, which tests that expect nothing on stderr would read.
+const char* __lsan_default_options() { return "print_suppressions=0"; }
 }
