@@ -5,6 +5,8 @@
     argument, the initial situation, procedures (see docs/design.md, "The
     domain file").  It is loaded into a module of its own, so that
     several domains live in one process without seeing each other.
+    Unless the domain is trusted, golem_domain_source first reads the file
+    as data and refuses what loading or running it could not do safely.
     SWI-Prolog only prints the errors it meets while loading and carries
     on; here they are collected, and the first one, with its file and
     line, becomes an exception.  Loading then checks what golem relies
