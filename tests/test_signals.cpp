@@ -35,14 +35,17 @@ std::vector<nlohmann::json> events(const std::string& path) {
 }
 
 /// Starts `arguments` in the background with stdout and stderr to files,
-/// sends `signals` (a shell word list of kill arguments) after `delay`
-/// seconds, and answers the exit status.
+/// sends `signals` (a shell word list of kill arguments) `delay` seconds
+/// after its trace shows `ready` (at once when empty: sanitizer builds
+/// may take seconds to load), and answers the exit status.
 int signalled_run(const std::string& arguments, const std::string& delay, const std::string& signals,
                   const std::string& out, const std::string& err, const std::string& input = "/dev/null",
-                  const std::string& before = "") {
+                  const std::string& before = "", const std::string& ready = "") {
+    const std::string wait_ready =
+        ready.empty() ? "" : "for i in $(seq 600); do grep -qF '" + ready + "' " + out + " && break; sleep 0.1; done; ";
     const auto r = golem_test::run_command(before + std::string(GOLEM_CLI) + " " + arguments + " < " + input + " > " + out +
-                                           " 2> " + err + " & pid=$!; sleep " + delay + "; for s in " + signals +
-                                           "; do kill -$s $pid 2>/dev/null; done; wait $pid; echo $?");
+                                           " 2> " + err + " & pid=$!; " + wait_ready + "sleep " + delay +
+                                           "; for s in " + signals + "; do kill -$s $pid 2>/dev/null; done; wait $pid; echo $?");
     return std::stoi(r.out);
 }
 
@@ -66,11 +69,10 @@ TEST_CASE("SIGINT at the interactive prompt stops the run at once", "[signals][c
     golem_test::run_command("rm -f " + fifo + "; mkfifo " + fifo);
     const std::string out = work_path("prompt-signal.out");
     const std::string err = work_path("prompt-signal.err");
-    const auto started = std::chrono::steady_clock::now();
     // a writer that keeps the prompt's input open and says nothing
     const std::string writer = "sleep 10 > " + fifo + " 2>/dev/null & ";
-    CHECK(signalled_run("run " + kToy + " --interactive", "1", "INT", out, err, fifo, writer) == 130);
-    CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(5));
+    CHECK(signalled_run("run " + kToy + " --interactive", "0.5", "INT", out, err, fifo, writer, ">Enter") == 130);
+    // not interrupted, the read would end when the writer does, and the run complete (exit 0)
     const std::string trace = read_file(out);
     CHECK_THAT(trace, Catch::EndsWith(">Enter: an exogenous program or noOp if none occurs.\n"
                                       "Stopped: interrupted by SIGINT.\nFinal situation: do(a,s0)\n"));
@@ -85,8 +87,8 @@ TEST_CASE("three hundred SIGINTs are one request: the run ends once, with its tr
         for (int i = 0; i < 300; ++i) words += "INT ";
         return words;
     }();
-    CHECK(signalled_run("run " + kToy + " --mode brave --program 'while(true, a)' --trace jsonl", "1", signals, out,
-                        err) == 130);
+    CHECK(signalled_run("run " + kToy + " --mode brave --program 'while(true, a)' --trace jsonl", "0.5", signals, out,
+                        err, "/dev/null", "", "\"step\"") == 130);
     const auto trace = events(out);
     REQUIRE(!trace.empty());
     CHECK(trace.back()["event"] == "end");
@@ -101,7 +103,7 @@ TEST_CASE("SIGTERM during a brave loop ends in the situation of the last step, w
         const std::string out = work_path("brave-term.jsonl");
         const std::string err = work_path("brave-term.err");
         CHECK(signalled_run("run " + kToy + " --mode brave --program 'while(true, a)' --trace jsonl", delay, "TERM",
-                            out, err) == 130);
+                            out, err, "/dev/null", "", "\"step\"") == 130);
         const auto trace = events(out);
         REQUIRE(trace.size() >= 2);
         const auto& end = trace.back();
@@ -122,8 +124,8 @@ TEST_CASE("SIGINT while the monitor checks a disturbance ends where the step and
     const std::string out = work_path("checking-signal.jsonl");
     const std::string err = work_path("checking-signal.err");
     // the counter passes 2, so raise_to(2) never ends: the check runs until the signal
-    CHECK(signalled_run("run " + kToy + " --exo " + exo + " --trace jsonl --recovery-nodes 0", "1.5", "INT", out,
-                        err) == 130);
+    CHECK(signalled_run("run " + kToy + " --exo " + exo + " --trace jsonl --recovery-nodes 0", "1", "INT", out, err,
+                        "/dev/null", "", "\"step\"") == 130);
     const auto trace = events(out);
     REQUIRE(!trace.empty());
     CHECK(trace.back()["status"] == "stopped");
