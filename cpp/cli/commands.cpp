@@ -83,6 +83,7 @@ golem::MonitorOptions monitor_options(const RunOptions& o, const golem::Domain& 
     options.recovery_nodes = o.recovery_nodes;
     options.recovery_seconds = o.recovery_seconds;
     options.lookahead_inferences = o.lookahead_inferences;
+    options.max_steps = o.max_steps;
     return options;
 }
 

@@ -121,6 +121,11 @@ int main(int argc, char** argv) {
                             "check takes over")
         ->check(CLI::Range(std::size_t{1}, Limits::kMaxCount))
         ->capture_default_str();
+    run_command->add_option("--max-steps", o.max_steps,
+                            "Stop the run (status stopped) after this many steps (0: no limit); how a program "
+                            "that never terminates ends")
+        ->check(CLI::Range(std::size_t{0}, Limits::kMaxCount))
+        ->capture_default_str();
     run_command->add_option("--recovery-seconds", o.recovery_seconds,
                             "Most seconds one recovery may take (0: no limit)")
         ->check(CLI::Range(0.0, Limits::kMaxSeconds) & finite_number)

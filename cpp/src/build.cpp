@@ -72,6 +72,11 @@ Condition all(const std::string& variable, const Condition& c) {
 Part::Part(const Expr& program) : text_(program.text()) {}
 Part::Part(const Condition& condition) : text_(condition.text()) {}
 Part::Part(const Binder& binder) : text_(quoted_atom(binder.name)) {}
+Part::Part(const std::vector<Expr>& programs) {
+    text_ = "[";
+    for (std::size_t i = 0; i < programs.size(); ++i) text_ += (i ? ", " : "") + programs[i].text();
+    text_ += ']';
+}
 
 Expr construct(const std::string& name, std::initializer_list<Part> parts) {
     std::string text = quoted_atom(name);
@@ -100,6 +105,17 @@ Expr if_then_else(const Condition& c, const Expr& then_part, const Expr& else_pa
     return construct("if", {c, then_part, else_part});
 }
 Expr while_loop(const Condition& c, const Expr& body) { return construct("while", {c, body}); }
+Expr conc(const Expr& first, const Expr& second) { return construct("conc", {first, second}); }
+Expr pconc(const Expr& first, const Expr& second) { return construct("pconc", {first, second}); }
+Expr iconc(const Expr& body) { return construct("iconc", {body}); }
+Expr interrupt(const Condition& c, const Expr& body) { return construct("interrupt", {c, body}); }
+Expr interrupt(const std::string& variable, const Condition& c, const Expr& body) {
+    return construct("interrupt", {Binder{variable}, c, body});
+}
+Expr prioritized_interrupts(const std::vector<Expr>& interrupts) {
+    return construct("prioritized_interrupts", {interrupts});
+}
+Expr search(const Expr& body) { return construct("search", {body}); }
 
 Program program(const Domain& domain, const Expr& expr) { return Program::parse(domain, expr.text()); }
 Program exogenous_program(const Domain& domain, const Expr& expr) {

@@ -231,6 +231,8 @@ StepResult Monitor::step() { return impl_->step(); }
 StepResult Monitor::Impl::step() {
     if (status != Status::Running) return StepResult{status, std::nullopt, std::nullopt, message};
     if (stop_requested.load()) return finish(Status::Stopped, stop_reason(), {});
+    if (options.max_steps != 0 && steps >= options.max_steps)
+        return finish(Status::Stopped, "stopped after " + std::to_string(steps) + " steps (the step limit)", {});
     Runtime::instance();
     if (!started) {
         started = true;

@@ -14,7 +14,8 @@ nlohmann::ordered_json options_json(const MonitorOptions& options) {
             {"lookahead", to_string(options.lookahead)},
             {"recovery_nodes", options.recovery_nodes},
             {"recovery_seconds", options.recovery_seconds},
-            {"lookahead_inferences", options.lookahead_inferences}};
+            {"lookahead_inferences", options.lookahead_inferences},
+            {"max_steps", options.max_steps}};
 }
 
 namespace {
@@ -53,6 +54,7 @@ MonitorOptions options_from_json(const json& start, MonitorOptions defaults, con
     read_number(start, "recovery_nodes", o.recovery_nodes, where);
     read_number(start, "recovery_seconds", o.recovery_seconds, where);
     read_number(start, "lookahead_inferences", o.lookahead_inferences, where);
+    read_number(start, "max_steps", o.max_steps, where);
     return o;
 }
 

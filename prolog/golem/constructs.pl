@@ -36,9 +36,9 @@
 %
 %   Construct (each row's arguments are unbound, so a program unifies
 %   with its row and binds nothing of its own) is a program construct whose arguments
-%   are, in order, of ArgumentKinds: program, condition, binder (the
-%   name it binds in the arguments after it), name (a pi variable's name,
-%   kept as it is) or value.
+%   are, in order, of ArgumentKinds: program, programs (a list of
+%   programs), condition, binder (the name it binds in the arguments
+%   after it), name (a pi variable's name, kept as it is) or value.
 construct(nil, []).
 construct(?(_), [condition]).
 construct(_ : _, [program, program]).
@@ -47,6 +47,15 @@ construct(pi(_, _), [binder, program]).
 construct(star(_), [program]).
 construct(if(_, _, _), [condition, program, program]).
 construct(while(_, _), [condition, program]).
+% ConGolog (De Giacomo, Lesperance & Levesque, AIJ 2000), its interrupts
+% as IndiGolog writes them, and IndiGolog's search block.
+construct(conc(_, _), [program, program]).
+construct(pconc(_, _), [program, program]).
+construct(iconc(_), [program]).
+construct(interrupt(_, _), [condition, program]).
+construct(interrupt(_, _, _), [binder, condition, program]).
+construct(prioritized_interrupts(_), [programs]).
+construct(search(_), [program]).
 construct('$program_variable'(_, _), [name, value]).
 
 %!  internal_construct(?Prog) is semidet.
@@ -94,10 +103,19 @@ arguments_instance([Kind|Kinds], [Arg|Args], Name, Value, [Arg1|Args1]) :-
 
 argument_instance(Name, Value, program, Arg, Arg1) :- !,
     program_instance(Name, Value, Arg, Arg1).
+argument_instance(Name, Value, programs, Args, Args1) :-
+    is_list(Args),
+    !,
+    programs_instance(Args, Name, Value, Args1).
 argument_instance(_, _, binder, Arg, Arg) :- !.
 argument_instance(_, _, name, Arg, Arg) :- !.
 argument_instance(Name, Value, _, Arg, Arg1) :-
     substitute(Name, Value, Arg, Arg1).
+
+programs_instance([], _, _, []).
+programs_instance([P|Ps], Name, Value, [P1|Ps1]) :-
+    program_instance(Name, Value, P, P1),
+    programs_instance(Ps, Name, Value, Ps1).
 
 %!  substitute(+Name, +Value, +Term, -Term1) is det.
 %

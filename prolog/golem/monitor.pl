@@ -33,6 +33,9 @@
 :- use_module(lookahead).
 :- use_module(recovery).
 :- use_module(explanation).
+:- use_module(guards).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
 
 %!  transEM(+Prog, +S, -Prog1, -S1, +Ctx) is nondet.
 %
@@ -124,13 +127,45 @@ occurrence_outcome(impossible(Why), _, _, impossible(Why), none, _).
 occurrence_outcome(occurred(S1), Prog, S, Outcome, Witness, Ctx) :-
     discrepancy_outcome(Prog, S, S1, Outcome, Witness, Ctx).
 
+%   The paper's Relevant and Recover for the whole program, or for each
+%   search block in progress (golem_guards).
 discrepancy_outcome(Prog, S, S1, Outcome, Witness, Ctx) :-
+    guards(Prog, S1, Guards, Ctx),
+    guarded_outcome(Guards, Prog, S, S1, Outcome, Witness, Ctx).
+
+guarded_outcome(whole, Prog, S, S1, Outcome, Witness, Ctx) :-
     (   relevance(Prog, S1, Irrelevant, Ctx),
         Irrelevant = irrelevant(Witness0)
     ->  Outcome = irrelevant(S1),
         Witness = Witness0
     ;   recovery_outcome(Prog, S, S1, Outcome, Ctx),
         Witness = none
+    ).
+guarded_outcome(blocks(Blocks), Prog, S, S1, Outcome, none, Ctx) :-
+    include(block_relevant(S1, Ctx), Blocks, Relevant),
+    (   Relevant == []
+    ->  Outcome = irrelevant(S1)
+    ;   blocks_recovery(Relevant, Prog, S, S1, [], true, Outcome, Ctx)
+    ).
+
+block_relevant(S1, Ctx, _-Body) :-
+    relevance(Body, S1, relevant, Ctx).
+
+%   Each relevant block gets its own first shortest plan, prefixed to its
+%   remainder; Plans gathers them in block order (the outcome's plan).
+%   The first block that no plan repairs makes the disturbance
+%   unrecoverable.
+blocks_recovery([], Prog, _, S1, Plans, Shortest, recovered(S1, Plan, Prog, Shortest), _) :-
+    append(Plans, Plan).
+blocks_recovery([Path-Body|Blocks], Prog, S, S1, Plans, Shortest0, Outcome, Ctx) :-
+    recover(Body, S, S1, Result, Ctx),
+    (   Result = recovered(Plan, Body1, Shortest1)
+    ->  replace_block(Prog, Path, Body1, Prog1),
+        append(Plans, [Plan], Plans1),
+        (   Shortest1 == true -> Shortest = Shortest0 ; Shortest = false ),
+        blocks_recovery(Blocks, Prog1, S, S1, Plans1, Shortest, Outcome, Ctx)
+    ;   Result = none(Why),
+        Outcome = unrecoverable(S1, Why)
     ).
 
 %   Relevant, keeping the execution found when the disturbance is not:

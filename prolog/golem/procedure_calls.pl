@@ -77,3 +77,7 @@ nullable(P1 : P2) :- nullable(P1), nullable(P2).
 nullable(P1 | P2) :- ( nullable(P1) -> true ; nullable(P2) ).
 nullable(if(_, P1, P2)) :- ( nullable(P1) -> true ; nullable(P2) ).
 nullable(pi(_, P)) :- nullable(P).
+nullable(conc(P1, P2)) :- nullable(P1), nullable(P2).
+nullable(pconc(P1, P2)) :- nullable(P1), nullable(P2).
+nullable(iconc(_)).
+nullable(search(P)) :- nullable(P).

@@ -1,8 +1,9 @@
 /*  golem_programs: Golog programs as data: reading, checking, printing.
 
     The program constructs are those of golem_constructs' table (Section
-    2.1's nil, ?(C), P1 : P2, P1 | P2, pi(V, P), star(P), and Golog's
-    if/while), besides actions and procedure calls; conditions are those
+    2.1's nil, ?(C), P1 : P2, P1 | P2, pi(V, P), star(P), Golog's
+    if/while, ConGolog's concurrency and interrupts, and IndiGolog's
+    search), besides actions and procedure calls; conditions are those
     of golem_conditions.  A program from
     outside (command line, exogenous input, a procedure body) is checked
     against its domain before anything runs: every action is an action
@@ -156,6 +157,12 @@ check_arguments([Kind|Kinds], [Arg|Args], Construct, Domain, Role, Names) :-
 
 check_argument(program, P, _, Domain, Role, Names, Names) :-
     check_program(P, Domain, Role, Names).
+check_argument(programs, Ps, Construct, Domain, Role, Names, Names) :-
+    (   is_list(Ps)
+    ->  forall(member(P, Ps), check_program(P, Domain, Role, Names))
+    ;   format(string(Msg), "~w needs a list of programs, not ~q", [Construct, Ps]),
+        golem_throw(program, Msg)
+    ).
 check_argument(condition, C, _, Domain, _, Names, Names) :-
     check_condition(C, Domain, Names).
 check_argument(binder, V, Construct, _, _, Names, [V|Names]) :-
@@ -455,9 +462,24 @@ write_arguments([Kind|Kinds], [Arg|Args]) :-
 
 write_argument(program, P) :- !,
     write_program(P, 999).
+write_argument(programs, Ps) :-
+    is_list(Ps),
+    !,
+    write('['),
+    write_program_list(Ps),
+    write(']').
 write_argument(_, T) :-
     max_term_depth(Limit),
     write_term(T, [quoted(true), priority(999), max_depth(Limit)]).
+
+write_program_list([]).
+write_program_list([P|Ps]) :-
+    write_program(P, 999),
+    (   Ps == []
+    ->  true
+    ;   write(', '),
+        write_program_list(Ps)
+    ).
 
 % Both operators are xfy: the left operand binds tighter than the
 % operator, the right one may be the same operator.

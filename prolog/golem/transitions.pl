@@ -22,6 +22,23 @@
     the then-branch is taken once for each way C holds, the else-branch
     only when C holds in no way.  For a ground condition this is the
     listing's if-then-else.
+
+    ConGolog (De Giacomo, Lesperance & Levesque, "ConGolog, a concurrent
+    programming language based on the situation calculus", AIJ 121,
+    2000, Section 3): conc(P1, P2) interleaves its branches, P1's steps
+    first; pconc(P1, P2) steps P2 only when P1 has no step; iconc(P)
+    runs any number of copies of P concurrently.  Both concurrencies are
+    final when both branches are, and iconc(P) always.  Interrupts are
+    defined through while, if and pi, as ConGolog defines them:
+        interrupt(C, P)     = while(R, if(C, P, ?(false)))
+        interrupt(V, C, P)  = while(R, if(some(V, C), pi(V, ?(C) : P), ?(false)))
+    where R is interrupts_running when the domain has such a fluent (so
+    that an action can stop the interrupts, as in ConGolog) and true
+    otherwise; prioritized_interrupts([I1, I2, ...]) is IndiGolog's
+    pconc(I1, pconc(I2, ...)).  search(P) is IndiGolog's search operator
+    (De Giacomo & Levesque's incremental interpreter): a step of P after
+    which the rest of P still terminates off-line, Do as golem_lookahead
+    answers it.
 */
 :- module(golem_transitions,
           [ trans/5,                  % +Prog, +S, -Prog1, -S1, +Ctx
@@ -33,6 +50,7 @@
 :- use_module(conditions).
 :- use_module(observation, [sensed_action/1]).
 :- use_module(constructs).
+:- use_module(lookahead, [terminates/3]).
 
 %!  trans(+Prog, +S, -Prog1, -S1, +Ctx) is nondet.
 %
@@ -61,6 +79,26 @@ trans(if(C, P1, P2), S, P, S1, Ctx) :-
 trans(while(C, P), S, P1 : while(C, P), S1, Ctx) :-
     test_holds(C, S, Ctx),
     trans(P, S, P1, S1, Ctx).
+trans(conc(P1, P2), S, P, S1, Ctx) :-
+    (   trans(P1, S, P1r, S1, Ctx),
+        P = conc(P1r, P2)
+    ;   trans(P2, S, P2r, S1, Ctx),
+        P = conc(P1, P2r)
+    ).
+trans(pconc(P1, P2), S, P, S1, Ctx) :-
+    (   trans(P1, S, P1r, S1, Ctx)
+    *-> P = pconc(P1r, P2)
+    ;   trans(P2, S, P2r, S1, Ctx),
+        P = pconc(P1, P2r)
+    ).
+trans(iconc(P), S, conc(P1, iconc(P)), S1, Ctx) :-
+    trans(P, S, P1, S1, Ctx).
+trans(search(P), S, search(P1), S1, Ctx) :-
+    trans(P, S, P1, S1, Ctx),
+    terminates(P1, S1, Ctx).
+trans(Interrupts, S, P1, S1, Ctx) :-
+    interrupts_definition(Interrupts, Definition, Ctx),
+    trans(Definition, S, P1, S1, Ctx).
 trans('$program_variable'(Name, A), S, nil, S1, Ctx) :-
     variable_action(Name, A, Ctx),
     possible(A, S, Ctx),
@@ -98,9 +136,46 @@ final(while(C, P), S, Ctx) :-
     (   \+ holds(C, S, Ctx)
     ;   final(P, S, Ctx)
     ).
+final(conc(P1, P2), S, Ctx) :-
+    final(P1, S, Ctx),
+    final(P2, S, Ctx).
+final(pconc(P1, P2), S, Ctx) :-
+    final(P1, S, Ctx),
+    final(P2, S, Ctx).
+final(iconc(_), _, _).
+final(search(P), S, Ctx) :-
+    final(P, S, Ctx).
+final(Interrupts, S, Ctx) :-
+    interrupts_definition(Interrupts, Definition, Ctx),
+    final(Definition, S, Ctx).
 final(Call, S, Ctx) :-
     procedure_body(Call, Body, Ctx),
     final(Body, S, Ctx).
+
+%!  interrupts_definition(+Prog, -Definition, +Ctx) is semidet.
+%
+%   Prog is an interrupt or a list of prioritized interrupts, which
+%   ConGolog and IndiGolog define as Definition.
+interrupts_definition(interrupt(C, P), while(R, if(C, P, ?(false))), Ctx) :-
+    interrupts_running(Ctx, R).
+interrupts_definition(interrupt(V, C, P), while(R, if(some(V, C), pi(V, ?(C) : P), ?(false))), Ctx) :-
+    interrupts_running(Ctx, R).
+interrupts_definition(prioritized_interrupts(Interrupts), Definition, _) :-
+    prioritized_definition(Interrupts, Definition).
+
+prioritized_definition([], nil).
+prioritized_definition([I], I) :- !.
+prioritized_definition([I|Is], pconc(I, Rest)) :-
+    prioritized_definition(Is, Rest).
+
+%   The condition under which interrupts run: the domain's fluent
+%   interrupts_running if it has one, else always.
+interrupts_running(Ctx, R) :-
+    ctx_domain(Ctx, D),
+    (   catch(( D:fluent(interrupts_running) ; D:defined_fluent(interrupts_running) ), _, fail)
+    ->  R = interrupts_running
+    ;   R = true
+    ).
 
 %!  test_holds(+Condition, +S, +Ctx) is nondet.
 %

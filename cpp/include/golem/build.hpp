@@ -61,10 +61,12 @@ struct Binder {
     std::string name;
 };
 
-/// An argument of construct(): a program, a condition or a binder.
+/// An argument of construct(): a program, a list of programs, a condition
+/// or a binder.
 class Part {
 public:
     Part(const Expr& program);
+    Part(const std::vector<Expr>& programs);
     Part(const Condition& condition);
     Part(const Binder& binder);
     const std::string& text() const noexcept { return text_; }
@@ -92,6 +94,22 @@ Expr pi(const std::string& variable, const Expr& body);
 Expr star(const Expr& body);
 Expr if_then_else(const Condition& c, const Expr& then_part, const Expr& else_part);
 Expr while_loop(const Condition& c, const Expr& body);
+/// ConGolog's concurrency: the branches interleave, the first's steps first.
+Expr conc(const Expr& first, const Expr& second);
+/// Prioritized concurrency: `second` steps only when `first` cannot.
+Expr pconc(const Expr& first, const Expr& second);
+/// Iterated concurrency: any number of copies of `body`, concurrently.
+Expr iconc(const Expr& body);
+/// ConGolog's interrupt: whenever `c` holds, do `body` (never terminates).
+Expr interrupt(const Condition& c, const Expr& body);
+/// The interrupt with a variable: for a value of `variable` for which `c`
+/// holds, do `body`.
+Expr interrupt(const std::string& variable, const Condition& c, const Expr& body);
+/// IndiGolog's list of interrupts, the first of highest priority.
+Expr prioritized_interrupts(const std::vector<Expr>& interrupts);
+/// IndiGolog's search block: a step of `body` only where the rest of
+/// `body` still terminates; the monitor guards it (docs/design.md).
+Expr search(const Expr& body);
 
 /// The program, read and checked against its domain as Program::parse
 /// does (throws ProgramError for unknown actions or procedures).

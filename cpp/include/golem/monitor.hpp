@@ -35,6 +35,8 @@ struct MonitorOptions {
     std::size_t lookahead_inferences = 5000000;  ///< Prolog inferences the paper's depth-first
                                                  ///< lookahead may use before the complete check takes over
     double recovery_seconds = 0;               ///< most seconds one recovery takes (0: no limit)
+    std::size_t max_steps = 0;                 ///< the run stops (Status::Stopped) after this many steps
+                                               ///< (0: no limit); ends a program that never terminates
 };
 
 /// One monitored execution of a program from s0.

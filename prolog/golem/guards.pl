@@ -1,0 +1,138 @@
+/*  golem_guards: what the execution monitor guards.
+
+    Not in the paper, which monitors programs that terminate: its
+    Relevant (Section 4.2) asks whether the whole remaining program still
+    has a terminating off-line execution, and its cautious interpreter
+    (Section 3) steps only when it does.  A reactive program
+    (prioritized_interrupts, a while(true, ...) loop) never terminates, so
+    that question is always "no".  Such programs say where termination
+    matters with IndiGolog's search blocks, search(P): P must be carried
+    out to its end.
+
+    The guards of a remaining program are therefore
+      - the whole program, when it has no search block anywhere (in it or
+        in the bodies of the procedures it can call): the paper's monitor,
+        unchanged;
+      - otherwise its search blocks in progress: each outermost
+        search(P) that can make the next step or already made one, i.e.
+        found through the first part of a sequence (and its second part
+        once the first is final), both branches of conc and pconc, and
+        nothing else (a search block in the body of a loop, a branch of a
+        choice, or an interrupt not yet fired has not started).
+
+    Relevant holds when some guard's remainder P has no terminating
+    off-line execution from the disturbed situation, and Recover prefixes
+    each such P with its own shortest plan: search(P) becomes
+    search(Plan : P).  The cautious interpreter commits to a step after
+    which every guard still terminates.  With one search block around a
+    whole program, search(P), this is the paper's monitor and cautious
+    interpreter on P.
+*/
+:- module(golem_guards,
+          [ guards/4,                 % +Prog, +S, -Guards, +Ctx
+            has_search_block/2,       % +Prog, +Ctx
+            guards_terminate/3,       % +Prog, +S, +Ctx
+            replace_block/4           % +Prog, +Path, +Body, -Prog1
+          ]).
+
+:- use_module(context).
+:- use_module(constructs).
+:- use_module(lookahead, [terminates/3, bounded_final/3]).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+%!  guards(+Prog, +S, -Guards, +Ctx) is det.
+%
+%   Guards is whole (Prog has no search block: the paper's monitor) or
+%   blocks(Blocks), Blocks a list of Path-P, one for each search block in
+%   progress in (Prog, S), left to right: Path (argument positions from
+%   the root of Prog) leads to search(P).
+guards(Prog, S, Guards, Ctx) :-
+    (   has_search_block(Prog, Ctx)
+    ->  blocks_in_progress(Prog, S, [], Ctx, Blocks, []),
+        Guards = blocks(Blocks)
+    ;   Guards = whole
+    ).
+
+blocks_in_progress(P, _, _, _, Blocks, Blocks) :-
+    var(P),
+    !.
+blocks_in_progress(search(P), _, Rev, _, [Path-P|Blocks], Blocks) :- !,
+    reverse(Rev, Path).
+blocks_in_progress(P1 : P2, S, Rev, Ctx, Blocks0, Blocks) :- !,
+    blocks_in_progress(P1, S, [1|Rev], Ctx, Blocks0, Blocks1),
+    (   \+ \+ bounded_final(P1, S, Ctx)
+    ->  blocks_in_progress(P2, S, [2|Rev], Ctx, Blocks1, Blocks)
+    ;   Blocks1 = Blocks
+    ).
+blocks_in_progress(P, S, Rev, Ctx, Blocks0, Blocks) :-
+    concurrent(P, P1, P2),
+    !,
+    blocks_in_progress(P1, S, [1|Rev], Ctx, Blocks0, Blocks1),
+    blocks_in_progress(P2, S, [2|Rev], Ctx, Blocks1, Blocks).
+blocks_in_progress(_, _, _, _, Blocks, Blocks).
+
+concurrent(conc(P1, P2), P1, P2).
+concurrent(pconc(P1, P2), P1, P2).
+
+%!  has_search_block(+Prog, +Ctx) is semidet.
+%
+%   A search block occurs in Prog or in the body of a procedure Prog can
+%   call (directly or through other procedures).
+has_search_block(Prog, Ctx) :-
+    ctx_domain(Ctx, D),
+    search_reachable([Prog], D, []).
+
+%   A worklist of programs still to look into; Seen, the procedures whose
+%   bodies are already on it (each body is looked into once).
+search_reachable([P|Ps], D, Seen) :-
+    (   var(P)
+    ->  search_reachable(Ps, D, Seen)
+    ;   P = search(_)
+    ->  true
+    ;   program_construct(P)
+    ->  construct(P, Kinds),
+        P =.. [_|Arguments],
+        foldl(subprograms, Kinds, Arguments, Ps, Ps1),
+        search_reachable(Ps1, D, Seen)
+    ;   callable(P),
+        functor(P, Name, Arity),
+        \+ memberchk(Name/Arity, Seen),
+        functor(Head, Name, Arity),
+        findall(Body, catch(D:proc(Head, Body), _, fail), Bodies),
+        Bodies \== []
+    ->  append(Bodies, Ps, Ps1),
+        search_reachable(Ps1, D, [Name/Arity|Seen])
+    ;   search_reachable(Ps, D, Seen)
+    ).
+
+subprograms(program, P, Ps, [P|Ps]) :- !.
+subprograms(programs, List, Ps, Ps1) :-
+    is_list(List),
+    !,
+    append(List, Ps, Ps1).
+subprograms(_, _, Ps, Ps).
+
+%!  guards_terminate(+Prog, +S, +Ctx) is semidet.
+%
+%   Every guard of (Prog, S) has a terminating off-line execution from S
+%   (checked on copies: the check binds nothing in Prog).
+guards_terminate(Prog, S, Ctx) :-
+    guards(Prog, S, Guards, Ctx),
+    (   Guards == whole
+    ->  \+ \+ terminates(Prog, S, Ctx)
+    ;   Guards = blocks(Blocks),
+        forall(member(_-P, Blocks), \+ \+ terminates(P, S, Ctx))
+    ).
+
+%!  replace_block(+Prog, +Path, +Body, -Prog1) is det.
+%
+%   Prog1 is Prog with the search block at Path replaced by
+%   search(Body).
+replace_block(_, [], Body, search(Body)).
+replace_block(Prog, [I|Path], Body, Prog1) :-
+    compound_name_arguments(Prog, Name, Arguments),
+    nth1(I, Arguments, Sub, Others),
+    replace_block(Sub, Path, Body, Sub1),
+    nth1(I, Arguments1, Sub1, Others),
+    compound_name_arguments(Prog1, Name, Arguments1).
