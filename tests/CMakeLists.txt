@@ -33,6 +33,7 @@ add_executable(golem_tests
   test_signals.cpp
   test_stepping.cpp
   test_long_runs.cpp
+  test_congolog.cpp
   test_term.cpp
   test_threads.cpp
   test_transitions.cpp)

@@ -96,8 +96,14 @@ trans(iconc(P), S, conc(P1, iconc(P)), S1, Ctx) :-
 trans(search(P), S, search(P1), S1, Ctx) :-
     trans(P, S, P1, S1, Ctx),
     terminates(P1, S1, Ctx).
-trans(Interrupts, S, P1, S1, Ctx) :-
-    interrupts_definition(Interrupts, Definition, Ctx),
+trans(interrupt(C, P), S, P1, S1, Ctx) :-
+    interrupts_definition(interrupt(C, P), Definition, Ctx),
+    trans(Definition, S, P1, S1, Ctx).
+trans(interrupt(V, C, P), S, P1, S1, Ctx) :-
+    interrupts_definition(interrupt(V, C, P), Definition, Ctx),
+    trans(Definition, S, P1, S1, Ctx).
+trans(prioritized_interrupts(Is), S, P1, S1, Ctx) :-
+    interrupts_definition(prioritized_interrupts(Is), Definition, Ctx),
     trans(Definition, S, P1, S1, Ctx).
 trans('$program_variable'(Name, A), S, nil, S1, Ctx) :-
     variable_action(Name, A, Ctx),
@@ -145,8 +151,14 @@ final(pconc(P1, P2), S, Ctx) :-
 final(iconc(_), _, _).
 final(search(P), S, Ctx) :-
     final(P, S, Ctx).
-final(Interrupts, S, Ctx) :-
-    interrupts_definition(Interrupts, Definition, Ctx),
+final(interrupt(C, P), S, Ctx) :-
+    interrupts_definition(interrupt(C, P), Definition, Ctx),
+    final(Definition, S, Ctx).
+final(interrupt(V, C, P), S, Ctx) :-
+    interrupts_definition(interrupt(V, C, P), Definition, Ctx),
+    final(Definition, S, Ctx).
+final(prioritized_interrupts(Is), S, Ctx) :-
+    interrupts_definition(prioritized_interrupts(Is), Definition, Ctx),
     final(Definition, S, Ctx).
 final(Call, S, Ctx) :-
     procedure_body(Call, Body, Ctx),

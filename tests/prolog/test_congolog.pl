@@ -1,0 +1,184 @@
+/*  Unit tests of ConGolog's constructs (AIJ 2000, Section 3), IndiGolog's
+    search, and what the monitor guards (golem_guards), in plain swipl:
+
+        swipl --on-error=status -g run_tests -t halt tests/prolog/test_congolog.pl
+
+    The toy domain: a raises a counter, b lowers it (possible above 0),
+    put(X) puts an item down, the exogenous drop(X) takes it away.
+*/
+:- use_module(library(plunit)).
+:- use_module('../../prolog/golem/domain').
+:- use_module('../../prolog/golem/context').
+:- use_module('../../prolog/golem/transitions').
+:- use_module('../../prolog/golem/interpreters').
+:- use_module('../../prolog/golem/monitor').
+:- use_module('../../prolog/golem/guards').
+:- use_module('../../prolog/golem/programs').
+
+:- prolog_load_context(directory, Dir),
+   directory_file_path(Dir, '../domains/toy.pl', Toy),
+   load_domain(Toy, congolog_toy, _),
+   directory_file_path(Dir, '../../domains/coffee_robot/coffee_robot.pl', Coffee),
+   load_domain(Coffee, congolog_coffee, _).
+
+ctx(C) :- ctx([], C).
+ctx(Options, C) :- golem_context([domain(congolog_toy)|Options], C).
+
+steps(Prog, S, Steps) :-
+    ctx(C),
+    findall(P-S1, trans(Prog, S, P, S1, C), Steps).
+
+%   N committed steps of the brave interpreter, the situation they reach.
+run_steps(0, _, S, S) :- !.
+run_steps(N, Prog, S, Sn) :-
+    ctx([mode(brave)], C),
+    once(trans(Prog, S, Prog1, S1, C)),
+    N1 is N - 1,
+    run_steps(N1, Prog1, S1, Sn).
+
+:- begin_tests(conc).
+
+test(either_branch_steps_the_first_s_steps_first) :-
+    steps(conc(a, put(x1)), s0, Steps),
+    Steps == [conc(nil, put(x1))-do(a, s0), conc(a, nil)-do(put(x1), s0)].
+test(final_when_both_branches_are, [nondet]) :-
+    ctx(C),
+    final(conc(nil, star(a)), s0, C),
+    \+ final(conc(nil, a), s0, C),
+    \+ final(conc(a, nil), s0, C).
+test(every_interleaving_is_an_execution) :-
+    ctx(C),
+    findall(S, offline(conc(a : a, put(x1)), s0, S, C), Ss),
+    Ss == [do(put(x1), do(a, do(a, s0))), do(a, do(put(x1), do(a, s0))), do(a, do(a, do(put(x1), s0)))].
+
+:- end_tests(conc).
+
+:- begin_tests(pconc).
+
+test(the_second_branch_steps_only_when_the_first_cannot) :-
+    steps(pconc(b, put(x1)), s0, Blocked),          % b is impossible at 0
+    Blocked == [pconc(b, nil)-do(put(x1), s0)],
+    steps(pconc(a, put(x1)), s0, Free),
+    Free == [pconc(nil, put(x1))-do(a, s0)].
+test(all_of_the_first_branch_s_steps) :-
+    steps(pconc((a | put(x1)), put(x2)), s0, Steps),
+    Steps == [pconc(nil, put(x2))-do(a, s0), pconc(nil, put(x2))-do(put(x1), s0)].
+test(final_when_both_branches_are, [nondet]) :-
+    ctx(C),
+    final(pconc(nil, nil), s0, C),
+    \+ final(pconc(nil, a), s0, C).
+
+:- end_tests(pconc).
+
+:- begin_tests(iconc).
+
+test(a_step_starts_one_more_copy) :-
+    steps(iconc(a), s0, Steps),
+    Steps == [conc(nil, iconc(a))-do(a, s0)].
+test(always_final, [nondet]) :-
+    ctx(C),
+    final(iconc(b), s0, C).                         % b is not even possible
+test(copies_interleave) :-
+    % The second copy cannot put x1 again (it is down): it puts x2.
+    run_steps(2, iconc(put(x1) | put(x2)), s0, S),
+    S == do(put(x2), do(put(x1), s0)).
+
+:- end_tests(iconc).
+
+:- begin_tests(interrupts).
+
+test(fires_when_its_condition_holds) :-
+    steps(interrupt(count(0), a), s0, [_-S1]),
+    S1 == do(a, s0),
+    steps(interrupt(count(5), a), s0, []).
+test(never_final) :-
+    ctx(C),
+    \+ final(interrupt(true, a), s0, C),
+    \+ final(interrupt(x, has(x), a), s0, C).
+test(with_a_variable_its_first_step_is_the_test_that_binds_it) :-
+    steps(interrupt(x, has(x), b), do(put(x2), s0), [P-S1]),
+    S1 == do(put(x2), s0),
+    P = ((nil : b) : while(true, _)).
+test(repeats_after_its_body_ends) :-
+    run_steps(3, interrupt(true, a), s0, S),
+    S == do(a, do(a, do(a, s0))).
+test(prioritized_in_order) :-
+    % count 0: the first interrupt cannot fire, the second does (a); at
+    % count 1 the first one fires (b); back at 0 the second again.
+    run_steps(3, prioritized_interrupts([interrupt(count(1), b), interrupt(true, a)]), s0, S),
+    S == do(a, do(b, do(a, s0))).
+test(a_lower_one_resumes_its_body_when_the_higher_one_s_condition_ends) :-
+    % The lower interrupt's body is a : put(x2).  After its a, count 1
+    % fires the higher one (b); then the lower one goes on with put(x2).
+    Is = [interrupt(count(1), b), interrupt(neg(has(x2)), a : put(x2))],
+    run_steps(3, prioritized_interrupts(Is), s0, S),
+    S == do(put(x2), do(b, do(a, s0))).
+test(printed_and_checked_as_a_list_of_programs) :-
+    check_program(prioritized_interrupts([interrupt(x, has(x), b), interrupt(true, a)]), congolog_toy, robot),
+    program_text(prioritized_interrupts([interrupt(true, a : b)]), Text),
+    Text == "prioritized_interrupts([interrupt(true,a : b)])".
+test(an_unknown_action_in_the_list_is_refused, [throws(error(golem_error(program, _), _))]) :-
+    check_program(prioritized_interrupts([interrupt(true, fly)]), congolog_toy, robot).
+
+:- end_tests(interrupts).
+
+:- begin_tests(search).
+
+test(refuses_a_step_whose_rest_cannot_terminate) :-
+    steps((a | put(x1)) : ?(has(x1)), s0, Plain),
+    length(Plain, 2),
+    steps(search((a | put(x1)) : ?(has(x1))), s0, Searched),
+    Searched == [search(nil : ?(has(x1)))-do(put(x1), s0)],
+    steps(search(a : b : b), s0, []).
+test(final_when_its_body_is, [nondet]) :-
+    ctx(C),
+    final(search(star(a)), s0, C),
+    \+ final(search(a), s0, C).
+
+:- end_tests(search).
+
+:- begin_tests(guards).
+
+test(a_program_without_search_blocks_is_guarded_whole) :-
+    ctx(C),
+    guards(conc(a : b, put(x1)), s0, whole, C).
+test(search_blocks_in_progress) :-
+    ctx(C),
+    guards(conc(search(a : b), put(x1) : search(b)), s0, G1, C),
+    G1 == blocks([[1]-(a : b)]),                     % put(x1) is not final
+    guards(nil : search(b), s0, G2, C),
+    G2 == blocks([[2]-b]),                           % next once nil is done
+    guards(while(true, search(a)), s0, G3, C),
+    G3 == blocks([]).                                % not started
+test(a_search_block_in_a_procedure_counts) :-
+    golem_context([domain(congolog_coffee)], C),
+    has_search_block(star(coffee_robot), C),         % through the procedure's body
+    \+ has_search_block(serve(o1) : wait, C).
+test(a_disturbance_is_judged_and_repaired_inside_its_search_block, [nondet]) :-
+    ctx([mode(brave)], C),
+    Prog = conc(search(?(has(x1))), a),
+    monitor_exogenous(drop(x1), Prog, do(put(x1), s0), Outcome, C),
+    Outcome == recovered(do(drop(x1), do(put(x1), s0)), [put(x1)],
+                         conc(search(put(x1) : ?(has(x1))), a), true).
+test(without_search_blocks_the_plan_prefixes_the_whole_program, [nondet]) :-
+    ctx([mode(brave)], C),
+    monitor_exogenous(drop(x1), conc(?(has(x1)), a), do(put(x1), s0), Outcome, C),
+    Outcome == recovered(do(drop(x1), do(put(x1), s0)), [put(x1)], put(x1) : conc(?(has(x1)), a), true).
+test(a_program_that_never_ends_is_judged_by_its_blocks_alone) :-
+    ctx(C),
+    Prog = conc(search(put(x2)), interrupt(true, a)),   % never final
+    monitor_exogenous(a, Prog, s0, Outcome, C),
+    Outcome == irrelevant(do(a, s0)).
+test(the_cautious_interpreter_refuses_a_step_that_breaks_a_block) :-
+    % At count 1: a (the first branch's first step) leaves the block's
+    % ?(count(1)) no way to hold; put(x1) does not.
+    S = do(a, s0),
+    Prog = conc((a | put(x1)), search(put(x2) : ?(count(1)))),
+    ctx([mode(brave)], Brave),
+    online_step(Prog, S, none, _, S1, _, Brave),
+    S1 == do(a, S),
+    ctx([mode(cautious)], Cautious),
+    online_step(Prog, S, none, _, S2, _, Cautious),
+    S2 == do(put(x1), S).
+
+:- end_tests(guards).
