@@ -94,8 +94,13 @@ door_open(O, do(A, S)) :-
 % Go to P unless the robot is there already.
 proc(go_to(P), if(at(P), nil, go(P))).
 
-% One delivery, from wherever the robot is.
-proc(serve(O), go_to(kitchen) : pickup_coffee : go(O) : give_coffee(O)).
+% Open O's door unless it is open.
+proc(open_if_closed(O), if(door_open(O), nil, open_door(O))).
+
+% One delivery, from wherever the robot is: the door is seen to first, so
+% that a delivery can start whatever the doors are; a door that closes
+% once it is under way is a disturbance of the task in progress.
+proc(serve(O), open_if_closed(O) : go_to(kitchen) : pickup_coffee : go(O) : give_coffee(O)).
 
 % The robot's life: the interrupts in priority order.  Each task is a
 % search block: the monitor guards it while it is in progress.

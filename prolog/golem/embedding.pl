@@ -57,6 +57,7 @@
 :- use_module(interpreters).
 :- use_module(lookahead).
 :- use_module(monitor).
+:- use_module(guards, [has_search_block/2]).
 :- use_module(observation).
 :- use_module(progression).
 :- use_module(library(apply)).
@@ -142,7 +143,7 @@ golem_monitor(Exo, Occurrence, Prog, S, Witness0, Ctx, Report) :-
     ;   Witness = Witness1
     ),
     exogenous_actions(Outcome, S, Actions, Ctx),
-    outcome_report(Outcome, Exo, Prog, S, Report0),
+    outcome_report(Outcome, Exo, Prog, S, Ctx, Report0),
     outcome_budget(Outcome, Budget),
     Report = Report0.put(_{actions: Actions, witness: Witness, budget: Budget}).
 
@@ -154,22 +155,28 @@ outcome_budget(Outcome, Budget) :-
     ;   Budget = none
     ).
 
-outcome_report(no_exogenous, _, Prog, S,
+outcome_report(no_exogenous, _, Prog, S, _,
                _{outcome: none, program: Prog, situation: S, plan: [], shortest: true, reason: "", message: ""}).
-outcome_report(irrelevant(S1), _, Prog, _,
+outcome_report(irrelevant(S1), _, Prog, _, _,
                _{outcome: irrelevant, program: Prog, situation: S1, plan: [], shortest: true, reason: "", message: ""}).
-outcome_report(recovered(S1, Plan, Prog1, Shortest), _, _, _,
+outcome_report(recovered(S1, Plan, Prog1, Shortest), _, _, _, _,
                _{outcome: recovered, program: Prog1, situation: S1, plan: Plan, shortest: Shortest, reason: "",
                  message: ""}).
-outcome_report(impossible(Why), _, Prog, S,
+outcome_report(impossible(Why), _, Prog, S, _,
                _{outcome: impossible, program: Prog, situation: S, plan: [], shortest: true, reason: Why, message: ""}).
-outcome_report(unrecoverable(S1, Why), Exo, Prog, _,
+outcome_report(unrecoverable(S1, Why), Exo, Prog, _, Ctx,
                _{outcome: unrecoverable, program: Prog, situation: S1, plan: [], shortest: true, reason: Reason,
                  message: Message}) :-
     unrecoverable_reason(Why, Reason),
-    program_writeq(Exo, ExoText),
-    format(string(Message), "after the exogenous program ~w the program can no longer terminate, and ~w",
-           [ExoText, Reason]).
+    (   has_search_block(Prog, Ctx)
+    ->  What = "a search block in progress can no longer terminate"
+    ;   What = "the program can no longer terminate"
+    ),
+    (   Exo == noOp
+    ->  format(string(Message), "after the step ~w, and ~w", [What, Reason])
+    ;   program_writeq(Exo, ExoText),
+        format(string(Message), "after the exogenous program ~w ~w, and ~w", [ExoText, What, Reason])
+    ).
 
 %   Why a recovery found no plan: bound(N) or budget(nodes|seconds, Limit).
 unrecoverable_reason(bound(N), Reason) :-

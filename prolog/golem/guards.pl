@@ -23,15 +23,20 @@
     Relevant holds when some guard's remainder P has no terminating
     off-line execution from the disturbed situation, and Recover prefixes
     each such P with its own shortest plan: search(P) becomes
-    search(Plan : P).  The cautious interpreter commits to a step after
-    which every guard still terminates.  With one search block around a
-    whole program, search(P), this is the paper's monitor and cautious
-    interpreter on P.
+    search(Plan : P).  To a search block, a step of another branch of
+    the program happened outside it, as an exogenous action did: so with
+    search blocks the monitor checks its blocks after every step, also
+    when nothing exogenous happened.  And the caution is where the blocks
+    are: a step of search(P) is one after which P's rest terminates
+    (IndiGolog's Trans), in either mode, and the rest of the program
+    steps as the brave interpreter does (a cautious step over the whole
+    program would ask a program that never ends to terminate).  With one
+    search block around a whole program, search(P), this is the paper's
+    cautious interpreter and monitor on P.
 */
 :- module(golem_guards,
           [ guards/4,                 % +Prog, +S, -Guards, +Ctx
             has_search_block/2,       % +Prog, +Ctx
-            guards_terminate/3,       % +Prog, +S, +Ctx
             replace_block/4           % +Prog, +Path, +Body, -Prog1
           ]).
 
@@ -112,18 +117,6 @@ subprograms(programs, List, Ps, Ps1) :-
     !,
     append(List, Ps, Ps1).
 subprograms(_, _, Ps, Ps).
-
-%!  guards_terminate(+Prog, +S, +Ctx) is semidet.
-%
-%   Every guard of (Prog, S) has a terminating off-line execution from S
-%   (checked on copies: the check binds nothing in Prog).
-guards_terminate(Prog, S, Ctx) :-
-    guards(Prog, S, Guards, Ctx),
-    (   Guards == whole
-    ->  \+ \+ terminates(Prog, S, Ctx)
-    ;   Guards = blocks(Blocks),
-        forall(member(_-P, Blocks), \+ \+ terminates(P, S, Ctx))
-    ).
 
 %!  replace_block(+Prog, +Path, +Body, -Prog1) is det.
 %

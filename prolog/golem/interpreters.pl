@@ -22,7 +22,7 @@
 :- use_module(evaluator).
 :- use_module(transitions).
 :- use_module(lookahead, [cautious_step/7, terminates/3, bounded_trans/5]).
-:- use_module(guards, [has_search_block/2, guards_terminate/3]).
+:- use_module(guards, [has_search_block/2]).
 
 %!  offline(+Prog, +S0, -Sf, +Ctx) is nondet.
 %
@@ -50,15 +50,12 @@ online(Prog, S0, Witness0, Sf, Ctx) :-
 %   The step the on-line interpreter commits to: the first of
 %   online_trans/5, as golem_lookahead finds it for the cautious one
 %   (reusing Witness0, and leaving Witness for the next step; none for
-%   the brave one).  A program with search blocks is cautious about its
-%   guards (golem_guards): the first Trans step after which each search
-%   block in progress still terminates.
+%   the brave one).  A program with search blocks is cautious where its
+%   blocks are (golem_guards): its steps are the brave ones, each step
+%   of a search block being one after which the block's rest terminates.
 online_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx) :-
     (   ctx_mode(Ctx, cautious),
-        has_search_block(Prog, Ctx)
-    ->  once(mode_trans(cautious, Prog, S, Prog1, S1, Ctx)),
-        Witness = none
-    ;   ctx_mode(Ctx, cautious)
+        \+ has_search_block(Prog, Ctx)
     ->  cautious_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
     ;   once(bounded_trans(Prog, S, Prog1, S1, Ctx)),
         Witness = none
@@ -77,8 +74,7 @@ mode_trans(brave, Prog, S, Prog1, S1, Ctx) :-
     bounded_trans(Prog, S, Prog1, S1, Ctx).
 mode_trans(cautious, Prog, S, Prog1, S1, Ctx) :-
     (   has_search_block(Prog, Ctx)
-    ->  bounded_trans(Prog, S, Prog1, S1, Ctx),
-        guards_terminate(Prog1, S1, Ctx)
+    ->  bounded_trans(Prog, S, Prog1, S1, Ctx)
     ;   ctx_lookahead(Ctx, How),
         cautious_trans(How, Prog, S, Prog1, S1, Ctx)
     ).

@@ -74,8 +74,10 @@ monitor(Prog, S, Prog1, S1, Ctx) :-
 %
 %   What the monitor does when exogenous program Exo (noOp: nothing)
 %   happens in S while Prog remains to be done.  Outcome is one of
-%     - no_exogenous                   nothing happened
-%     - irrelevant(S1)                 Prog still terminates from S1
+%     - no_exogenous                   nothing happened (and, for a program
+%                                      with search blocks, none is broken)
+%     - irrelevant(S1)                 Prog still terminates from S1 (its
+%                                      guards do: golem_guards)
 %     - recovered(S1, Plan, Prog1, Shortest)
 %                                      Prog1 = plan : Prog terminates;
 %                                      Shortest is false for an undo plan
@@ -83,7 +85,8 @@ monitor(Prog, S, Prog1, S1, Ctx) :-
 %                                      budget(nodes|seconds, Limit)
 %     - impossible(Why)                Exo cannot happen in S; Why says
 %                                      which action and which precondition
-%   where S1 is the situation Exo leads to.
+%   where S1 is the situation Exo leads to.  With search blocks, a block
+%   the step before broke is recovered also when Exo is noOp (S1 = S).
 monitor_exogenous(Exo, Prog, S, Outcome, Ctx) :-
     monitor_exogenous(Exo, Prog, S, Outcome, _, Ctx).
 
@@ -122,7 +125,16 @@ exogenous_occurrence(Exo, S, Occurrence, Ctx) :-
 %
 %   The monitor's outcome (as monitor_exogenous/6) once the exogenous
 %   program's Occurrence in S is known.
-occurrence_outcome(none, _, _, no_exogenous, none, _).
+occurrence_outcome(none, Prog, S, Outcome, Witness, Ctx) :-
+    (   has_search_block(Prog, Ctx),            % a step of another branch may have broken a block
+        guards(Prog, S, Guards, Ctx),
+        guarded_outcome(Guards, Prog, S, S, Outcome0, Witness0, Ctx),
+        Outcome0 \= irrelevant(_)
+    ->  Outcome = Outcome0,
+        Witness = Witness0
+    ;   Outcome = no_exogenous,
+        Witness = none
+    ).
 occurrence_outcome(impossible(Why), _, _, impossible(Why), none, _).
 occurrence_outcome(occurred(S1), Prog, S, Outcome, Witness, Ctx) :-
     discrepancy_outcome(Prog, S, S1, Outcome, Witness, Ctx).

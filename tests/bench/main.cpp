@@ -2,7 +2,7 @@
 // side by side in one run (issue 4's benchmarks).  Prints medians and the
 // machine they ran on; asserts nothing.
 //
-//   golem-bench [--smoke] [--only paper|queries|long|recovery|planner]
+//   golem-bench [--smoke] [--only paper|queries|long|recovery|planner|congolog]
 //   (--smoke: tiny sizes, to check it runs; its numbers mean nothing)
 //
 // 1. The Section 5.2 trace in-process (Prolog already started).
@@ -17,6 +17,13 @@
 // 5. The book-style planner (domains/planner/planner.pl, bfs(9): nine
 //    moves, ten blocks): a cautious run without disturbances against one
 //    off-line Do of the same program, in the same process.
+// 6. ConGolog (issue 14): the cautious lookahead over the interleavings of
+//    conc of two straight-line branches of six actions (924 interleavings),
+//    stuck detection on three branches that cannot all finish
+//    (tests/bench/interleavings.pl), and the coffee robot's prioritized
+//    interrupts (a program that never ends) for 10,000 monitored steps
+//    against a seeded adversary: step latency at the start and the end,
+//    and memory.
 #include <SWI-Prolog.h>
 #include <pthread.h>
 
@@ -348,6 +355,77 @@ void planner(bool smoke) {
               << rss_race << " MiB after the side-by-side runs\n";
 }
 
+/// One cautious step of `program` from s0 (seconds), and the status it
+/// leaves.
+std::pair<double, golem::Status> first_step(const golem::Domain& domain, const std::string& program) {
+    golem::Monitor monitor(golem::Program::parse(domain, program));
+    golem::Status status = golem::Status::Running;
+    const double s = seconds([&] { status = monitor.step().status; });
+    return {s, status};
+}
+
+void congolog(bool smoke) {
+    const auto branches = golem::Domain::load(GOLEM_BENCH_DIR "/interleavings.pl");
+    const int runs = smoke ? 1 : 11;
+    std::vector<double> step_times, run_times, stuck_times;
+    for (int i = 0; i < runs; ++i) {
+        const auto [s, status] = first_step(branches, "conc(branch_steps(a), branch_steps(b))");
+        check(status == golem::Status::Running, "the first step of two branches");
+        step_times.push_back(s);
+        golem::Monitor monitor(golem::Program::parse(branches, "conc(branch_steps(a), branch_steps(b))"));
+        golem::Status end = golem::Status::Running;
+        run_times.push_back(seconds([&] { end = monitor.run().status; }));
+        check(end == golem::Status::Completed, "the run of two branches");
+    }
+    for (int i = 0; i < (smoke ? 1 : 3); ++i) {
+        const auto [s, status] =
+            first_step(branches, "conc(branch_steps(a), conc(branch_steps(b), branch_steps(c)))");
+        check(status == golem::Status::Stuck, "stuck detection on three branches");
+        stuck_times.push_back(s);
+    }
+    std::cout << "\n6. ConGolog (tests/bench/interleavings.pl; in-process)\n"
+              << std::fixed << std::setprecision(2)
+              << "   conc of two branches of 6 actions (924 interleavings), cautious, complete lookahead: first step "
+              << median(step_times) * 1e3 << " ms, whole run (12 steps) " << median(run_times) * 1e3
+              << " ms (median of " << runs << ")\n"
+              << "   three such branches that cannot all finish: stuck after " << median(stuck_times) * 1e3
+              << " ms (median of " << stuck_times.size()
+              << "; the listing's search for its inference budget, then the breadth-first one)\n";
+
+    const auto coffee = golem::Domain::load(GOLEM_SOURCE_DIR "/domains/coffee_robot/coffee_robot.pl");
+    const std::size_t steps = smoke ? 300 : 10000;
+    golem::MonitorOptions options;
+    options.max_steps = steps;
+    golem::Monitor monitor(*coffee.default_program(), options);
+    monitor.set_exogenous_source(std::make_shared<golem::RandomAdversary>(2026, 0.2, 1));
+    LongRun result;
+    const double rss_before = golem_bench::rss_mib();
+    while (true) {
+        golem::StepResult r;
+        const double s = seconds([&] { r = monitor.step(); });
+        if (r.step) {
+            result.step_seconds.push_back(s);
+            if (r.exogenous && r.exogenous->outcome == golem::ExogenousOutcome::Recovered) ++result.recoveries;
+            const std::size_t n = result.step_seconds.size();
+            if (n == 100 || n % 2500 == 0) result.rss.emplace_back(n, golem_bench::rss_mib());
+        }
+        if (r.status != golem::Status::Running) {
+            result.status = r.status;
+            break;
+        }
+    }
+    check(result.status == golem::Status::Stopped, "the coffee robot's long run");
+    const std::size_t n = result.step_seconds.size();
+    const double start = window_median(result.step_seconds, 0, 100), end = window_median(result.step_seconds, n - 100, n);
+    std::cout << std::setprecision(1) << "   coffee robot (domains/coffee_robot), cautious, adversary seed 2026 (rate "
+              << "0.2, 1 action): " << n << " steps, " << result.recoveries << " recoveries; step 1-100 "
+              << start * 1e6 << " us, steps " << n - 99 << "-" << n << " " << end * 1e6 << " us: end/start "
+              << std::setprecision(2) << end / start << "\n"
+              << std::setprecision(1) << "   its memory: resident " << rss_before << " MiB before;";
+    for (const auto& [step, mib] : result.rss) std::cout << " " << mib << " at step " << step << ";";
+    std::cout << " peak " << golem_bench::peak_rss_mib() << " MiB (of the whole benchmark)\n";
+}
+
 int run(bool smoke, const std::string& only) {
     try {
         golem_bench::print_machine(std::cout);
@@ -360,6 +438,7 @@ int run(bool smoke, const std::string& only) {
         if (only.empty() || only == "long") long_runs(cycles, smoke);
         if (only.empty() || only == "recovery") recoveries(smoke);
         if (only.empty() || only == "planner") planner(smoke);
+        if (only.empty() || only == "congolog") congolog(smoke);
         return 0;
     } catch (const golem::Error& e) {
         std::cerr << "golem-bench: " << e.what() << '\n';
@@ -378,7 +457,7 @@ int main(int argc, char** argv) {
         } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
             only = argv[++i];
         } else {
-            std::cerr << "usage: golem-bench [--smoke] [--only paper|queries|long|recovery|planner]\n";
+            std::cerr << "usage: golem-bench [--smoke] [--only paper|queries|long|recovery|planner|congolog]\n";
             return 2;
         }
     }

@@ -14,6 +14,7 @@
 :- use_module('../../prolog/golem/monitor').
 :- use_module('../../prolog/golem/guards').
 :- use_module('../../prolog/golem/programs').
+:- use_module('../../prolog/golem/conditions').
 
 :- prolog_load_context(directory, Dir),
    directory_file_path(Dir, '../domains/toy.pl', Toy),
@@ -137,6 +138,48 @@ test(final_when_its_body_is, [nondet]) :-
 
 :- end_tests(search).
 
+% ConGolog's synchronized if and while (AIJ 2000, Section 3), written as
+% published, for ground conditions:
+%   Trans(if C then P1 else P2, s, d, s') == C[s] & Trans(P1, s, d, s') v
+%                                           -C[s] & Trans(P2, s, d, s')
+%   Final(if C then P1 else P2, s) == C[s] & Final(P1, s) v -C[s] & Final(P2, s)
+%   Trans(while C do P, s, d, s') == exists g. d = (g ; while C do P) &
+%                                    C[s] & Trans(P, s, g, s')
+%   Final(while C do P, s) == -C[s] v Final(P, s)
+published_trans(if(C, P1, P2), S, P, S1, Ctx) :-
+    (   holds(C, S, Ctx), trans(P1, S, P, S1, Ctx)
+    ;   \+ holds(C, S, Ctx), trans(P2, S, P, S1, Ctx)
+    ).
+published_trans(while(C, P), S, G : while(C, P), S1, Ctx) :-
+    holds(C, S, Ctx),
+    trans(P, S, G, S1, Ctx).
+published_final(if(C, P1, P2), S, Ctx) :-
+    (   holds(C, S, Ctx), final(P1, S, Ctx)
+    ;   \+ holds(C, S, Ctx), final(P2, S, Ctx)
+    ).
+published_final(while(C, P), S, Ctx) :-
+    (   \+ holds(C, S, Ctx)
+    ;   final(P, S, Ctx)
+    ).
+
+:- begin_tests(synchronized_if_and_while).
+
+test(golem_s_if_and_while_are_congolog_s) :-
+    ctx(Ctx),
+    forall(( member(C, [count(0), count(1), has(x1), neg(has(x1)), true]),
+             member(S, [s0, do(a, s0), do(put(x1), s0), do(put(x1), do(a, s0))]),
+             member(Prog, [if(C, a, put(x2)), if(C, nil, b), if(C, put(x1) : a, nil), while(C, a), while(C, b),
+                           while(C, star(a))])
+           ),
+           ( findall(P-S1, trans(Prog, S, P, S1, Ctx), Golem),
+             findall(P-S1, published_trans(Prog, S, P, S1, Ctx), Published),
+             assertion(Golem == Published),
+             ( final(Prog, S, Ctx) -> F1 = true ; F1 = false ),
+             ( published_final(Prog, S, Ctx) -> F2 = true ; F2 = false ),
+             assertion(F1 == F2) )).
+
+:- end_tests(synchronized_if_and_while).
+
 :- begin_tests(guards).
 
 test(a_program_without_search_blocks_is_guarded_whole) :-
@@ -169,16 +212,25 @@ test(a_program_that_never_ends_is_judged_by_its_blocks_alone) :-
     Prog = conc(search(put(x2)), interrupt(true, a)),   % never final
     monitor_exogenous(a, Prog, s0, Outcome, C),
     Outcome == irrelevant(do(a, s0)).
-test(the_cautious_interpreter_refuses_a_step_that_breaks_a_block) :-
-    % At count 1: a (the first branch's first step) leaves the block's
-    % ?(count(1)) no way to hold; put(x1) does not.
+test(with_search_blocks_the_cautious_interpreter_steps_as_the_brave_one) :-
+    % At count 1 the first branch's a leaves the block's ?(count(1)) no
+    % way to hold.  Both interpreters take it (the block is not the
+    % whole program's caution); the monitor then repairs the block.
     S = do(a, s0),
     Prog = conc((a | put(x1)), search(put(x2) : ?(count(1)))),
-    ctx([mode(brave)], Brave),
-    online_step(Prog, S, none, _, S1, _, Brave),
-    S1 == do(a, S),
-    ctx([mode(cautious)], Cautious),
-    online_step(Prog, S, none, _, S2, _, Cautious),
-    S2 == do(put(x1), S).
+    forall(member(Mode, [brave, cautious]),
+           ( ctx([mode(Mode)], C),
+             online_step(Prog, S, none, _, S1, _, C),
+             S1 == do(a, S) )).
+test(a_block_another_branch_broke_is_repaired_with_nothing_exogenous, [nondet]) :-
+    ctx(C),
+    S = do(a, do(a, s0)),                            % count 2, after the first branch's a
+    Prog = conc(nil, search(put(x2) : ?(count(1)))),
+    monitor_exogenous(noOp, Prog, S, Outcome, C),
+    Outcome == recovered(S, [b], conc(nil, search(b : put(x2) : ?(count(1)))), true).
+test(with_nothing_exogenous_and_no_block_broken_nothing_happens, [nondet]) :-
+    ctx(C),
+    monitor_exogenous(noOp, conc(nil, search(put(x2))), s0, Outcome, C),
+    Outcome == no_exogenous.
 
 :- end_tests(guards).
