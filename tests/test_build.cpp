@@ -33,6 +33,19 @@ TEST_CASE("every construct and connective can be built", "[build]") {
                "while((count(0) v (all_down <=> has(x2))), a) : ?(some(x, all(y, item(x))))");
 }
 
+TEST_CASE("ConGolog's constructs and search can be built", "[build][congolog]") {
+    const auto toy = golem_test::toy();
+    const golem::Program p = b::program(
+        toy, b::conc(b::pconc(b::iconc(b::action("a")), b::search(b::seq({b::action("put", {"x1"}), b::action("b")}))),
+                     b::prioritized_interrupts({b::interrupt(b::atom("count", {1}), b::action("b")),
+                                                b::interrupt("x", b::atom("has", {"x"}), b::action("put", {"x"})),
+                                                b::interrupt(b::atom("true"), b::action("a"))})));
+    CHECK(p == golem::Program::parse(toy, "conc(pconc(iconc(a), search(put(x1) : b)), "
+                                          "prioritized_interrupts([interrupt(count(1), b), "
+                                          "interrupt(x, has(x), put(x)), interrupt(true, a)]))"));
+    CHECK_THROWS_AS(b::program(toy, b::prioritized_interrupts({b::action("fly")})), golem::ProgramError);
+}
+
 TEST_CASE("atoms that need quotes are quoted", "[build]") {
     const auto toy = golem_test::toy();
     // argument values are not checked when a program is read: the precondition decides

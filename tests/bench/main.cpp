@@ -357,8 +357,9 @@ void planner(bool smoke) {
 
 /// One cautious step of `program` from s0 (seconds), and the status it
 /// leaves.
-std::pair<double, golem::Status> first_step(const golem::Domain& domain, const std::string& program) {
-    golem::Monitor monitor(golem::Program::parse(domain, program));
+std::pair<double, golem::Status> first_step(const golem::Domain& domain, const std::string& program,
+                                            golem::MonitorOptions options = {}) {
+    golem::Monitor monitor(golem::Program::parse(domain, program), options);
     golem::Status status = golem::Status::Running;
     const double s = seconds([&] { status = monitor.step().status; });
     return {s, status};
@@ -367,7 +368,7 @@ std::pair<double, golem::Status> first_step(const golem::Domain& domain, const s
 void congolog(bool smoke) {
     const auto branches = golem::Domain::load(GOLEM_BENCH_DIR "/interleavings.pl");
     const int runs = smoke ? 1 : 11;
-    std::vector<double> step_times, run_times, stuck_times;
+    std::vector<double> step_times, run_times, stuck_times, stuck_early_times;
     for (int i = 0; i < runs; ++i) {
         const auto [s, status] = first_step(branches, "conc(branch_steps(a), branch_steps(b))");
         check(status == golem::Status::Running, "the first step of two branches");
@@ -382,6 +383,12 @@ void congolog(bool smoke) {
             first_step(branches, "conc(branch_steps(a), conc(branch_steps(b), branch_steps(c)))");
         check(status == golem::Status::Stuck, "stuck detection on three branches");
         stuck_times.push_back(s);
+        golem::MonitorOptions early;
+        early.lookahead_inferences = 10000;
+        const auto [s_early, status_early] =
+            first_step(branches, "conc(branch_steps(a), conc(branch_steps(b), branch_steps(c)))", early);
+        check(status_early == golem::Status::Stuck, "stuck detection on three branches, early race");
+        stuck_early_times.push_back(s_early);
     }
     std::cout << "\n6. ConGolog (tests/bench/interleavings.pl; in-process)\n"
               << std::fixed << std::setprecision(2)
@@ -390,7 +397,8 @@ void congolog(bool smoke) {
               << " ms (median of " << runs << ")\n"
               << "   three such branches that cannot all finish: stuck after " << median(stuck_times) * 1e3
               << " ms (median of " << stuck_times.size()
-              << "; the listing's search for its inference budget, then the breadth-first one)\n";
+              << "; the listing's search for its inference budget, then the breadth-first one); with "
+              << "--lookahead-inferences 10000 " << median(stuck_early_times) * 1e3 << " ms\n";
 
     const auto coffee = golem::Domain::load(GOLEM_SOURCE_DIR "/domains/coffee_robot/coffee_robot.pl");
     const std::size_t steps = smoke ? 300 : 10000;

@@ -20,7 +20,9 @@
    directory_file_path(Dir, '../domains/toy.pl', Toy),
    load_domain(Toy, congolog_toy, _),
    directory_file_path(Dir, '../../domains/coffee_robot/coffee_robot.pl', Coffee),
-   load_domain(Coffee, congolog_coffee, _).
+   load_domain(Coffee, congolog_coffee, _),
+   directory_file_path(Dir, '../domains/congolog/stoppable.pl', Stoppable),
+   load_domain(Stoppable, congolog_stoppable, _).
 
 ctx(C) :- ctx([], C).
 ctx(Options, C) :- golem_context([domain(congolog_toy)|Options], C).
@@ -114,6 +116,15 @@ test(a_lower_one_resumes_its_body_when_the_higher_one_s_condition_ends) :-
     Is = [interrupt(count(1), b), interrupt(neg(has(x2)), a : put(x2))],
     run_steps(3, prioritized_interrupts(Is), s0, S),
     S == do(put(x2), do(b, do(a, s0))).
+test(the_domain_s_interrupts_running_fluent_stops_them, [nondet]) :-
+    % tick twice, then the first interrupt stops all of them: the
+    % program is final, as ConGolog's interrupts are once the fluent is
+    % false (while(interrupts_running, ...) ends).
+    golem_context([domain(congolog_stoppable)], C),
+    congolog_stoppable:default_program(P),
+    findall(S, offline(P, s0, S, C), [S1|_]),
+    S1 == do(stop_interrupts, do(tick, do(tick, s0))),
+    \+ final(P, s0, C).
 test(printed_and_checked_as_a_list_of_programs) :-
     check_program(prioritized_interrupts([interrupt(x, has(x), b), interrupt(true, a)]), congolog_toy, robot),
     program_text(prioritized_interrupts([interrupt(true, a : b)]), Text),
