@@ -50,6 +50,13 @@ const std::vector<std::string> kKitchenActions{
     "cook(pasta)",     "put_back_pan(pasta)", "spill",           "wash_pan",      "take_pan(soup)",
     "cook(soup)",      "put_back_pan(soup)"};
 
+// Each scripted run is checked in both modes and under both evaluators.
+const std::vector<std::pair<golem::Mode, golem::Evaluator>> kModesAndEvaluators{
+    {golem::Mode::Cautious, golem::Evaluator::Native},
+    {golem::Mode::Cautious, golem::Evaluator::Regression},
+    {golem::Mode::Brave, golem::Evaluator::Native},
+    {golem::Mode::Brave, golem::Evaluator::Regression}};
+
 struct Recorder : golem::Observer {
     std::vector<golem::ExogenousOutcome> outcomes;
     std::map<std::size_t, std::pair<std::vector<std::string>, std::string>> recoveries;
@@ -72,10 +79,11 @@ golem::Outcome scripted_run(const golem::Domain& domain, const char* exo_file, g
 
 TEST_CASE("the coffee robot's interrupts react while the monitor repairs the task in progress", "[congolog]") {
     const auto domain = coffee_robot();
-    for (const auto mode : {golem::Mode::Cautious, golem::Mode::Brave}) {
-        INFO("mode " << golem::to_string(mode));
+    for (const auto& [mode, evaluator] : kModesAndEvaluators) {
+        INFO("mode " << golem::to_string(mode) << ", evaluator " << golem::to_string(evaluator));
         golem::MonitorOptions options;
         options.mode = mode;
+        options.evaluator = evaluator;
         options.max_steps = 16;
         Recorder recorder;
         const golem::Outcome outcome = scripted_run(domain, kCoffeeExo, options, recorder);
@@ -101,10 +109,11 @@ TEST_CASE("the coffee robot's interrupts react while the monitor repairs the tas
 
 TEST_CASE("the kitchen's concurrent dishes are repaired as the paper repairs a program", "[congolog]") {
     const auto domain = kitchen();
-    for (const auto mode : {golem::Mode::Cautious, golem::Mode::Brave}) {
-        INFO("mode " << golem::to_string(mode));
+    for (const auto& [mode, evaluator] : kModesAndEvaluators) {
+        INFO("mode " << golem::to_string(mode) << ", evaluator " << golem::to_string(evaluator));
         golem::MonitorOptions options;
         options.mode = mode;
+        options.evaluator = evaluator;
         Recorder recorder;
         const golem::Outcome outcome = scripted_run(domain, kKitchenExo, options, recorder);
         CHECK(outcome.status == golem::Status::Completed);
@@ -236,4 +245,58 @@ TEST_CASE("fast and reference paths give the same traces on adversary runs of th
 TEST_CASE("fast and reference paths give the same traces on adversary runs of the kitchen",
           "[congolog][differential]") {
     CHECK(compare_fast_and_reference(kitchen(), 40, 0) >= 5);
+}
+
+namespace {
+
+/// The JSONL trace of a run of `program` (without its start event), as
+/// lines of JSON.
+std::vector<nlohmann::json> events(const golem::Program& program, std::shared_ptr<golem::ExogenousSource> source) {
+    std::vector<nlohmann::json> out;
+    std::istringstream lines(golem_test::trace_without_start(program, golem::MonitorOptions{}, std::move(source)));
+    std::string line;
+    while (std::getline(lines, line)) out.push_back(nlohmann::json::parse(line));
+    return out;
+}
+
+/// Whether the trace of search(P) is the paper's trace of P: the same
+/// events, each program of a step or recovery wrapped in search(...).
+void same_but_wrapped(const std::vector<nlohmann::json>& paper, std::vector<nlohmann::json> searched) {
+    REQUIRE(searched.size() == paper.size());
+    for (std::size_t i = 0; i < paper.size(); ++i) {
+        INFO("event " << i << ": " << paper[i].dump());
+        const std::string kind = paper[i].at("event");
+        if (kind == "step" || kind == "recovery") {
+            REQUIRE(searched[i].at("program") == "search(" + paper[i].at("program").get<std::string>() + ")");
+            searched[i]["program"] = paper[i].at("program");
+        }
+        REQUIRE(searched[i] == paper[i]);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("one search block around a whole program is the paper's cautious monitor", "[congolog][paper]") {
+    const auto blocks = golem_test::blocks();
+    const auto paper = golem::Program::parse(blocks, "tower : ?(goal)");
+    const auto searched = golem::Program::parse(blocks, "search(tower : ?(goal))");
+    same_but_wrapped(events(paper, golem_test::paper_exogenous(blocks)),
+                     events(searched, golem_test::paper_exogenous(blocks)));
+    std::size_t recoveries = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        INFO("seed " << seed);
+        const auto expected = events(paper, std::make_shared<golem::RandomAdversary>(seed, 0.35, 2));
+        same_but_wrapped(expected, events(searched, std::make_shared<golem::RandomAdversary>(seed, 0.35, 2)));
+        for (const auto& e : expected) recoveries += e.at("event") == "recovery" ? 1 : 0;
+    }
+    CHECK(recoveries >= 10);
+
+    const auto kitchen_domain = kitchen();
+    const auto dinner = golem::Program::parse(kitchen_domain, "dinner");
+    const auto searched_dinner = golem::Program::parse(kitchen_domain, "search(dinner)");
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+        INFO("kitchen seed " << seed);
+        same_but_wrapped(events(dinner, std::make_shared<golem::RandomAdversary>(seed, 0.4, 1)),
+                         events(searched_dinner, std::make_shared<golem::RandomAdversary>(seed, 0.4, 1)));
+    }
 }
