@@ -57,6 +57,13 @@ const std::vector<std::pair<golem::Mode, golem::Evaluator>> kModesAndEvaluators{
     {golem::Mode::Brave, golem::Evaluator::Native},
     {golem::Mode::Brave, golem::Evaluator::Regression}};
 
+golem::MonitorOptions options_for(golem::Mode mode, golem::Evaluator evaluator) {
+    golem::MonitorOptions options;
+    options.mode = mode;
+    options.evaluator = evaluator;
+    return options;
+}
+
 struct Recorder : golem::Observer {
     std::vector<golem::ExogenousOutcome> outcomes;
     std::map<std::size_t, std::pair<std::vector<std::string>, std::string>> recoveries;
@@ -81,9 +88,7 @@ TEST_CASE("the coffee robot's interrupts react while the monitor repairs the tas
     const auto domain = coffee_robot();
     for (const auto& [mode, evaluator] : kModesAndEvaluators) {
         INFO("mode " << golem::to_string(mode) << ", evaluator " << golem::to_string(evaluator));
-        golem::MonitorOptions options;
-        options.mode = mode;
-        options.evaluator = evaluator;
+        golem::MonitorOptions options = options_for(mode, evaluator);
         options.max_steps = 16;
         Recorder recorder;
         const golem::Outcome outcome = scripted_run(domain, kCoffeeExo, options, recorder);
@@ -111,9 +116,7 @@ TEST_CASE("the kitchen's concurrent dishes are repaired as the paper repairs a p
     const auto domain = kitchen();
     for (const auto& [mode, evaluator] : kModesAndEvaluators) {
         INFO("mode " << golem::to_string(mode) << ", evaluator " << golem::to_string(evaluator));
-        golem::MonitorOptions options;
-        options.mode = mode;
-        options.evaluator = evaluator;
+        const golem::MonitorOptions options = options_for(mode, evaluator);
         Recorder recorder;
         const golem::Outcome outcome = scripted_run(domain, kKitchenExo, options, recorder);
         CHECK(outcome.status == golem::Status::Completed);

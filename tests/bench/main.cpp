@@ -148,6 +148,16 @@ struct LongRun {
     std::vector<std::pair<std::size_t, double>> rss;  // (step, MiB)
     std::size_t recoveries = 0;
     golem::Status status = golem::Status::Running;
+
+    /// Records a step that took `s` seconds, and memory at step
+    /// `first_mark` and every `every` steps.
+    void record(const golem::StepResult& r, double s, std::size_t first_mark, std::size_t every) {
+        if (!r.step) return;
+        step_seconds.push_back(s);
+        if (r.exogenous && r.exogenous->outcome == golem::ExogenousOutcome::Recovered) ++recoveries;
+        const std::size_t n = step_seconds.size();
+        if (n == first_mark || n % every == 0) rss.emplace_back(n, golem_bench::rss_mib());
+    }
 };
 
 LongRun long_run(const golem::Domain& cycles, golem::Evaluator evaluator, std::size_t steps) {
@@ -160,12 +170,7 @@ LongRun long_run(const golem::Domain& cycles, golem::Evaluator evaluator, std::s
     while (result.step_seconds.size() < steps) {
         golem::StepResult r;
         const double s = seconds([&] { r = monitor.step(); });
-        if (r.step) {
-            result.step_seconds.push_back(s);
-            if (r.exogenous && r.exogenous->outcome == golem::ExogenousOutcome::Recovered) ++result.recoveries;
-            const std::size_t n = result.step_seconds.size();
-            if (n == 10 || n % 1000 == 0) result.rss.emplace_back(n, golem_bench::rss_mib());
-        }
+        result.record(r, s, 10, 1000);
         if (r.status == golem::Status::Completed) {
             monitor.assign(round);  // the next round, from where the robot is
         } else if (r.status != golem::Status::Running) {
@@ -379,10 +384,12 @@ void congolog(bool smoke) {
         check(end == golem::Status::Completed, "the run of two branches");
     }
     for (int i = 0; i < (smoke ? 1 : 3); ++i) {
-        const auto [s, status] =
-            first_step(branches, "conc(branch_steps(a), conc(branch_steps(b), branch_steps(c)))");
-        check(status == golem::Status::Stuck, "stuck detection on three branches");
-        stuck_times.push_back(s);
+        if (!smoke) {  // the listing's search alone runs for 5,000,000 inferences first: seconds under a sanitizer
+            const auto [s, status] =
+                first_step(branches, "conc(branch_steps(a), conc(branch_steps(b), branch_steps(c)))");
+            check(status == golem::Status::Stuck, "stuck detection on three branches");
+            stuck_times.push_back(s);
+        }
         golem::MonitorOptions early;
         early.lookahead_inferences = 10000;
         const auto [s_early, status_early] =
@@ -411,12 +418,7 @@ void congolog(bool smoke) {
     while (true) {
         golem::StepResult r;
         const double s = seconds([&] { r = monitor.step(); });
-        if (r.step) {
-            result.step_seconds.push_back(s);
-            if (r.exogenous && r.exogenous->outcome == golem::ExogenousOutcome::Recovered) ++result.recoveries;
-            const std::size_t n = result.step_seconds.size();
-            if (n == 100 || n % 2500 == 0) result.rss.emplace_back(n, golem_bench::rss_mib());
-        }
+        result.record(r, s, 100, 2500);
         if (r.status != golem::Status::Running) {
             result.status = r.status;
             break;
