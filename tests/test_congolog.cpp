@@ -303,3 +303,21 @@ TEST_CASE("one search block around a whole program is the paper's cautious monit
                          events(searched_dinner, std::make_shared<golem::RandomAdversary>(seed, 0.4, 1)));
     }
 }
+
+TEST_CASE("a program that never ends: stopped at --max-steps, or stuck in cautious mode with a hint",
+          "[congolog][cli]") {
+    const std::string run =
+        "run " + golem_test::source_path("domains/coffee_robot/coffee_robot.pl") +
+        " --program 'prioritized_interrupts([interrupt(true, wait)])' --lookahead-inferences 10000 --max-steps 5";
+    const auto brave = golem_test::cli(run + " --mode brave --trace jsonl", false);
+    CHECK(brave.status == 1);
+    CHECK_THAT(brave.out, Catch::Contains("\"status\":\"stopped\",\"situation\":[\"wait\",\"wait\",\"wait\",\"wait\","
+                                          "\"wait\"],\"steps\":5,\"message\":\"stopped after 5 steps (the step limit)\""));
+    // Without search blocks the whole program is guarded, as in the paper:
+    // it never terminates, so the cautious interpreter has no step.
+    const auto cautious = golem_test::cli(run, false);
+    CHECK(cautious.status == 1);
+    CHECK_THAT(cautious.out, Catch::Contains("Stuck: no step of the program leads to a terminating execution (its "
+                                             "interrupts never end: put its tasks in search blocks"));
+    CHECK(golem_test::cli(run + " --max-steps -1", false).status == 2);
+}

@@ -57,7 +57,7 @@
 :- use_module(interpreters).
 :- use_module(lookahead).
 :- use_module(monitor).
-:- use_module(guards, [has_search_block/2]).
+:- use_module(guards, [has_search_block/2, has_interrupts/2]).
 :- use_module(observation).
 :- use_module(progression).
 :- use_module(library(apply)).
@@ -102,12 +102,17 @@ golem_step(Prog, S, Witness0, Ctx, Step) :-
         ),
         Step = _{result: step, kind: Kind, action: Action, program: Prog1, situation: S1, witness: Witness}
     ;   ctx_mode(Ctx, Mode),
-        stuck_message(Mode, Message),
+        stuck_message(Mode, Prog, Ctx, Message),
         Step = _{result: stuck, message: Message}
     ).
 
-stuck_message(cautious, "no step of the program leads to a terminating execution").
-stuck_message(brave, "no step of the program is possible (the brave interpreter reached a dead end)").
+stuck_message(cautious, Prog, Ctx, Message) :-
+    (   has_interrupts(Prog, Ctx),
+        \+ has_search_block(Prog, Ctx)
+    ->  Message = "no step of the program leads to a terminating execution (its interrupts never end: put its tasks in search blocks, or run it with --mode brave; docs/design.md, \"Programs that never end\")"
+    ;   Message = "no step of the program leads to a terminating execution"
+    ).
+stuck_message(brave, _, _, "no step of the program is possible (the brave interpreter reached a dead end)").
 
 %!  golem_monitor(+Exo, +Occurrence, +Prog, +S, +Witness0, +Ctx, -Report) is det.
 %

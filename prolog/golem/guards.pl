@@ -37,6 +37,7 @@
 :- module(golem_guards,
           [ guards/4,                 % +Prog, +S, -Guards, +Ctx
             has_search_block/2,       % +Prog, +Ctx
+            has_interrupts/2,         % +Prog, +Ctx
             replace_block/4           % +Prog, +Path, +Body, -Prog1
           ]).
 
@@ -85,21 +86,48 @@ concurrent(pconc(P1, P2), P1, P2).
 %   A search block occurs in Prog or in the body of a procedure Prog can
 %   call (directly or through other procedures).
 has_search_block(Prog, Ctx) :-
+    reaches(search_block, Prog, Ctx).
+
+%!  has_interrupts(+Prog, +Ctx) is semidet.
+%
+%   An interrupt (which never terminates) occurs in Prog or a procedure
+%   it can call.
+has_interrupts(Prog, Ctx) :-
+    reaches(interrupts, Prog, Ctx).
+
+search_block(search(_)).
+
+interrupts(interrupt(_, _)).
+interrupts(interrupt(_, _, _)).
+interrupts(prioritized_interrupts(_)).
+
+%   A construct Kind names occurs in Prog or the procedures it can call.
+%   The domain's proc/2 is asked within the context's inference budget,
+%   as a Trans step asks it.
+reaches(Kind, Prog, Ctx) :-
     ctx_domain(Ctx, D),
-    search_reachable([Prog], D, []).
+    ctx_budget(Ctx, budget(_, _, Inferences)),
+    call_with_inference_limit(reachable(Kind, [Prog], D, []), Inferences, Result),
+    (   Result == inference_limit_exceeded
+    ->  format(string(Message),
+               "looking through the program's procedures did not end within the inference budget of ~d (does proc/2 loop?)",
+               [Inferences]),
+        throw(error(golem_error(budget, Message), _))
+    ;   true
+    ).
 
 %   A worklist of programs still to look into; Seen, the procedures whose
 %   bodies are already on it (each body is looked into once).
-search_reachable([P|Ps], D, Seen) :-
+reachable(Kind, [P|Ps], D, Seen) :-
     (   var(P)
-    ->  search_reachable(Ps, D, Seen)
-    ;   P = search(_)
+    ->  reachable(Kind, Ps, D, Seen)
+    ;   call(Kind, P)
     ->  true
     ;   program_construct(P)
     ->  construct(P, Kinds),
         P =.. [_|Arguments],
         foldl(subprograms, Kinds, Arguments, Ps, Ps1),
-        search_reachable(Ps1, D, Seen)
+        reachable(Kind, Ps1, D, Seen)
     ;   callable(P),
         functor(P, Name, Arity),
         \+ memberchk(Name/Arity, Seen),
@@ -107,8 +135,8 @@ search_reachable([P|Ps], D, Seen) :-
         findall(Body, catch(D:proc(Head, Body), _, fail), Bodies),
         Bodies \== []
     ->  append(Bodies, Ps, Ps1),
-        search_reachable(Ps1, D, [Name/Arity|Seen])
-    ;   search_reachable(Ps, D, Seen)
+        reachable(Kind, Ps1, D, [Name/Arity|Seen])
+    ;   reachable(Kind, Ps, D, Seen)
     ).
 
 subprograms(program, P, Ps, [P|Ps]) :- !.

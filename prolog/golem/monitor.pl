@@ -161,7 +161,8 @@ guarded_outcome(blocks(Blocks), Prog, S, S1, Outcome, none, Ctx) :-
     ).
 
 block_relevant(S1, Ctx, _-Body) :-
-    relevance(Body, S1, relevant, Ctx).
+    relevance(Body, S1, Answer, Ctx),
+    Answer == relevant.
 
 %   Each relevant block gets its own first shortest plan, prefixed to its
 %   remainder; Plans gathers them in block order (the outcome's plan).
