@@ -22,6 +22,7 @@ add_library(golem ${golem_library_type}
   src/runtime.cpp
   src/situation.cpp
   src/step.cpp
+  src/action.cpp
   src/term.cpp
   src/trace.cpp)
 add_library(golem::golem ALIAS golem)

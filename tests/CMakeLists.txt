@@ -34,6 +34,7 @@ add_executable(golem_tests
   test_stepping.cpp
   test_long_runs.cpp
   test_congolog.cpp
+  test_action_handlers.cpp
   test_term.cpp
   test_threads.cpp
   test_transitions.cpp)

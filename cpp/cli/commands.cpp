@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -216,6 +217,7 @@ int replay(const RunOptions& r) {
     if (!in) throw golem::Error(r.trace_file + ": cannot read the trace");
     std::vector<std::string> recorded;  // every event but the start
     std::vector<std::string> exogenous;
+    std::map<std::size_t, std::string> failures;  // step number -> why its action failed
     json start;
     std::string line;
     std::size_t number = 0;
@@ -258,6 +260,13 @@ int replay(const RunOptions& r) {
                 throw golem::Error(where + ": the exogenous event's program is not a string");
             exogenous.push_back(program->get<std::string>());
         }
+        if (kind == "action_failed") {
+            const auto n = event.find("n");
+            const auto message = event.find("message");
+            if (n == event.end() || !n->is_number_unsigned() || message == event.end() || !message->is_string())
+                throw golem::Error(where + ": the action_failed event needs a step number n and a message");
+            failures[n->get<std::size_t>()] = message->get<std::string>();
+        }
         recorded.push_back(event.dump());
     }
     if (start.is_null()) throw golem::Error(r.trace_file + ": no start event");
@@ -268,6 +277,14 @@ int replay(const RunOptions& r) {
     for (const auto& text : exogenous) programs.push_back(golem::Program::parse_exogenous(domain, text));
     golem::Monitor monitor(program_of(domain, std::optional<std::string>(run.program)), run.options);
     monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(std::move(programs)));
+    if (!failures.empty())  // the recorded actions that the world did not do fail again
+        monitor.on_any_action([failures](const golem::ActionCall& call, std::shared_ptr<golem::ActionRun> run) {
+            const auto failed = failures.find(call.step);
+            if (failed == failures.end())
+                run->succeed();
+            else
+                run->fail(failed->second);
+        });
     std::ostringstream out;
     monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, field(start, "domain", r.trace_file), "", run.situation_limit));
     monitor.run();

@@ -1,5 +1,8 @@
 #include "golem/exogenous.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
 #include <mutex>
 
 #include <fstream>
@@ -59,10 +62,22 @@ Program ScriptedExogenous::next(const Domain& domain, const Situation&, std::siz
 
 struct QueueExogenous::Pending {
     mutable std::mutex mutex;
+    std::condition_variable changed;
     std::vector<Program> programs;
+    std::optional<Handshake> handshake;
+    std::size_t requested = 0;  // the step whose report the monitor waits for (0: none yet)
+    std::size_t answered = 0;   // the last request wait_for_request() returned
+    std::size_t reported = 0;   // the last step the sensor reported
+    bool interrupted = false;   // request_stop(): the waiting next() returns
+    bool closed = false;
 };
 
 QueueExogenous::QueueExogenous() : pending_(std::make_unique<Pending>()) {}
+QueueExogenous::QueueExogenous(Handshake handshake) : pending_(std::make_unique<Pending>()) {
+    if (!(handshake.timeout_seconds > 0 && handshake.timeout_seconds <= 1e9))
+        throw UsageError("a handshake's timeout must be a number of seconds above 0, at most 1e9");
+    pending_->handshake = handshake;
+}
 QueueExogenous::~QueueExogenous() = default;
 
 void QueueExogenous::push(Program program) {
@@ -79,13 +94,59 @@ std::size_t QueueExogenous::pending() const {
     return pending_->programs.size();
 }
 
-Program QueueExogenous::next(const Domain& domain, const Situation&, std::size_t) {
+Program QueueExogenous::next(const Domain& domain, const Situation&, std::size_t step_number) {
     std::vector<Program> taken;
     {
-        std::lock_guard<std::mutex> lock(pending_->mutex);
+        std::unique_lock<std::mutex> lock(pending_->mutex);
+        if (pending_->handshake) {
+            pending_->requested = step_number;
+            pending_->changed.notify_all();
+            const auto timeout = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                std::chrono::duration<double>(pending_->handshake->timeout_seconds));
+            pending_->changed.wait_for(lock, timeout, [&] {
+                return pending_->reported >= step_number || pending_->interrupted;
+            });
+            pending_->interrupted = false;  // one stop request wakes one wait
+        }
         taken.swap(pending_->programs);
     }
     return Program::sequence(domain, taken);
+}
+
+std::optional<std::size_t> QueueExogenous::wait_for_request(double timeout_seconds) {
+    std::unique_lock<std::mutex> lock(pending_->mutex);
+    const auto timeout = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(std::max(0.0, std::min(timeout_seconds, 1e9))));
+    const bool asked = pending_->changed.wait_for(lock, timeout, [&] {
+        return pending_->closed || pending_->requested > pending_->answered;
+    });
+    if (!asked || pending_->closed) return std::nullopt;
+    pending_->answered = pending_->requested;
+    return pending_->requested;
+}
+
+void QueueExogenous::step_reported(std::size_t step_number) {
+    {
+        std::lock_guard<std::mutex> lock(pending_->mutex);
+        pending_->reported = std::max(pending_->reported, step_number);
+    }
+    pending_->changed.notify_all();
+}
+
+void QueueExogenous::close() {
+    {
+        std::lock_guard<std::mutex> lock(pending_->mutex);
+        pending_->closed = true;
+    }
+    pending_->changed.notify_all();
+}
+
+void QueueExogenous::interrupt() {
+    {
+        std::lock_guard<std::mutex> lock(pending_->mutex);
+        pending_->interrupted = true;
+    }
+    pending_->changed.notify_all();
 }
 
 Program InteractiveExogenous::next(const Domain& domain, const Situation&, std::size_t) {

@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <csignal>
+#include <map>
 #include <mutex>
+#include <set>
+#include <sstream>
+#include <utility>
 
 #include "golem/error.hpp"
 #include "golem/runtime.hpp"
@@ -97,6 +102,17 @@ struct Monitor::Impl {
 
     StepResult step();
     StepResult take_step();
+    /// Every primitive action has a handler and every handler an action
+    /// (when handlers are used); throws UsageError naming what is missing.
+    void check_handlers() const;
+    /// How the step's action went in the world.
+    struct Performed {
+        ActionStatus status = ActionStatus::Succeeded;
+        std::string message;
+        std::optional<Program> instead;
+    };
+    Performed perform(const Step& step, const Situation& before);
+    Performed perform_with_handler(const Step& step, const Situation& before);
     /// Tells every observer, uninterrupted.
     template <typename F>
     void notify(F&& tell) {
@@ -119,6 +135,14 @@ struct Monitor::Impl {
     Term witness = detail::Access::none();  // what the next step may reuse (golem_lookahead); empty: none
     std::shared_ptr<ExogenousSource> source;
     std::shared_ptr<ActionExecutor> executor;
+    bool executor_set = false;
+    struct Handler {
+        ActionHandler handler;
+        ActionOptions options;
+    };
+    std::map<std::pair<std::string, std::size_t>, Handler> handlers;  // by name and arity
+    std::optional<Handler> fallback;
+    std::shared_ptr<ActionRun> current_action;  // under stop_mutex: what request_stop() cancels
     std::vector<std::shared_ptr<Observer>> observers;
     Status status = Status::Running;
     std::string message;
@@ -142,7 +166,22 @@ void Monitor::set_exogenous_source(std::shared_ptr<ExogenousSource> source) {
 }
 
 void Monitor::set_executor(std::shared_ptr<ActionExecutor> executor) {
+    impl_->executor_set = executor != nullptr;
     impl_->executor = executor ? std::move(executor) : std::make_shared<SimulatedExecutor>();
+}
+
+void Monitor::on_action(const std::string& name, std::size_t arity, ActionHandler handler, ActionOptions options) {
+    if (!handler) throw UsageError("Monitor::on_action: the handler of " + name + "/" + std::to_string(arity) + " is empty");
+    if (!(options.timeout_seconds >= 0 && options.timeout_seconds <= MonitorOptions::kMaxSeconds))
+        throw UsageError("an action's timeout must be a number of seconds from 0 to 1e9");
+    impl_->handlers[{name, arity}] = Impl::Handler{std::move(handler), options};
+}
+
+void Monitor::on_any_action(ActionHandler handler, ActionOptions options) {
+    if (!handler) throw UsageError("Monitor::on_any_action: the handler is empty");
+    if (!(options.timeout_seconds >= 0 && options.timeout_seconds <= MonitorOptions::kMaxSeconds))
+        throw UsageError("an action's timeout must be a number of seconds from 0 to 1e9");
+    impl_->fallback = Impl::Handler{std::move(handler), options};
 }
 
 void Monitor::add_observer(std::shared_ptr<Observer> observer) {
@@ -189,12 +228,18 @@ void install_interrupt_handler() {
 
 void Monitor::request_stop(const std::string& reason) {
     Impl& m = *impl_;
-    std::lock_guard<std::mutex> lock(m.stop_mutex);
-    if (m.stop_requested.load()) return;  // one request: raising again would interrupt the unwinding
-    m.stop_reason_text = reason;
-    m.stop_requested.store(true);
-    const int thread = m.stepping_thread.load();
-    if (thread > 0) PL_thread_raise(thread, kStopSignal);
+    std::shared_ptr<ActionRun> action;
+    {
+        std::lock_guard<std::mutex> lock(m.stop_mutex);
+        if (m.stop_requested.load()) return;  // one request: raising again would interrupt the unwinding
+        m.stop_reason_text = reason;
+        m.stop_requested.store(true);
+        const int thread = m.stepping_thread.load();
+        if (thread > 0) PL_thread_raise(thread, kStopSignal);
+        action = m.current_action;
+    }
+    if (action) action->cancel();  // outside the lock (its callbacks are the application's); wakes the wait
+    m.source->interrupt();         // a source waiting for a sensor's report returns
 }
 
 void Monitor::assign(Program next) {
@@ -235,6 +280,7 @@ StepResult Monitor::Impl::step() {
         return finish(Status::Stopped, "stopped after " + std::to_string(steps) + " steps (the step limit)", {});
     Runtime::instance();
     if (!started) {
+        check_handlers();
         started = true;
         const Uninterrupted writing;
         for (const auto& observer : observers) observer->on_start(self);
@@ -283,33 +329,51 @@ StepResult Monitor::Impl::take_step() {
     const Term step_witness = detail::record(field(answer, "witness"));
 
     StepResult out{Status::Running, step, std::nullopt, {}};
+    // The world the monitor looks at next: after the step, or, when the
+    // world did not do the step's action, still where it was.
+    Situation at = step.situation;
+    std::optional<Program> instead;
     if (step.action) {
-        const ExecutionResult done = executor->execute(*step.action, situation, step.situation);
-        if (!done.ok) {
+        const Situation before = situation;
+        Performed done = perform(step, before);
+        if (done.status == ActionStatus::Aborted) {
             program = step.program;
             situation = step.situation;
             notify([&](Observer& observer) { observer.on_step(step); });
             return finish(Status::Failed, "the executor could not perform " + step.action->to_string() +
                                               (done.message.empty() ? "" : ": " + done.message), out);
         }
+        if (done.status == ActionStatus::Failed) {
+            if (done.instead && (done.instead->domain() != domain || done.instead->role() != ProgramRole::Exogenous))
+                throw UsageError("what happened instead of " + step.action->to_string() +
+                                 " must be an exogenous program of the monitor's domain");
+            at = before;
+            instead = std::move(done.instead);
+            out.failure = ActionFailure{*step.action, done.message};
+        }
     }
     // The step is done: a run stopped from here on ends after it.
     program = step.program;
-    situation = step.situation;
+    situation = at;
     notify([&](Observer& observer) { observer.on_step(step); });
+    if (out.failure) notify([&](Observer& observer) { observer.on_action_failed(step, *out.failure); });
 
     throw_if_stopped();
-    const Program exogenous = source->next(domain, step.situation, step.number);
+    Program exogenous = source->next(domain, at, step.number);
+    if (instead) exogenous = Program::sequence(domain, {*instead, exogenous});
     throw_if_stopped();
-    const detail::Call occurred("golem_exogenous_occurrence",
-                                {exogenous.term(), detail::Access::term(step.situation), context});
+    // After a failure the program was advanced past an action the world
+    // did not do: the monitor asks Relevant even when nothing else happened.
+    const detail::Call occurred(out.failure ? "golem_failure_occurrence" : "golem_exogenous_occurrence",
+                                {exogenous.term(), detail::Access::term(at), context});
     const Term occurrence = detail::record(occurred.out());
     if (occurrence.name() == "occurred")  // the disturbance is done too: the world is where it led
         situation = detail::Access::situation(occurrence.arguments().at(0), context);
     throw_if_stopped();
-    const detail::Call monitored("golem_monitor", {exogenous.term(), detail::In(occurrence), step.program.term(),
-                                                   detail::Access::term(step.situation), detail::In(step_witness),
-                                                   context});
+    const detail::Call monitored("golem_monitor",
+                                 {exogenous.term(), detail::In(occurrence), step.program.term(),
+                                  detail::Access::term(at),
+                                  out.failure ? detail::In::atom("none") : detail::In(step_witness), context});
     const term_t report_dict = monitored.out();
     const std::string outcome_name = detail::atom_of(field(report_dict, "outcome"));
     const auto parsed_outcome = from_string<ExogenousOutcome>(outcome_name);
@@ -330,11 +394,87 @@ StepResult Monitor::Impl::take_step() {
 
     notify([&](Observer& observer) { observer.on_exogenous(step, report); });
     if (outcome == ExogenousOutcome::Recovered) notify([&](Observer& observer) { observer.on_recovery(step, report); });
-    if (outcome == ExogenousOutcome::Unrecoverable)
+    if (outcome == ExogenousOutcome::Unrecoverable) {
+        std::string why = detail::text_of(field(report_dict, "message"));
+        if (out.failure)
+            why = "the world did not do " + out.failure->action.to_string() +
+                  (out.failure->message.empty() ? "" : " (" + out.failure->message + ")") + "; " + why;
         return finish(detail::atom_of(field(report_dict, "budget")) == "none" ? Status::Unrecoverable
                                                                                 : Status::BudgetExhausted,
-                      detail::text_of(field(report_dict, "message")), out);
+                      why, out);
+    }
     return out;
+}
+
+void Monitor::Impl::check_handlers() const {
+    if (handlers.empty() && !fallback) return;
+    if (executor_set) throw UsageError("the monitor has both an executor and action handlers: use one of them");
+    const detail::Call names("golem_action_names", {detail::In::atom(program.domain().module())});
+    std::set<std::pair<std::string, std::size_t>> declared;
+    for (const Term& pair : detail::records(names.out())) {
+        const auto parts = pair.arguments();
+        declared.emplace(parts.at(0).name(), static_cast<std::size_t>(parts.at(1).integer().value_or(0)));
+    }
+    std::string unknown, missing;
+    for (const auto& [key, handler] : handlers)
+        if (declared.count(key) == 0) unknown += (unknown.empty() ? "" : ", ") + key.first + "/" + std::to_string(key.second);
+    if (!unknown.empty())
+        throw UsageError("there are handlers for actions the domain does not declare as primitive actions: " + unknown);
+    if (fallback) return;
+    for (const auto& key : declared)
+        if (handlers.count(key) == 0) missing += (missing.empty() ? "" : ", ") + key.first + "/" + std::to_string(key.second);
+    if (!missing.empty())
+        throw UsageError("no handler for the primitive actions " + missing +
+                         " (Monitor::on_action for each, or on_any_action for the rest)");
+}
+
+Monitor::Impl::Performed Monitor::Impl::perform(const Step& step, const Situation& before) {
+    if (!handlers.empty() || fallback) return perform_with_handler(step, before);
+    ExecutionResult done = executor->execute(*step.action, before, step.situation);
+    if (done.ok) return {};
+    return {done.disturbance ? ActionStatus::Failed : ActionStatus::Aborted, std::move(done.message),
+            std::move(done.instead)};
+}
+
+Monitor::Impl::Performed Monitor::Impl::perform_with_handler(const Step& step, const Situation& before) {
+    const Term& action = *step.action;
+    const auto own = handlers.find({action.name(), action.arity()});
+    const Handler* handler = own != handlers.end() ? &own->second : fallback ? &*fallback : nullptr;
+    if (handler == nullptr)  // an action reached through a pi variable (an exogenous one)
+        return {ActionStatus::Aborted, "no handler for " + action.name() + "/" + std::to_string(action.arity()), {}};
+    auto run = std::make_shared<ActionRun>();
+    {
+        std::lock_guard<std::mutex> lock(stop_mutex);
+        current_action = run;
+    }
+    struct Clear {
+        Impl& m;
+        ~Clear() {
+            std::lock_guard<std::mutex> lock(m.stop_mutex);
+            m.current_action.reset();
+        }
+    } clear{*this};
+    if (stop_requested.load()) run->cancel();
+    const ActionCall call{action, action.name(), action.arguments(), step.number, before, step.situation};
+    try {
+        handler->handler(call, run);
+    } catch (const std::exception& e) {
+        run->abort(std::string("its handler threw: ") + e.what());
+    }
+    std::optional<std::chrono::steady_clock::time_point> deadline;
+    if (handler->options.timeout_seconds > 0)
+        deadline = std::chrono::steady_clock::now() +
+                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                       std::chrono::duration<double>(handler->options.timeout_seconds));
+    const ActionStatus status = run->wait_until(deadline);
+    if (stop_requested.load() && status == ActionStatus::Running) throw Interrupted("stopped on request");
+    if (status == ActionStatus::Running) {
+        run->cancel();
+        std::ostringstream why;
+        why << "it did not finish within its timeout of " << handler->options.timeout_seconds << " s";
+        return {ActionStatus::Failed, why.str(), {}};
+    }
+    return {status, run->message(), run->instead()};
 }
 
 Outcome Monitor::run() {

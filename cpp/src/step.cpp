@@ -1,5 +1,7 @@
 #include "golem/step.hpp"
 
+#include "golem/action.hpp"
+
 namespace golem {
 
 namespace {
@@ -25,6 +27,10 @@ constexpr Name<ExogenousOutcome> kOutcome[] = {{ExogenousOutcome::None, "none"},
 constexpr Name<Recovery> kRecovery[] = {
     {Recovery::Fast, "fast"}, {Recovery::Reference, "reference"}, {Recovery::UndoFirst, "undo-first"}};
 constexpr Name<Lookahead> kLookahead[] = {{Lookahead::Complete, "complete"}, {Lookahead::Reference, "reference"}};
+constexpr Name<ActionStatus> kActionStatus[] = {{ActionStatus::Running, "running"},
+                                                {ActionStatus::Succeeded, "succeeded"},
+                                                {ActionStatus::Failed, "failed"},
+                                                {ActionStatus::Aborted, "aborted"}};
 
 template <typename Enum, std::size_t N>
 const char* name_of(const Name<Enum> (&table)[N], Enum value) noexcept {
@@ -48,6 +54,7 @@ const char* to_string(Evaluator evaluator) noexcept { return name_of(kEvaluator,
 const char* to_string(ExogenousOutcome outcome) noexcept { return name_of(kOutcome, outcome); }
 const char* to_string(Recovery recovery) noexcept { return name_of(kRecovery, recovery); }
 const char* to_string(Lookahead lookahead) noexcept { return name_of(kLookahead, lookahead); }
+const char* to_string(ActionStatus status) noexcept { return name_of(kActionStatus, status); }
 
 template <>
 std::optional<Status> from_string<Status>(std::string_view name) { return value_of(kStatus, name); }
@@ -63,5 +70,7 @@ template <>
 std::optional<Recovery> from_string<Recovery>(std::string_view name) { return value_of(kRecovery, name); }
 template <>
 std::optional<Lookahead> from_string<Lookahead>(std::string_view name) { return value_of(kLookahead, name); }
+template <>
+std::optional<ActionStatus> from_string<ActionStatus>(std::string_view name) { return value_of(kActionStatus, name); }
 
 }  // namespace golem

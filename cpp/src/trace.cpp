@@ -63,6 +63,12 @@ void TextTrace::on_step(const Step& step) {
     flush(out_);
 }
 
+void TextTrace::on_action_failed(const Step&, const ActionFailure& failure) {
+    out_ << "The world did not do " << failure.action.to_string()
+         << (failure.message.empty() ? "" : ": " + failure.message) << ".\n";
+    flush(out_);
+}
+
 void TextTrace::on_exogenous(const Step&, const ExogenousReport& report) {
     if (echo_) {
         out_ << ">Enter: an exogenous program or noOp if none occurs.\n"
@@ -125,6 +131,13 @@ void JsonlTrace::on_step(const Step& step) {
                {"situation", std::move(situation)}};
     if (earlier > 0) event["situation_earlier"] = earlier;
     emit(out_, event);
+}
+
+void JsonlTrace::on_action_failed(const Step& step, const ActionFailure& failure) {
+    emit(out_, {{"event", "action_failed"},
+                {"n", step.number},
+                {"action", failure.action.to_string()},
+                {"message", failure.message}});
 }
 
 void JsonlTrace::on_exogenous(const Step& step, const ExogenousReport& report) {

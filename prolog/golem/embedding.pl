@@ -23,6 +23,8 @@
             golem_initial_situation/2,% +Ctx, -S0
             golem_step/5,             % +Prog, +S, +Witness0, +Ctx, -Step
             golem_exogenous_occurrence/4,% +Exo, +S, +Ctx, -Occurrence
+            golem_failure_occurrence/4,  % +Exo, +S, +Ctx, -Occurrence
+            golem_action_names/2,     % +Module, -NameArities
             golem_monitor/7,          % +Exo, +Occurrence, +Prog, +S, +Witness0, +Ctx, -Report
             golem_situation_actions/3,% +S, +Ctx, -Actions
             golem_situation_term/3,   % +S, +Ctx, -Term
@@ -140,6 +142,34 @@ stuck_message(brave, _, _, "no step of the program is possible (the brave interp
 %   situation the disturbance led to.
 golem_exogenous_occurrence(Exo, S, Ctx, Occurrence) :-
     exogenous_occurrence(Exo, S, Occurrence, Ctx).
+
+%!  golem_failure_occurrence(+Exo, +S, +Ctx, -Occurrence) is det.
+%
+%   What happened when the robot's action failed in S: the world did not
+%   do the action, and did Exo instead (noOp: nothing).  The world is in
+%   S, or where Exo leads from S: an occurrence either way, so that the
+%   monitor asks Relevant of the program advanced past the action (its
+%   model had do(A, S); the world is not there).
+golem_failure_occurrence(Exo, S, Ctx, Occurrence) :-
+    exogenous_occurrence(Exo, S, Occurrence0, Ctx),
+    (   Occurrence0 == none
+    ->  Occurrence = occurred(S)
+    ;   Occurrence = Occurrence0
+    ).
+
+%!  golem_action_names(+Module, -NameArities) is det.
+%
+%   The names and arities (Name-Arity pairs, sorted) of the domain's
+%   primitive actions, for checking that each has a handler.  Found
+%   within the check budget of declarations (domain.pl).
+golem_action_names(Module, NameArities) :-
+    call_with_inference_limit(
+        findall(Name-Arity, ( Module:primitive_action(A), callable(A), functor(A, Name, Arity) ), Pairs),
+        10000000, Result),
+    (   Result == inference_limit_exceeded
+    ->  throw(error(golem_error(budget, "primitive_action/1 did not answer within 10,000,000 inferences (does it loop?)"), _))
+    ;   sort(Pairs, NameArities)
+    ).
 
 golem_monitor(Exo, Occurrence, Prog, S, Witness0, Ctx, Report) :-
     occurrence_outcome(Occurrence, Prog, S, Outcome, Witness1, Ctx),

@@ -1,8 +1,10 @@
 // Performs the robot's actions in the world.
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "golem/program.hpp"
 #include "golem/situation.hpp"
 #include "golem/term.hpp"
 
@@ -12,6 +14,19 @@ namespace golem {
 struct ExecutionResult {
     bool ok = true;
     std::string message;  ///< why it failed, when it did
+    /// When !ok: true if the world did not do the action, a disturbance the
+    /// monitor handles (see ActionRun::fail); false (the default) if the
+    /// failure ends the run with status Failed.
+    bool disturbance = false;
+    std::optional<Program> instead = std::nullopt;  ///< for a disturbance: what the world did instead, if known
+
+    static ExecutionResult success() { return {}; }
+    /// The world did not do the action (a disturbance).
+    static ExecutionResult failure(std::string why, std::optional<Program> instead = std::nullopt) {
+        return {false, std::move(why), true, std::move(instead)};
+    }
+    /// An error that ends the run.
+    static ExecutionResult error(std::string why) { return {false, std::move(why), false, std::nullopt}; }
 };
 
 /// Called with every primitive action the robot commits to, before the
@@ -21,7 +36,10 @@ class ActionExecutor {
 public:
     virtual ~ActionExecutor() = default;
     /// Performs `action`, which the robot's model takes from `before` to
-    /// `after`.  A failure ends the run with status Failed.
+    /// `after`, on the thread that steps the monitor.  A failure that is a
+    /// disturbance is handled by the monitor; any other ends the run with
+    /// status Failed.  For actions that take time, or a handler per
+    /// action, see Monitor::on_action.
     virtual ExecutionResult execute(const Term& action, const Situation& before, const Situation& after) = 0;
 };
 

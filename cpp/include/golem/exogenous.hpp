@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -26,6 +27,9 @@ public:
     /// True when the source shows the paper's prompt and the input
     /// itself (so a text trace need not echo it).
     virtual bool shows_input() const noexcept { return false; }
+    /// Called by Monitor::request_stop(), from any thread: a next() that
+    /// is waiting should return soon.
+    virtual void interrupt() {}
 };
 
 /// Nothing ever happens: the default source.
@@ -57,9 +61,21 @@ private:
 /// A thread-safe queue: any thread may push() what it saw happen at any
 /// time; at each monitor call the monitor takes everything pushed since
 /// the last call, in order, as one exogenous program.
+///
+/// With a handshake, the monitor call after step n waits until a sensor
+/// says it has pushed everything that happened up to the end of step n
+/// (step_reported(n)), or the handshake's timeout passes: reports then
+/// never race with the monitor's call.  The sensor learns which step the
+/// monitor waits for from wait_for_request().
 class QueueExogenous : public ExogenousSource {
 public:
+    /// How long the monitor waits for a sensor's report.
+    struct Handshake {
+        double timeout_seconds = 1.0;
+    };
+
     QueueExogenous();
+    explicit QueueExogenous(Handshake handshake);
     ~QueueExogenous() override;
     QueueExogenous(const QueueExogenous&) = delete;
     QueueExogenous& operator=(const QueueExogenous&) = delete;
@@ -72,7 +88,19 @@ public:
     /// How many programs wait for the next monitor call.
     std::size_t pending() const;
 
+    /// With a handshake, the sensor's side: waits until the monitor asks
+    /// for the report of a step it has not had yet, and returns that
+    /// step's number; nothing after `timeout_seconds`, or once close()d.
+    std::optional<std::size_t> wait_for_request(double timeout_seconds);
+    /// Everything that happened up to the end of step `step_number` has
+    /// been pushed.
+    void step_reported(std::size_t step_number);
+    /// Releases a sensor waiting in wait_for_request() for good (the run
+    /// is over).
+    void close();
+
     Program next(const Domain& domain, const Situation& situation, std::size_t step_number) override;
+    void interrupt() override;
 
 private:
     struct Pending;  // the programs pushed, under a lock

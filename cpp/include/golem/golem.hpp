@@ -6,6 +6,7 @@
 #include "golem/domain.hpp"
 #include "golem/error.hpp"
 #include "golem/adversary.hpp"
+#include "golem/action.hpp"
 #include "golem/executor.hpp"
 #include "golem/exogenous.hpp"
 #include "golem/monitor.hpp"

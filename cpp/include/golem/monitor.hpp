@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "golem/action.hpp"
 #include "golem/domain.hpp"
 #include "golem/executor.hpp"
 #include "golem/exogenous.hpp"
@@ -45,8 +46,13 @@ struct MonitorOptions {
 /// interpreter (cautious: only a step after which the rest still
 /// terminates off-line), the executor performing it, the exogenous
 /// source saying what happened meanwhile, and the monitor checking
-/// whether it matters and recovering if it does.  Use a monitor from one
-/// thread at a time; several monitors may run on different threads.
+/// whether it matters and recovering if it does.
+///
+/// Threads: step(), run() and the setters are called from one thread at
+/// a time (the stepping thread); observers, action handlers and the
+/// exogenous source's next() run on it.  request_stop() may be called
+/// from any thread, as may ActionRun's reports and QueueExogenous::push().
+/// Several monitors may run on different threads.
 class Monitor {
 public:
     Monitor(Program program, MonitorOptions options = {});
@@ -55,8 +61,21 @@ public:
     Monitor& operator=(const Monitor&) = delete;
 
     void set_exogenous_source(std::shared_ptr<ExogenousSource> source);
+    /// One executor for every action (the default simulates).  Use either
+    /// an executor or handlers (on_action), not both.
     void set_executor(std::shared_ptr<ActionExecutor> executor);
     void add_observer(std::shared_ptr<Observer> observer);
+
+    /// Registers the handler of the primitive action `name`/`arity`, as
+    /// BehaviorTree.CPP registers node types: go/1 gets every go(P).  When
+    /// the run starts, every primitive action of the domain must have a
+    /// handler (or the fallback), and every handler an action; otherwise
+    /// step() throws UsageError naming them.  Register before the first
+    /// step.  A handler runs on the stepping thread; the action it starts
+    /// may report from any thread (ActionRun).
+    void on_action(const std::string& name, std::size_t arity, ActionHandler handler, ActionOptions options = {});
+    /// The handler of every action that has none of its own.
+    void on_any_action(ActionHandler handler, ActionOptions options = {});
 
     /// One TransEM step.  When the run has already ended, returns its
     /// final status without doing anything.
@@ -70,9 +89,10 @@ public:
     void assign(Program next);
 
     /// Asks the run to stop, from any thread: a step in progress is
-    /// interrupted (even inside a long search) and ends the run with status
-    /// Stopped; otherwise the next step does not begin.  `reason` becomes
-    /// the outcome's message.
+    /// interrupted (even inside a long search; an action in progress is
+    /// cancelled, and the run ends in the situation before it) and ends
+    /// the run with status Stopped; otherwise the next step does not begin.
+    /// `reason` becomes the outcome's message.
     void request_stop(const std::string& reason = "stopped on request");
 
     const Domain& domain() const noexcept;

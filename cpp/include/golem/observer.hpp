@@ -8,7 +8,9 @@ namespace golem {
 class Monitor;
 
 /// Hears about a monitored run as it happens.  Every method has an empty
-/// default, so an observer overrides only what it needs.
+/// default, so an observer overrides only what it needs.  Observers are
+/// called on the thread that calls Monitor::step() or run(), one at a
+/// time, in the order they were added.
 class Observer {
 public:
     virtual ~Observer() = default;
@@ -17,6 +19,9 @@ public:
     /// After each Trans step the robot committed to (and the executor
     /// performed it).
     virtual void on_step(const Step&) {}
+    /// After a step whose action the world did not do (before the monitor
+    /// looks at it, as at a disturbance).
+    virtual void on_action_failed(const Step&, const ActionFailure&) {}
     /// After the monitor looked at what happened after a step.
     virtual void on_exogenous(const Step&, const ExogenousReport&) {}
     /// After a recovery plan was prefixed (outcome Recovered).

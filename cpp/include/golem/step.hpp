@@ -69,6 +69,13 @@ struct Step {
     Situation situation;              ///< the situation after the step
 };
 
+/// A step whose action the world did not do (ActionRun::fail, or a
+/// timeout): the monitor went on from the situation before it.
+struct ActionFailure {
+    Term action;
+    std::string message;  ///< why, as the handler said (or the timeout)
+};
+
 /// The exogenous program seen after a step and what the monitor did.
 struct ExogenousReport {
     Program program;                  ///< as reported (noOp when nothing)
@@ -92,6 +99,7 @@ struct StepResult {
     std::optional<Step> step;                 ///< empty when no step was taken
     std::optional<ExogenousReport> exogenous; ///< empty when no step was taken
     std::string message;                      ///< why the run ended, if it did
+    std::optional<ActionFailure> failure = std::nullopt;  ///< the step's action failed (a disturbance)
 };
 
 /// How a whole monitored run ended.

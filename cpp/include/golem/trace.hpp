@@ -26,6 +26,7 @@ public:
     TextTrace(std::ostream& out, bool echo_exogenous, std::size_t situation_limit = kTraceSituationLimit)
         : out_(out), echo_(echo_exogenous), situation_limit_(situation_limit) {}
     void on_step(const Step& step) override;
+    void on_action_failed(const Step& step, const ActionFailure& failure) override;
     void on_exogenous(const Step& step, const ExogenousReport& report) override;
     void on_end(const Outcome& outcome) override;
 
@@ -51,6 +52,7 @@ public:
           situation_limit_(situation_limit) {}
     void on_start(const Monitor& monitor) override;
     void on_step(const Step& step) override;
+    void on_action_failed(const Step& step, const ActionFailure& failure) override;
     void on_exogenous(const Step& step, const ExogenousReport& report) override;
     void on_recovery(const Step& step, const ExogenousReport& report) override;
     void on_end(const Outcome& outcome) override;
