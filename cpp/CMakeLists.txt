@@ -56,7 +56,7 @@ add_library(golem_internal INTERFACE)
 target_include_directories(golem_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(golem_internal INTERFACE golem swipl::libswipl nlohmann_json::nlohmann_json)
 
-add_executable(golem-cli cli/main.cpp cli/commands.cpp cli/interrupt.cpp)
+add_executable(golem-cli cli/main.cpp cli/commands.cpp cli/interrupt.cpp cli/serve.cpp)
 set_target_properties(golem-cli PROPERTIES OUTPUT_NAME golem)
 target_link_libraries(golem-cli PRIVATE golem::golem golem_internal CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 golem_strict_warnings(golem-cli)

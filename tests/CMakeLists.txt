@@ -78,3 +78,11 @@ foreach(suite ${prolog_suites})
   get_filename_component(name ${suite} NAME_WE)
   add_test(NAME prolog_${name} COMMAND ${SWIPL_EXECUTABLE} --on-error=status -g run_tests -t halt ${suite})
 endforeach()
+
+# golem serve from a client in Python (the standard library only), and
+# example 6, which drives the paper trace over it.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME serve_from_a_python_client
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.py $<TARGET_FILE:golem-cli>)
+add_test(NAME example_06_python_client
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/06_python_client/client.py $<TARGET_FILE:golem-cli>)

@@ -13,6 +13,7 @@
 #include "golem/golem.hpp"
 #include "interrupt.hpp"
 #include "options.hpp"
+#include "serve.hpp"
 
 namespace {
 
@@ -137,6 +138,12 @@ int main(int argc, char** argv) {
     replay_command->add_flag("--trusted-domain", o.trusted_domain,
                              "Load the trace's domain as a trusted one (see golem run --help)");
 
+    golem_cli::ServeOptions serve_options;
+    CLI::App* serve_command = app.add_subcommand(
+        "serve", "Serve the monitor over JSON lines on standard input and output, or on a Unix socket (docs/serve.md)");
+    serve_command->add_option("--socket", serve_options.socket,
+                              "Listen on this Unix domain socket path instead (one client at a time)");
+
     CLI::App* check_command =
         app.add_subcommand("check", "Load a domain (and a program and exogenous file) and report problems");
     add_common_options(*check_command, o);
@@ -156,6 +163,7 @@ int main(int argc, char** argv) {
     try {
         if (*run_command) return golem_cli::run(o);
         if (*replay_command) return golem_cli::replay(o);
+        if (*serve_command) return golem_cli::serve(serve_options);
         return golem_cli::check(o);
     } catch (const golem::Error& e) {
         std::cerr << "golem: error: " << e.what() << '\n';
