@@ -300,6 +300,7 @@ private:
                 });
             stepper = std::thread([this, &session] {
                 try {
+                    const StopOnSignal signals(monitor);  // SIGINT during a run stops it, its trace finished
                     monitor.run();
                 } catch (const golem::Error& e) {  // the run ended Failed; say why it threw
                     writer.send(json{{"type", "error"}, {"message", e.what()}});
