@@ -152,10 +152,16 @@ int run(const RunOptions& o) {
         source = "interactive";
     }
     std::ostream& out = trace.stream();
-    if (jsonl)
-        monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, o.domain, source, o.situation_limit));
-    else
+    if (o.world && !jsonl) throw golem::UsageError("--world is for the JSONL trace (--trace jsonl)");
+    if (jsonl) {
+        auto observer = std::make_shared<golem::JsonlTrace>(out, o.domain, source, o.situation_limit);
+        observer->with_world(o.world);
+        monitor.add_observer(observer);
+    } else if (o.trace == "steps" || o.quiet) {
+        monitor.add_observer(std::make_shared<golem::StepsTrace>(out, o.quiet));
+    } else {
         monitor.add_observer(std::make_shared<golem::TextTrace>(out, !o.interactive, o.situation_limit));
+    }
     const int status = run_monitor(monitor);
     trace.finish();
     return status;
@@ -286,7 +292,9 @@ int replay(const RunOptions& r) {
                 run->fail(failed->second);
         });
     std::ostringstream out;
-    monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, field(start, "domain", r.trace_file), "", run.situation_limit));
+    auto observer = std::make_shared<golem::JsonlTrace>(out, field(start, "domain", r.trace_file), "", run.situation_limit);
+    observer->with_world(start.contains("world"));  // recorded with --world: its world states are compared too
+    monitor.add_observer(observer);
     monitor.run();
 
     std::istringstream replayed_lines(out.str());

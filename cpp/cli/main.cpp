@@ -86,9 +86,15 @@ int main(int argc, char** argv) {
                             "Fluent evaluator: native (fast, the default when the domain allows it) or "
                             "regression (the paper's); both give the same answers")
         ->check(CLI::IsMember({"native", "regression"}));
-    run_command->add_option("--trace", o.trace, "Trace format: text (as the paper prints) or jsonl")
-        ->check(CLI::IsMember({"text", "jsonl"}))
+    run_command->add_option("--trace", o.trace,
+                            "Trace format: text (as the paper prints), steps (numbered steps, who acted, what each "
+                            "changed, and a summary) or jsonl")
+        ->check(CLI::IsMember({"text", "steps", "jsonl"}))
         ->capture_default_str();
+    run_command->add_flag("--quiet", o.quiet, "Print only the summary of --trace steps (implies --trace steps)");
+    run_command->add_flag("--world", o.world,
+                          "JSONL trace: the initial and final world, what each step and disturbance added and "
+                          "removed, and who acted (robot or recovery)");
     run_command->add_option("--trace-file", o.trace_output,
                             "Write the trace to this file (flushed after every line, synced to disk at the end) "
                             "instead of standard output");

@@ -29,6 +29,8 @@ struct RunOptions {
     std::size_t recovery_nodes = golem::MonitorOptions{}.recovery_nodes;
     double recovery_seconds = 0;
     std::size_t max_steps = 0;
+    bool quiet = false;  // --trace steps, the summary alone
+    bool world = false;  // JSONL: world states
     std::size_t lookahead_inferences = golem::MonitorOptions{}.lookahead_inferences;
     std::optional<std::uint64_t> adversary_seed;
     double adversary_rate = 0.25;

@@ -46,6 +46,11 @@ std::vector<std::string> Situation::fluent_atoms(const std::string& name, std::s
     return detail::writeqs(atoms.out());
 }
 
+std::vector<std::string> Situation::world() const {
+    const Call atoms("golem_world_atoms", {situation_, context_});
+    return detail::writeqs(atoms.out());
+}
+
 std::vector<Term> Situation::possible_actions(Actor actor) const {
     const Call possible("golem_possible_actions",
                         {situation_, In::atom(actor == Actor::Robot ? "robot" : "exogenous"), context_});

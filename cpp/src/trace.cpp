@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <ostream>
+#include <set>
 
 #include "golem/error.hpp"
 #include "golem/monitor.hpp"
@@ -53,6 +54,46 @@ void flush(std::ostream& out) {
 void emit(std::ostream& out, const json& event) {
     out << event.dump(-1, ' ', false, json::error_handler_t::replace) << '\n';
     flush(out);
+}
+
+/// What changed between two worlds: the atoms added and removed, each in
+/// the order its world lists them.
+struct Changes {
+    std::vector<std::string> added, removed;
+};
+
+Changes changes(const std::vector<std::string>& before, const std::vector<std::string>& after) {
+    const std::set<std::string> was(before.begin(), before.end()), is(after.begin(), after.end());
+    Changes c;
+    for (const auto& atom : after)
+        if (was.count(atom) == 0) c.added.push_back(atom);
+    for (const auto& atom : before)
+        if (is.count(atom) == 0) c.removed.push_back(atom);
+    return c;
+}
+
+/// Who did a step's action: a recovery while its plan's actions come in
+/// order (the plan is taken off as they do), else the robot's program.
+const char* actor(const Step& step, std::vector<Term>& plan_ahead) {
+    if (!step.action) return "robot";
+    if (!plan_ahead.empty() && plan_ahead.front() == *step.action) {
+        plan_ahead.erase(plan_ahead.begin());
+        return "recovery";
+    }
+    plan_ahead.clear();
+    return "robot";
+}
+
+std::string joined(const std::vector<std::string>& texts, const char* separator) {
+    std::string out;
+    for (const auto& t : texts) out += (out.empty() ? "" : separator) + t;
+    return out;
+}
+
+std::vector<std::string> texts_of(const std::vector<Term>& terms) {
+    std::vector<std::string> out;
+    for (const auto& t : terms) out.push_back(t.to_string());
+    return out;
 }
 
 }  // namespace
@@ -110,6 +151,7 @@ void TextTrace::on_end(const Outcome& outcome) {
 
 void JsonlTrace::on_start(const Monitor& monitor) {
     json event{{"event", "start"}, {"domain", domain_name_}};
+    plan_ahead_.clear();
     const json options = detail::options_json(monitor.options());
     for (const auto& [name, value] : options.items()) {
         event[name] = value;
@@ -118,6 +160,10 @@ void JsonlTrace::on_start(const Monitor& monitor) {
     event["domain_file"] = monitor.domain().file().string();
     if (!source_.empty()) event["exogenous_source"] = source_;
     event["situation_limit"] = situation_limit_;
+    if (world_) {
+        last_world_ = monitor.situation().world();
+        event["world"] = last_world_;
+    }
     emit(out_, event);
 }
 
@@ -130,6 +176,14 @@ void JsonlTrace::on_step(const Step& step) {
                {"program", step.program.to_string()},
                {"situation", std::move(situation)}};
     if (earlier > 0) event["situation_earlier"] = earlier;
+    if (world_) {
+        event["by"] = actor(step, plan_ahead_);
+        const std::vector<std::string> now = step.situation.world();
+        const Changes c = changes(last_world_, now);
+        event["added"] = c.added;
+        event["removed"] = c.removed;
+        last_world_ = now;
+    }
     emit(out_, event);
 }
 
@@ -148,6 +202,16 @@ void JsonlTrace::on_exogenous(const Step& step, const ExogenousReport& report) {
                {"relevant", report.relevant()},
                {"outcome", to_string(report.outcome)}};
     if (!report.reason.empty()) event["reason"] = report.reason;
+    if (world_) {
+        // after the step's changes: where the disturbance (or a failed
+        // action) left the world
+        const std::vector<std::string> now = report.next_situation.world();
+        const Changes c = changes(last_world_, now);
+        event["added"] = c.added;
+        event["removed"] = c.removed;
+        last_world_ = now;
+        if (report.outcome == ExogenousOutcome::Recovered) plan_ahead_ = report.plan;
+    }
     emit(out_, event);
 }
 
@@ -160,11 +224,80 @@ void JsonlTrace::on_recovery(const Step& step, const ExogenousReport& report) {
 }
 
 void JsonlTrace::on_end(const Outcome& outcome) {
-    emit(out_, {{"event", "end"},
-                {"status", to_string(outcome.status)},
-                {"situation", situation_json(outcome.situation, 0).first},
-                {"steps", outcome.steps},
-                {"message", outcome.message}});
+    json event{{"event", "end"},
+               {"status", to_string(outcome.status)},
+               {"situation", situation_json(outcome.situation, 0).first},
+               {"steps", outcome.steps},
+               {"message", outcome.message}};
+    if (world_) event["world"] = outcome.situation.world();
+    emit(out_, event);
+}
+
+void StepsTrace::on_start(const Monitor& monitor) {
+    last_world_ = monitor.situation().world();
+    plan_ahead_.clear();
+    disturbances_ = 0;
+    plans_.clear();
+    if (summary_only_) return;
+    out_ << "program: " << monitor.initial_program().paper_text() << " (" << to_string(monitor.options().mode)
+         << ")\nworld at the start: " << joined(last_world_, " ") << '\n';
+    flush(out_);
+}
+
+void StepsTrace::on_step(const Step& step) {
+    const char* by = actor(step, plan_ahead_);
+    const std::vector<std::string> now = step.situation.world();
+    const Changes c = changes(last_world_, now);
+    last_world_ = now;
+    if (summary_only_) return;
+    out_ << "step " << step.number << " (" << by << "): " << (step.action ? step.action->to_string() : "test") << '\n';
+    if (!c.added.empty()) out_ << "    + " << joined(c.added, " ") << '\n';
+    if (!c.removed.empty()) out_ << "    - " << joined(c.removed, " ") << '\n';
+    flush(out_);
+}
+
+void StepsTrace::on_action_failed(const Step&, const ActionFailure& failure) {
+    if (summary_only_) return;
+    out_ << "  the world did not do " << failure.action.to_string()
+         << (failure.message.empty() ? "" : ": " + failure.message) << '\n';
+    flush(out_);
+}
+
+void StepsTrace::on_exogenous(const Step&, const ExogenousReport& report) {
+    if (!report.program.is_no_op()) ++disturbances_;
+    const std::vector<std::string> now = report.next_situation.world();
+    const Changes c = changes(last_world_, now);
+    last_world_ = now;
+    if (report.outcome == ExogenousOutcome::Recovered) {
+        plan_ahead_ = report.plan;
+        plans_.push_back(report.plan);
+    }
+    if (summary_only_) return;
+    if (!report.actions.empty()) out_ << "  world: " << joined(texts_of(report.actions), ", ") << '\n';
+    if (!c.added.empty()) out_ << "    + " << joined(c.added, " ") << '\n';
+    if (!c.removed.empty()) out_ << "    - " << joined(c.removed, " ") << '\n';
+    switch (report.outcome) {
+        case ExogenousOutcome::None: break;
+        case ExogenousOutcome::Irrelevant: out_ << "  irrelevant: the program can still finish\n"; break;
+        case ExogenousOutcome::Recovered:
+            out_ << "  relevant: recovery " << joined(texts_of(report.plan), " : ")
+                 << (report.shortest ? "" : " (an undo plan)") << '\n';
+            break;
+        case ExogenousOutcome::Unrecoverable: out_ << "  relevant, and " << report.reason << '\n'; break;
+        case ExogenousOutcome::Impossible: out_ << "  refused: " << report.reason << '\n'; break;
+    }
+    flush(out_);
+}
+
+void StepsTrace::on_end(const Outcome& outcome) {
+    out_ << to_string(outcome.status) << " after " << outcome.steps << " steps";
+    if (outcome.status != Status::Completed) out_ << ": " << outcome.message;
+    out_ << "\n" << disturbances_ << (disturbances_ == 1 ? " disturbance, " : " disturbances, ") << plans_.size()
+         << (plans_.size() == 1 ? " recovery" : " recoveries");
+    for (std::size_t i = 0; i < plans_.size(); ++i)
+        out_ << (i == 0 ? ": " : "; ") << joined(texts_of(plans_[i]), " : ");
+    out_ << "\nworld at the end: " << joined(outcome.situation.world(), " ") << '\n';
+    flush(out_);
 }
 
 }  // namespace golem

@@ -40,6 +40,7 @@
             golem_read_atoms/3,       % +Texts, +Module, -Atoms
             golem_discrepancies/5,    % +S, +Sensed, +Observed, +Ctx, -Prog
             golem_fluent_atoms/5,     % +Name, +Arity, +S, +Ctx, -Atoms
+            golem_world_atoms/3,      % +S, +Ctx, -Atoms
             golem_native_problem/2,   % +Module, -Problem
             golem_garbage_collect_atoms/0
           ]).
@@ -382,6 +383,19 @@ golem_discrepancies(S, Sensed, Observed, Ctx, Prog) :-
 golem_fluent_atoms(Name, Arity, S, Ctx, Atoms) :-
     functor(Pattern, Name, Arity),
     findall(Pattern, holds(Pattern, S, Ctx), Atoms).
+
+%!  golem_world_atoms(+S, +Ctx, -Atoms) is det.
+%
+%   The world in S: the true atoms of every primitive fluent, fluent by
+%   fluent in declaration order, each fluent's in its axioms' order.
+golem_world_atoms(S, Ctx, Atoms) :-
+    ctx_domain(Ctx, D),
+    golem_primitive_fluents(D, Fluents),
+    findall(Pattern,
+            ( member(Name/Arity, Fluents),
+              functor(Pattern, Name, Arity),
+              holds(Pattern, S, Ctx) ),
+            Atoms).
 
 %!  golem_native_problem(+Module, -Problem) is semidet.
 %

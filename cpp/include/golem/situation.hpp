@@ -44,6 +44,9 @@ public:
     /// without the situation) true here, in the order the domain's
     /// axioms give them, as writeq writes them.
     std::vector<std::string> fluent_atoms(const std::string& name, std::size_t arity) const;
+    /// The world here: the true atoms of every primitive fluent, as
+    /// writeq writes them (fluents in declaration order).
+    std::vector<std::string> world() const;
 
     /// Which actions the robot (primitive actions) or the world
     /// (exogenous actions) could do here, each once, in the domain's order.

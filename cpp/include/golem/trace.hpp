@@ -1,9 +1,11 @@
-// The two traces of the CLI as observers: the paper's text and JSONL.
+// The CLI's traces as observers: the paper's text, readable steps, and
+// JSONL.
 #pragma once
 
 #include <cstddef>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "golem/observer.hpp"
 
@@ -50,6 +52,11 @@ public:
           domain_name_(std::move(domain_name)),
           source_(std::move(source)),
           situation_limit_(situation_limit) {}
+    /// With the world: the start event carries the initial world (the
+    /// true fluent atoms), each step and exogenous event the atoms it
+    /// `added` and `removed`, each step who acted (`by`: robot or
+    /// recovery), and the end event the final world.
+    void with_world(bool world) { world_ = world; }
     void on_start(const Monitor& monitor) override;
     void on_step(const Step& step) override;
     void on_action_failed(const Step& step, const ActionFailure& failure) override;
@@ -62,6 +69,32 @@ private:
     std::string domain_name_;
     std::string source_;
     std::size_t situation_limit_;
+    bool world_ = false;
+    std::vector<std::string> last_world_;
+    std::vector<Term> plan_ahead_;  // a recovery's actions not yet taken
+};
+
+/// A trace for people: numbered steps with who acted (robot, world or
+/// recovery), the atoms each step and disturbance made true (+) or false
+/// (-), and a closing summary (status, steps, disturbances, recoveries
+/// with their plans, the world at the end).  With `summary_only`, the
+/// summary alone.
+class StepsTrace : public Observer {
+public:
+    explicit StepsTrace(std::ostream& out, bool summary_only = false) : out_(out), summary_only_(summary_only) {}
+    void on_start(const Monitor& monitor) override;
+    void on_step(const Step& step) override;
+    void on_action_failed(const Step& step, const ActionFailure& failure) override;
+    void on_exogenous(const Step& step, const ExogenousReport& report) override;
+    void on_end(const Outcome& outcome) override;
+
+private:
+    std::ostream& out_;
+    bool summary_only_;
+    std::vector<std::string> last_world_;
+    std::vector<Term> plan_ahead_;
+    std::size_t disturbances_ = 0;
+    std::vector<std::vector<Term>> plans_;
 };
 
 }  // namespace golem
