@@ -36,6 +36,7 @@ add_executable(golem_tests
   test_congolog.cpp
   test_action_handlers.cpp
   test_world_traces.cpp
+  test_diagnoses.cpp
   test_term.cpp
   test_threads.cpp
   test_transitions.cpp)

@@ -59,6 +59,7 @@
 :- use_module(transitions).
 :- use_module(interpreters).
 :- use_module(lookahead).
+:- use_module(explanation, [blocked_step/4]).
 :- use_module(monitor).
 :- use_module(guards, [has_search_block/2, has_interrupts/2]).
 :- use_module(observation).
@@ -105,17 +106,32 @@ golem_step(Prog, S, Witness0, Ctx, Step) :-
         ),
         Step = _{result: step, kind: Kind, action: Action, program: Prog1, situation: S1, witness: Witness}
     ;   ctx_mode(Ctx, Mode),
-        stuck_message(Mode, Prog, Ctx, Message),
+        stuck_message(Mode, Prog, S, Ctx, Message),
         Step = _{result: stuck, message: Message}
     ).
 
-stuck_message(cautious, Prog, Ctx, Message) :-
-    (   has_interrupts(Prog, Ctx),
+stuck_message(cautious, Prog, S, Ctx, Message) :-
+    (   \+ bounded_trans(Prog, S, _, _, Ctx),
+        explained_block(Prog, S, Ctx, Why)
+    ->  format(string(Message), "no step of the program is possible: ~w", [Why])
+    ;   has_interrupts(Prog, Ctx),
         \+ has_search_block(Prog, Ctx)
     ->  Message = "no step of the program leads to a terminating execution (its interrupts never end: put its tasks in search blocks, or run it with --mode brave; docs/design.md, \"Programs that never end\")"
     ;   Message = "no step of the program leads to a terminating execution"
     ).
-stuck_message(brave, _, _, "no step of the program is possible (the brave interpreter reached a dead end)").
+stuck_message(brave, Prog, S, Ctx, Message) :-
+    (   explained_block(Prog, S, Ctx, Why)
+    ->  format(string(Message), "no step of the program is possible (the brave interpreter reached a dead end): ~w", [Why])
+    ;   Message = "no step of the program is possible (the brave interpreter reached a dead end)"
+    ).
+
+%   Why the first thing Prog would do cannot be done (golem_explanation),
+%   within the step's inference budget; fails when that cannot be told.
+explained_block(Prog, S, Ctx, Why) :-
+    ctx_budget(Ctx, budget(_, _, Inferences)),
+    catch(call_with_inference_limit(blocked_step(Prog, S, Why0, Ctx), Inferences, Result), _, fail),
+    Result \== inference_limit_exceeded,
+    Why = Why0.
 
 %!  golem_monitor(+Exo, +Occurrence, +Prog, +S, +Witness0, +Ctx, -Report) is det.
 %

@@ -1,4 +1,5 @@
-/*  golem_explanation: why an exogenous program cannot have happened.
+/*  golem_explanation: why an exogenous program cannot have happened,
+    and why a program has no step.
 
     The monitor performs an exogenous program with Do (Section 4.1).  When
     it has no execution in the current situation, the report it was built
@@ -6,15 +7,23 @@
     model kept.  This module says why, for the user: the first action of
     the program that is not possible where it would happen, and the first
     condition of its precondition axiom that fails there.
+
+    Not in the paper: when a program has no Trans step at all, the same
+    explanation is given for the first thing it would do (following the
+    first part of sequences, the first branch of choices and concurrency,
+    and the branch a condition selects): the action and the precondition
+    atom that fails, or the test that does not hold.
 */
 :- module(golem_explanation,
-          [ impossibility/4           % +Exo, +S, -Why, +Ctx
+          [ impossibility/4,          % +Exo, +S, -Why, +Ctx
+            blocked_step/4            % +Prog, +S, -Why, +Ctx
           ]).
 
 :- use_module(context).
 :- use_module(evaluator).
 :- use_module(conditions, [is_fluent/2]).
-:- use_module(constructs, [straight_line/2]).
+:- use_module(constructs, [straight_line/2, program_construct/1]).
+:- use_module(conditions, [holds/3]).
 :- use_module(library(lists)).
 
 %!  impossibility(+Exo, +S, -Why, +Ctx) is det.
@@ -75,3 +84,58 @@ situation_free(G, S, D, Atom) :-
     Last == S,
     Atom =.. [F|Front],
     is_fluent(D, Atom).
+
+%!  blocked_step(+Prog, +S, -Why, +Ctx) is semidet.
+%
+%   Why (a string) says what the first thing Prog would do in S is, and
+%   why it cannot be done; fails when that cannot be told (a call of an
+%   unknown form, a program variable).
+blocked_step(Prog, S, Why, Ctx) :-
+    ctx_domain(Ctx, D),
+    first_thing(Prog, S, D, Ctx, Thing),
+    thing_reason(Thing, S, Why, Ctx).
+
+first_thing(P, _, _, _, _) :-
+    var(P),
+    !,
+    fail.
+first_thing(nil : P2, S, D, Ctx, Thing) :- !,
+    first_thing(P2, S, D, Ctx, Thing).
+first_thing(P1 : _, S, D, Ctx, Thing) :- !,
+    first_thing(P1, S, D, Ctx, Thing).
+first_thing(?(C), _, _, _, test(C)) :- !.
+first_thing((P1 | _), S, D, Ctx, Thing) :- !,
+    first_thing(P1, S, D, Ctx, Thing).
+first_thing(conc(P1, _), S, D, Ctx, Thing) :- !,
+    first_thing(P1, S, D, Ctx, Thing).
+first_thing(pconc(P1, _), S, D, Ctx, Thing) :- !,
+    first_thing(P1, S, D, Ctx, Thing).
+first_thing(search(P), S, D, Ctx, Thing) :- !,
+    first_thing(P, S, D, Ctx, Thing).
+first_thing(pi(_, P), S, D, Ctx, Thing) :- !,
+    first_thing(P, S, D, Ctx, Thing).
+first_thing(if(C, P1, P2), S, D, Ctx, Thing) :- !,
+    (   once(holds(C, S, Ctx))
+    ->  first_thing(P1, S, D, Ctx, Thing)
+    ;   first_thing(P2, S, D, Ctx, Thing)
+    ).
+first_thing(while(C, P), S, D, Ctx, Thing) :- !,
+    once(holds(C, S, Ctx)),
+    first_thing(P, S, D, Ctx, Thing).
+first_thing(P, _, _, _, _) :-
+    program_construct(P),
+    !,
+    fail.
+first_thing(Call, S, D, Ctx, Thing) :-
+    catch(D:proc(Call, Body), _, fail),
+    !,
+    first_thing(Body, S, D, Ctx, Thing).
+first_thing(A, _, _, _, action(A)).
+
+thing_reason(test(C), _, Why, _) :-
+    format(string(Why), "the test ?(~q) does not hold", [C]).
+thing_reason(action(A), S, Why, Ctx) :-
+    (   ground(A)
+    ->  first_impossible([A], S, Why, Ctx)
+    ;   format(string(Why), "no instance of ~q is possible", [A])
+    ).

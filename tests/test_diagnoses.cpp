@@ -1,0 +1,33 @@
+// Stuck says why: the first thing the program would do, and the
+// precondition atom or the test that fails (prolog/golem/explanation.pl).
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "support/prolog_test.hpp"
+
+namespace {
+
+std::string stuck_run(const std::string& domain, const std::string& arguments) {
+    const auto result = golem_test::cli("run " + golem_test::source_path(domain) + " " + arguments, false);
+    CHECK(result.status == 1);
+    return result.out;
+}
+
+}  // namespace
+
+TEST_CASE("stuck names the test that does not hold: the paper's missing p block", "[diagnoses]") {
+    // Footnote 9: the brave interpreter commits to makeParis and finds no
+    // block with the letter p for its fourth block.
+    CHECK_THAT(stuck_run("domains/blocks/blocks.pl", "--program 'tower : ?(goal)' --mode brave"),
+               Catch::Contains("Stuck: no step of the program is possible (the brave interpreter reached a dead end): "
+                               "the test ?(p(b4)) does not hold.\n"));
+}
+
+TEST_CASE("stuck names the action and the precondition that fails", "[diagnoses]") {
+    CHECK_THAT(stuck_run("domains/coffee_robot/coffee_robot.pl", "--program charge"),
+               Catch::Contains("Stuck: no step of the program is possible: charge is not possible: "
+                               "battery_low does not hold.\n"));
+    CHECK_THAT(stuck_run("domains/coffee_robot/coffee_robot.pl", "--program 'go(o2) : open_door(o2)' --mode brave"),
+               Catch::Contains("open_door(o2) is not possible: door_open(o2) holds.\n"));
+}
