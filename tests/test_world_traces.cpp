@@ -47,7 +47,7 @@ TEST_CASE("the steps trace numbers the steps, says who acted and what changed", 
     CHECK(out.find(">Enter") == std::string::npos);  // no prompt where nothing is asked
 }
 
-TEST_CASE("--quiet prints the summary alone", "[trace][world]") {
+TEST_CASE("a quiet run prints the summary alone (--quiet)", "[trace][world]") {
     const std::string out = paper_run("--quiet");
     CHECK_THAT(out, Catch::StartsWith("completed after 12 steps\n3 disturbances, 2 recoveries"));
     CHECK(std::count(out.begin(), out.end(), '\n') == 3);
