@@ -120,7 +120,8 @@ def stop_ends_a_program_that_never_ends():
 
 def a_second_socket_client_is_told_the_server_is_busy():
     path = os.path.join(tempfile.mkdtemp(), "golem.sock")
-    server = subprocess.Popen([GOLEM, "serve", "--socket", path], cwd=ROOT, stderr=subprocess.PIPE, text=True)
+    server = subprocess.Popen([GOLEM, "serve", "--socket", path], cwd=ROOT, stdout=subprocess.DEVNULL,
+                              stderr=subprocess.DEVNULL)
     try:
         for _ in range(500):
             if os.path.exists(path):
@@ -137,10 +138,21 @@ def a_second_socket_client_is_told_the_server_is_busy():
         second.close()
         first.sendall(b'{"type":"load","domain":"examples/05_robot_loop/office.pl"}\n')
         check(json.loads(first_lines.readline())["type"] == "loaded", "the first client is served on")
+        while json.loads(first_lines.readline()).get("type") != "action":
+            pass  # the run is in progress, waiting for the robot
+        server.terminate()  # SIGTERM with a run in progress: the run stops, its trace finished; the server ends
+        try:
+            check(server.wait(timeout=60) == 130, "SIGTERM ends the server with status 130")
+        except subprocess.TimeoutExpired:
+            check(False, "SIGTERM ends the server")
+        rest = [json.loads(line) for line in first_lines]
+        check(rest and rest[-1]["type"] == "finished" and rest[-1]["message"] == "interrupted by SIGTERM",
+              "the run in progress ends with its trace: %r" % rest[-2:])
         first.close()
     finally:
-        server.terminate()
-        server.wait(timeout=30)
+        if server.poll() is None:
+            server.kill()
+            server.wait()
 
 
 paper_trace_is_the_cli_s()

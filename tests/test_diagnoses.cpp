@@ -31,3 +31,12 @@ TEST_CASE("stuck names the action and the precondition that fails", "[diagnoses]
     CHECK_THAT(stuck_run("domains/coffee_robot/coffee_robot.pl", "--program 'go(o2) : open_door(o2)' --mode brave"),
                Catch::Contains("open_door(o2) is not possible: door_open(o2) holds.\n"));
 }
+
+TEST_CASE("unrecoverable says what the program can no longer do, and why", "[diagnoses]") {
+    const std::string out = stuck_run("examples/05_robot_loop/office.pl",
+                                      "--program 'go(o3) : go(o4) : give_mail(o4)' --mode brave --exo " +
+                                          golem_test::source_path("tests/data/office_both_doors_locked.exo"));
+    CHECK_THAT(out, Catch::Contains("Unrecoverable: after the exogenous program lock(hall,o4):lock(o3,o4) the program "
+                                    "can no longer terminate (go(o4) is not possible: locked_between(o3,o4) holds), "
+                                    "and no recovery plan of at most 3 actions repairs it.\n"));
+}

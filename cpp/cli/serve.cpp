@@ -299,8 +299,10 @@ private:
                         writer.send(json{{"type", "report"}, {"n", *step}});
                 });
             stepper = std::thread([this, &session] {
+                // SIGINT or SIGTERM during a run stops it, its trace
+                // finished, and then ends the server (status 130).
+                const StopOnSignal signals(monitor);
                 try {
-                    const StopOnSignal signals(monitor);  // SIGINT during a run stops it, its trace finished
                     monitor.run();
                 } catch (const golem::Error& e) {  // the run ended Failed; say why it threw
                     writer.send(json{{"type", "error"}, {"message", e.what()}});
@@ -314,6 +316,7 @@ private:
                                  {"status", golem::to_string(outcome.status)},
                                  {"steps", outcome.steps},
                                  {"message", outcome.message}});
+                if (signals.signalled()) ::_exit(kInterrupted);  // every line is written (write(2), unbuffered)
                 session.finished_.store(true);
             });
         }

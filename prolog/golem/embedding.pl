@@ -221,8 +221,13 @@ outcome_report(unrecoverable(S1, Why), Exo, Prog, _, Ctx,
                  message: Message}) :-
     unrecoverable_reason(Why, Reason),
     (   has_search_block(Prog, Ctx)
-    ->  What = "a search block in progress can no longer terminate"
-    ;   What = "the program can no longer terminate"
+    ->  What0 = "a search block in progress can no longer terminate"
+    ;   What0 = "the program can no longer terminate"
+    ),
+    (   \+ bounded_trans(Prog, S1, _, _, Ctx),       % and it cannot even take its next step: say why
+        explained_block(Prog, S1, Ctx, Blocked)
+    ->  format(string(What), "~w (~w)", [What0, Blocked])
+    ;   What = What0
     ),
     (   Exo == noOp
     ->  format(string(Message), "after the step ~w, and ~w", [What, Reason])

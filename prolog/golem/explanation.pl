@@ -21,7 +21,6 @@
 
 :- use_module(context).
 :- use_module(evaluator).
-:- use_module(conditions, [is_fluent/2]).
 :- use_module(constructs, [straight_line/2, program_construct/1]).
 :- use_module(conditions, [holds/3]).
 :- use_module(library(lists)).
@@ -45,13 +44,19 @@ first_impossible([A|As], S, Why, Ctx) :-
     ;   format(string(Why), "~q is not possible: no precondition axiom (poss/2) allows it", [A])
     ).
 
-%   The first condition of a matching poss/2 clause that fails in S.
+%   The first condition of a matching poss/2 clause that fails in S.  A
+%   condition that takes the situation apart otherwise than as its last
+%   argument (a pattern golem rewrote when the domain loaded) is not
+%   shown: its text would show a situation, which differs from run to run.
 failed_precondition(A, S, Ctx, Failed) :-
     ctx_domain(Ctx, D),
     clause(D:poss(A, S), Body),
     first_failing(Body, S, D, Goal),
     !,
-    describe(Goal, S, D, Failed).
+    (   shown_without_situation(Goal, S)
+    ->  describe(Goal, S, D, Failed)
+    ;   Failed = "a condition of its precondition axiom that reads the situation's history fails"
+    ).
 
 first_failing((G1, G2), S, D, Goal) :- !,
     (   \+ call(D:G1)
@@ -61,6 +66,16 @@ first_failing((G1, G2), S, D, Goal) :- !,
     ).
 first_failing(G, _, D, G) :-
     \+ call(D:G).
+
+shown_without_situation(Goal, S) :-
+    (   Goal = (\+ G) -> true ; Goal = not(G) -> true ; G = Goal ),
+    \+ G = _:_,
+    (   situation_free(G, S, _, Atom)
+    ->  Shown = Atom
+    ;   Shown = G
+    ),
+    \+ ( sub_term(T, Shown), T == S ),
+    \+ ( sub_term(T, Shown), nonvar(T), T = '$golem_sit'(_) ).
 
 %   A fluent without its situation argument ("clear(o2) does not hold"),
 %   a negated one ("ontable(r1) holds"), anything else as it stands.
@@ -77,13 +92,14 @@ describe(G, S, D, Text) :-
     ;   format(string(Text), "~q fails", [G])
     ).
 
-situation_free(G, S, D, Atom) :-
+%   G without its situation argument S: a fluent's atom, or a defined
+%   predicate's (locked_between(o3, o4) for locked_between(o3, o4, S)).
+situation_free(G, S, _D, Atom) :-
     compound(G),
     G =.. [F|Args],
     append(Front, [Last], Args),
     Last == S,
-    Atom =.. [F|Front],
-    is_fluent(D, Atom).
+    Atom =.. [F|Front].
 
 %!  blocked_step(+Prog, +S, -Why, +Ctx) is semidet.
 %
