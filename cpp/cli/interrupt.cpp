@@ -23,6 +23,7 @@ struct Watch {
     std::mutex mutex;                 // guards monitor
     golem::Monitor* monitor = nullptr;  // the run a signal stops, if any
     std::atomic<bool> signalled{false};
+    bool stopped_a_run = false;       // a signal stopped a run: the process is ending with status 130
     int wake[2] = {-1, -1};           // written once a signal arrived (for InterruptibleStdin)
 };
 
@@ -44,12 +45,17 @@ void watch_signals(sigset_t signals) {
             // the reason first: the prompt, woken next, ends the run with it
             if (first) w.monitor->request_stop(std::string("interrupted by ") + signal_name(signal));
             w.signalled.store(true);
+            w.stopped_a_run = true;
             if (first && w.wake[1] >= 0) {
                 const char byte = 1;
                 [[maybe_unused]] const auto written = ::write(w.wake[1], &byte, 1);
             }
             continue;  // the run ends and writes its trace; further signals are the same request
         }
+        // A signal that comes after one stopped the run (many signals in a
+        // row) is the same request: the process is finishing that run's
+        // trace and ends with status 130 anyway.
+        if (w.stopped_a_run) continue;
         w.signalled.store(true);
         // Nothing to finish: loading a domain or reading input.
         const std::string message = std::string("golem: interrupted by ") + signal_name(signal) + '\n';
