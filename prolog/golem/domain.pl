@@ -17,7 +17,8 @@
 :- module(golem_domain,
           [ load_domain/3,            % +File, +Module, -Warnings
             load_domain/4,            % +File, +Module, +Options, -Warnings
-            prepare_domain/1          % +Module
+            prepare_domain/1,         % +Module
+            check_inferences/1        % -Limit
           ]).
 
 :- use_module(syntax).
@@ -414,6 +415,9 @@ answers(File, Module, Goal) :-
     ),
     !.
 
+%!  check_inferences(-Limit) is det.
+%
+%   The inference budget of one call of a domain's declaration.
 check_inferences(10000000).
 
 declared_fluent(Module, fluent, Pattern) :-

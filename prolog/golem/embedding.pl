@@ -178,13 +178,15 @@ golem_failure_occurrence(Exo, S, Ctx, Occurrence) :-
 %
 %   The names and arities (Name-Arity pairs, sorted) of the domain's
 %   primitive actions, for checking that each has a handler.  Found
-%   within the check budget of declarations (domain.pl).
+%   within the check budget of declarations (golem_domain).
 golem_action_names(Module, NameArities) :-
+    check_inferences(Limit),
     call_with_inference_limit(
         findall(Name-Arity, ( Module:primitive_action(A), callable(A), functor(A, Name, Arity) ), Pairs),
-        10000000, Result),
+        Limit, Result),
     (   Result == inference_limit_exceeded
-    ->  throw(error(golem_error(budget, "primitive_action/1 did not answer within 10,000,000 inferences (does it loop?)"), _))
+    ->  format(string(Message), "primitive_action/1 did not answer within ~D inferences (does it loop?)", [Limit]),
+        throw(error(golem_error(budget, Message), _))
     ;   sort(Pairs, NameArities)
     ).
 
@@ -409,14 +411,25 @@ golem_fluent_atoms(Name, Arity, S, Ctx, Atoms) :-
 %
 %   The world in S: the true atoms of every primitive fluent, fluent by
 %   fluent in declaration order, each fluent's in its axioms' order.
+%   Within the context's inference budget, as the monitor's own queries
+%   are: a trace must not hang on a fluent whose axiom loops.
 golem_world_atoms(S, Ctx, Atoms) :-
     ctx_domain(Ctx, D),
+    ctx_budget(Ctx, budget(_, _, Inferences)),
     golem_primitive_fluents(D, Fluents),
-    findall(Pattern,
-            ( member(Name/Arity, Fluents),
-              functor(Pattern, Name, Arity),
-              holds(Pattern, S, Ctx) ),
-            Atoms).
+    call_with_inference_limit(
+        findall(Pattern,
+                ( member(Name/Arity, Fluents),
+                  functor(Pattern, Name, Arity),
+                  holds(Pattern, S, Ctx) ),
+                Atoms0),
+        Inferences, Result),
+    (   Result == inference_limit_exceeded
+    ->  format(string(Message), "the world's fluents did not answer within the inference budget of ~d (does an axiom loop?)",
+               [Inferences]),
+        throw(error(golem_error(budget, Message), _))
+    ;   Atoms = Atoms0
+    ).
 
 %!  golem_native_problem(+Module, -Problem) is semidet.
 %

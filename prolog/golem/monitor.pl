@@ -126,8 +126,8 @@ exogenous_occurrence(Exo, S, Occurrence, Ctx) :-
 %   The monitor's outcome (as monitor_exogenous/6) once the exogenous
 %   program's Occurrence in S is known.
 occurrence_outcome(none, Prog, S, Outcome, Witness, Ctx) :-
-    (   has_search_block(Prog, Ctx),            % a step of another branch may have broken a block
-        guards(Prog, S, Guards, Ctx),
+    (   guards(Prog, S, Guards, Ctx),
+        Guards = blocks(_),                     % a step of another branch may have broken a block
         guarded_outcome(Guards, Prog, S, S, Outcome0, Witness0, Ctx),
         Outcome0 \= irrelevant(_)
     ->  Outcome = Outcome0,
