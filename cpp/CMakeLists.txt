@@ -56,7 +56,13 @@ add_library(golem_internal INTERFACE)
 target_include_directories(golem_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(golem_internal INTERFACE golem swipl::libswipl nlohmann_json::nlohmann_json)
 
-add_executable(golem-cli cli/main.cpp cli/commands.cpp cli/interrupt.cpp cli/serve.cpp)
+# The report page is compiled in, so that golem report needs no files at run time.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_page.html GOLEM_REPORT_PAGE)
+configure_file(cli/report_page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report_page.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS cli/report_page.html)
+add_executable(golem-cli cli/main.cpp cli/commands.cpp cli/interrupt.cpp cli/serve.cpp cli/trace_file.cpp
+                         cli/report.cpp)
+target_include_directories(golem-cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(golem-cli PROPERTIES OUTPUT_NAME golem)
 target_link_libraries(golem-cli PRIVATE golem::golem golem_internal CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 golem_strict_warnings(golem-cli)

@@ -27,6 +27,7 @@ add_executable(golem_tests
   test_queue_exogenous.cpp
   test_recovery_differential.cpp
   test_replay.cpp
+  test_report.cpp
   test_runaways.cpp
   test_recovery_search.cpp
   test_random_adversary.cpp
@@ -88,3 +89,11 @@ add_test(NAME serve_from_a_python_client
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.py $<TARGET_FILE:golem-cli>)
 add_test(NAME example_06_python_client
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/06_python_client/client.py $<TARGET_FILE:golem-cli>)
+
+# The run report in headless Chromium (skipped, saying so, where it is
+# missing); it leaves its screenshot in the build tree (docs/report.png is
+# one such screenshot).
+add_test(NAME report_in_a_browser
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py $<TARGET_FILE:golem-cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/report.png)
+set_tests_properties(report_in_a_browser PROPERTIES SKIP_RETURN_CODE 77)

@@ -88,3 +88,28 @@ TEST_CASE("a trace whose start event names an unknown mode or evaluator is refus
         CHECK(r.out.find(std::string(from).substr(1, std::string(from).find('"', 1) - 1)) != std::string::npos);
     }
 }
+
+TEST_CASE("replay --domain replays a recorded run against an edited copy of its domain", "[replay]") {
+    const std::string trace = work_file("replay-domain.jsonl");
+    golem_test::run_command(std::string(GOLEM_CLI) + " run " + kBlocks + " --exo " +
+                            golem_test::source_path("domains/blocks/paper-5.2.exo") + " --trace jsonl --world > " +
+                            trace);
+    std::ifstream in(kBlocks);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string copy = work_file("blocks-copy.pl");
+    std::ofstream(copy) << text.str() << "\n% an edit that changes nothing the run reads\nunused_fact(1).\n";
+    const auto same = golem_test::cli("replay " + trace + " --domain " + copy, true);
+    CHECK(same.status == 0);
+    CHECK_THAT(same.out, Catch::Contains("all the same"));
+
+    // an edit that the run notices: the block f is gone
+    std::string edited = text.str();
+    REQUIRE(edited.find("block(f).") != std::string::npos);
+    edited.replace(edited.find("block(f)."), 9, "");
+    std::ofstream(copy) << edited;
+    const auto differs = golem_test::cli("replay " + trace + " --domain " + copy, true);
+    CHECK(differs.status == 1);
+    CHECK_THAT(differs.out, Catch::Contains("the world at the start differs"));
+    CHECK(golem_test::cli("replay " + trace + " --domain /no/such/domain.pl", true).status == 2);
+}

@@ -16,6 +16,7 @@
 #include "options.hpp"
 #include "input_files.hpp"
 #include "options_json.hpp"
+#include "trace_file.hpp"
 
 namespace golem_cli {
 
@@ -217,49 +218,15 @@ RecordedRun recorded_run(const json& start, const std::string& where) {
 }  // namespace
 
 int replay(const RunOptions& r) {
-    if (const auto problem = golem::detail::input_file_problem(r.trace_file))
-        throw golem::Error(r.trace_file + ": the trace " + *problem);
-    std::ifstream in(r.trace_file);
-    if (!in) throw golem::Error(r.trace_file + ": cannot read the trace");
+    const RecordedTrace trace = read_trace(r.trace_file);
+    const json& start = trace.start;
     std::vector<std::string> recorded;  // every event but the start
     std::vector<std::string> exogenous;
     std::map<std::size_t, std::string> failures;  // step number -> why its action failed
-    json start;
-    std::string line;
-    std::size_t number = 0;
-    std::size_t start_line = 0;
-    for (;;) {
-        const golem::detail::LineRead read = golem::detail::read_bounded_line(in, line);
-        if (read == golem::detail::LineRead::End) break;
-        ++number;
-        const std::string where = r.trace_file + ":" + std::to_string(number);
-        if (read == golem::detail::LineRead::TooLong)
-            throw golem::Error(where + ": the line is longer than " +
-                               std::to_string(golem::detail::kMaxLineBytes >> 20) + " MiB");
-        if (line.empty()) continue;
-        if (golem::detail::json_too_deep(line))
-            throw golem::Error(where + ": the event nests deeper than " +
-                               std::to_string(golem::detail::kMaxJsonNesting) + " levels");
-        json event;
-        try {
-            event = json::parse(line);
-        } catch (const json::exception& e) {
-            // a run killed mid-write leaves a partial last line
-            if (in.peek() == EOF) break;
-            throw golem::Error(where + ": not a JSON event: " + e.what());
-        }
-        if (!event.is_object()) throw golem::Error(where + ": not a JSON event (an object)");
-        const auto kind_field = event.find("event");
-        if (kind_field == event.end() || !kind_field->is_string())
-            throw golem::Error(where + ": the event has no \"event\" field naming its kind");
-        const std::string kind = kind_field->get<std::string>();
-        if (kind == "start") {
-            start = event;
-            start_line = number;
-            continue;
-        }
-        if (start.is_null())
-            throw golem::Error(r.trace_file + ":" + std::to_string(number) + ": events before the start event");
+    for (std::size_t i = 0; i < trace.events.size(); ++i) {
+        const json& event = trace.events[i];
+        const std::string& where = trace.where[i];
+        const std::string kind = event["event"].get<std::string>();
         if (kind == "exogenous") {
             const auto program = event.find("program");
             if (program == event.end() || !program->is_string())
@@ -275,10 +242,11 @@ int replay(const RunOptions& r) {
         }
         recorded.push_back(event.dump());
     }
-    if (start.is_null()) throw golem::Error(r.trace_file + ": no start event");
 
-    const RecordedRun run = recorded_run(start, r.trace_file + ":" + std::to_string(start_line));
-    const golem::Domain domain = golem::Domain::load(run.domain, golem::LoadOptions{r.trusted_domain});
+    const RecordedRun run = recorded_run(start, trace.start_where);
+    // --domain: the recorded run against another copy of its domain (did an edit keep the run?)
+    const golem::Domain domain =
+        golem::Domain::load(r.domain.empty() ? run.domain : r.domain, golem::LoadOptions{r.trusted_domain});
     std::vector<golem::Program> programs;
     for (const auto& text : exogenous) programs.push_back(golem::Program::parse_exogenous(domain, text));
     golem::Monitor monitor(program_of(domain, std::optional<std::string>(run.program)), run.options);
@@ -299,9 +267,17 @@ int replay(const RunOptions& r) {
 
     std::istringstream replayed_lines(out.str());
     std::size_t compared = 0;
+    std::string line;
     while (std::getline(replayed_lines, line)) {
         const json event = json::parse(line);
-        if (event.value("event", "") == "start") continue;
+        if (event.value("event", "") == "start") {
+            if (start.contains("world") && event["world"] != start["world"]) {
+                std::cout << "the world at the start differs\n  recorded: " << start["world"].dump()
+                          << "\n  replayed: " << event["world"].dump() << '\n';
+                return kNotCompleted;
+            }
+            continue;
+        }
         if (compared == recorded.size()) break;  // the recording was cut short
         if (event.dump() != recorded[compared]) {
             std::cout << "event " << compared + 1 << " differs\n  recorded: " << recorded[compared]

@@ -13,6 +13,7 @@
 #include "golem/golem.hpp"
 #include "interrupt.hpp"
 #include "options.hpp"
+#include "report.hpp"
 #include "serve.hpp"
 
 namespace {
@@ -143,6 +144,15 @@ int main(int argc, char** argv) {
     replay_command->add_option("TRACE", o.trace_file, "A trace written by golem run --trace jsonl")->required();
     replay_command->add_flag("--trusted-domain", o.trusted_domain,
                              "Load the trace's domain as a trusted one (see golem run --help)");
+    replay_command->add_option("--domain", o.domain,
+                               "Replay against this domain file instead of the recorded one (an edited copy)");
+
+    golem_cli::ReportOptions report_options;
+    CLI::App* report_command = app.add_subcommand(
+        "report", "Write a recorded run (golem run --trace jsonl --world) as one HTML page to step through");
+    report_command->add_option("TRACE", report_options.trace_file, "A trace written with --trace jsonl --world")
+        ->required();
+    report_command->add_option("-o,--output", report_options.output, "The page to write (default: TRACE as .html)");
 
     golem_cli::ServeOptions serve_options;
     CLI::App* serve_command = app.add_subcommand(
@@ -170,6 +180,7 @@ int main(int argc, char** argv) {
         if (*run_command) return golem_cli::run(o);
         if (*replay_command) return golem_cli::replay(o);
         if (*serve_command) return golem_cli::serve(serve_options);
+        if (*report_command) return golem_cli::report(report_options);
         return golem_cli::check(o);
     } catch (const golem::Error& e) {
         std::cerr << "golem: error: " << e.what() << '\n';

@@ -353,16 +353,23 @@ private:
 /// Serves clients on a Unix domain socket, one at a time: a second
 /// client is told so and closed.
 int serve_socket(const std::string& path) {
-    if (path.size() >= sizeof(sockaddr_un{}.sun_path)) throw golem::Error(path + ": the socket path is too long");
+    // The socket is bound and listening under a temporary name and then
+    // renamed, so that PATH exists only once a client can connect: a client
+    // that waits for the file and connects is never refused.
+    const std::string listening_path = path + "." + std::to_string(::getpid()) + ".new";
+    if (listening_path.size() >= sizeof(sockaddr_un{}.sun_path))
+        throw golem::Error(path + ": the socket path is too long");
     const int listener = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
     if (listener < 0) throw golem::Error(std::string("cannot make a socket: ") + std::strerror(errno));
     sockaddr_un address{};
     address.sun_family = AF_UNIX;
-    std::strncpy(address.sun_path, path.c_str(), sizeof address.sun_path - 1);
-    ::unlink(path.c_str());
-    if (::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(listener, 4) != 0) {
+    std::strncpy(address.sun_path, listening_path.c_str(), sizeof address.sun_path - 1);
+    ::unlink(listening_path.c_str());
+    if (::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(listener, 4) != 0 ||
+        ::rename(listening_path.c_str(), path.c_str()) != 0) {
         const std::string why = std::strerror(errno);
         ::close(listener);
+        ::unlink(listening_path.c_str());
         throw golem::Error(path + ": cannot listen on the socket (" + why + ")");
     }
     std::cerr << "golem serve: listening on " << path << std::endl;

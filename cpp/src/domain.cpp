@@ -102,4 +102,9 @@ std::optional<Program> Domain::default_program() const {
     return Program::from_term(*this, detail::record(fetch.out()), ProgramRole::Robot);
 }
 
+std::vector<std::string> Domain::drawings() const {
+    const detail::Call fetch("golem_drawings", {detail::In::atom(data_->module)});
+    return detail::writeqs(fetch.out());
+}
+
 }  // namespace golem

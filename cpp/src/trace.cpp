@@ -163,6 +163,7 @@ void JsonlTrace::on_start(const Monitor& monitor) {
     if (world_) {
         last_world_ = monitor.situation().world();
         event["world"] = last_world_;
+        event["drawings"] = monitor.domain().drawings();
     }
     emit(out_, event);
 }

@@ -56,6 +56,10 @@ fluent(on(_, _)).
 fluent(ontable(_)).
 fluent(clear(_)).
 
+% How golem report draws a world: as towers, X on Y for each on(X, Y),
+% on the table for each ontable(X), as the paper's figures do.
+drawing(towers(on, ontable)).
+
 % Initially every block is on the table and clear, and nothing is on
 % anything: on/3 has no clause for s0.
 

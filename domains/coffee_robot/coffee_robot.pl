@@ -66,6 +66,9 @@ fluent(request(_)).
 fluent(battery_low).
 fluent(door_open(_)).
 
+% golem report draws the robot in the place where it is.
+drawing(places(at)).
+
 at(dock, s0).
 at(P, do(A, S)) :-
     A = go(P)

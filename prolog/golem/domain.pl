@@ -23,6 +23,7 @@
 
 :- use_module(syntax).
 :- use_module(programs).
+:- use_module(declarations, [declaration/3]).
 :- use_module(observation).
 :- use_module(native, [native_clause/3]).
 :- use_module(symmetry, [static_classes/2]).
@@ -368,11 +369,8 @@ note_history_dependence(Module) :-
     ;   true
     ).
 
-optional_declaration(exogenous_action, 1).
-optional_declaration(fluent, 1).
-optional_declaration(defined_fluent, 1).
-optional_declaration(proc, 2).
-optional_declaration(default_program, 1).
+optional_declaration(Name, Arity) :-
+    declaration(Name/Arity, optional, _).
 
 %!  check_domain(+File, +Module) is det.
 check_domain(File, Module) :-
@@ -400,7 +398,9 @@ check_domain(File, Module) :-
     forall(clause(Module:proc(Head, Body), true, Ref),
            check_procedure(Module, Head, Body, Ref)),
     forall(clause(Module:default_program(Prog), true, Ref),
-           check_default_program(Module, Prog, Ref)).
+           check_default_program(Module, Prog, Ref)),
+    forall(clause(Module:drawing(Drawing), Body, Ref),
+           check_drawing(Module, Drawing, Body, Ref)).
 
 %   Module:Goal has a solution, found within a budget: a declaration that
 %   loops is a load error naming it, not a check that never ends.
@@ -492,6 +492,35 @@ check_default_program(Module, Prog, Ref) :-
               format(string(Msg), "default_program: ~w", [Why]),
               load_error(File, Line, Msg)
           )).
+
+%   A drawing names the domain's primitive fluents that the run report
+%   draws as a picture (docs/design.md, "How a run is drawn").
+check_drawing(Module, Drawing, Body, Ref) :-
+    (   Body == true,
+        drawing_fluents(Drawing, Needed),
+        forall(member(Name/Arity, Needed),
+               ( functor(Pattern, Name, Arity), declared_fluent(Module, fluent, Pattern) ))
+    ->  true
+    ;   clause_location(Ref, File, Line),
+        (   Body \== true
+        ->  Msg = "drawing/1 is declared by facts, not rules"
+        ;   drawing_fluents(Drawing, Needed)
+        ->  format(string(Msg), "drawing ~q: ~q must be declared primitive fluents (fluent/1)", [Drawing, Needed])
+        ;   format(string(Msg), "~q is not a drawing: towers(On, Base) or places(At) (docs/design.md, \"How a run is drawn\")",
+                   [Drawing])
+        ),
+        load_error(File, Line, Msg)
+    ).
+
+%   The fluents a drawing reads: towers(On, Base) stacks X on Y for each
+%   On(X, Y) and stands X on the table for each Base(X); places(At) puts
+%   each thing T in place P for each At(T, P), or the agent in P for each
+%   At(P).
+drawing_fluents(towers(On, Base), [On/2, Base/1]) :-
+    atom(On), atom(Base).
+drawing_fluents(places(At), [At/Arity]) :-
+    atom(At),
+    between(1, 2, Arity).
 
 clause_location(Ref, File, Line) :-
     (   clause_property(Ref, file(File)),

@@ -19,6 +19,7 @@
             golem_read_program/4,     % +Text, +Module, +Role, -Prog
             golem_check_program/3,    % +Prog, +Module, +Role
             golem_default_program/2,  % +Module, -Prog
+            golem_drawings/2,         % +Module, -Drawings
             golem_make_context/2,     % +Options, -Ctx
             golem_initial_situation/2,% +Ctx, -S0
             golem_step/5,             % +Prog, +S, +Witness0, +Ctx, -Step
@@ -79,6 +80,13 @@ golem_check_program(Prog, Module, Role) :-
 %!  golem_default_program(+Module, -Prog) is semidet.
 golem_default_program(Module, Prog) :-
     once(Module:default_program(Prog)).
+
+%!  golem_drawings(+Module, -Drawings) is det.
+%
+%   How the run report draws the domain's world (drawing/1, checked when
+%   the domain was loaded), in declaration order.
+golem_drawings(Module, Drawings) :-
+    findall(Drawing, Module:drawing(Drawing), Drawings).
 
 golem_make_context(Options, Ctx) :-
     golem_context(Options, Ctx).

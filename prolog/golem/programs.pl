@@ -24,6 +24,7 @@
           ]).
 
 :- use_module(syntax).
+:- use_module(declarations, [declaration/2]).
 :- use_module(conditions).
 :- use_module(constructs).
 :- use_module(input_limits).
@@ -391,17 +392,6 @@ domain_predicate(Domain, Atom) :-
     \+ predicate_property(Domain:Head, imported_from(_)),
     \+ predicate_property(Domain:Head, built_in),
     predicate_property(Domain:Head, implementation_module(Domain)).
-
-%!  declaration(?Name, ?Arity) is nondet.
-%
-%   The predicates by which a domain file declares itself to golem.
-declaration(primitive_action, 1).
-declaration(exogenous_action, 1).
-declaration(poss, 2).
-declaration(fluent, 1).
-declaration(defined_fluent, 1).
-declaration(proc, 2).
-declaration(default_program, 1).
 
 %!  program_writeq(+Prog, -String) is det.
 %

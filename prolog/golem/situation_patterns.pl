@@ -36,6 +36,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(clause_goals).
+:- use_module(declarations, [declaration/3]).
 
 %!  situation_do(?S, ?A, ?S0) is semidet.
 %
@@ -87,8 +88,7 @@ clause_parts(Head, Head, true) :- callable(Head), \+ Head = (_ --> _).
 % Predicates that hold actions, programs or declarations, not situations.
 declaration_head(Head) :-
     functor(Head, Name, Arity),
-    memberchk(Name/Arity, [primitive_action/1, exogenous_action/1, fluent/1, defined_fluent/1,
-                           proc/2, default_program/1]).
+    declaration(Name/Arity, _, no).
 
 conjoin_before(Goal, Body, Body1) :-
     (   Body == true

@@ -25,6 +25,7 @@
 :- use_module(library(pairs)).
 :- use_module(library(assoc)).
 :- use_module(library(ordsets)).
+:- use_module(declarations, [declaration/2]).
 
 %!  static_classes(+Module, -Classes) is det.
 %
@@ -71,9 +72,10 @@ static_fact(Module, Head) :-
     clause(Module:Head, true).
 
 declaration_or_fluent(_, Name, Arity) :-
-    memberchk(Name/Arity, [primitive_action/1, exogenous_action/1, poss/2, fluent/1,
-                           defined_fluent/1, proc/2, default_program/1, undo/3,
-                           '$golem_static_classes'/1]).
+    (   declaration(Name, Arity)
+    ->  true
+    ;   Name/Arity == '$golem_static_classes'/1
+    ).
 declaration_or_fluent(Module, Name, Arity) :-
     Arity > 0,                              % a fluent has its situation argument
     Arity0 is Arity - 1,

@@ -42,6 +42,10 @@ public:
     const std::vector<std::string>& warnings() const noexcept;
     /// The domain's default_program/1, if it declares one.
     std::optional<Program> default_program() const;
+    /// How a run report draws the world: the domain's drawing/1 facts as
+    /// written, such as "towers(on,ontable)" (docs/design.md, "How a run
+    /// is drawn"); empty when it declares none.
+    std::vector<std::string> drawings() const;
     /// Why the native evaluator cannot run this domain (which fluent's
     /// axiom, and why), or nothing when it can.  Such a domain runs with
     /// Evaluator::Regression.
