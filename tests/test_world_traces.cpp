@@ -50,7 +50,19 @@ TEST_CASE("the steps trace numbers the steps, says who acted and what changed", 
 TEST_CASE("a quiet run prints the summary alone (--quiet)", "[trace][world]") {
     const std::string out = paper_run("--quiet");
     CHECK_THAT(out, Catch::StartsWith("completed after 12 steps\n3 disturbances, 2 recoveries"));
-    CHECK(std::count(out.begin(), out.end(), '\n') == 3);
+    CHECK(std::count(out.begin(), out.end(), '\n') == 4);
+    // the last line, by the domain's drawing/1: "rome" stands as the paper's run leaves it, with the
+    // first disturbance's piles (move(n,m1), move(f,n), move(i2,o3)) and i1 on o1 from the second
+    CHECK_THAT(out, Catch::EndsWith("\ntowers, bottom first: a1; r2; o1 i1; o3 i2; m1 n f; e1 m2 o2 r1; s1\n"));
+}
+
+TEST_CASE("a domain drawn as places says what is where at the end", "[trace][world][drawing]") {
+    const auto r = golem_test::cli("run " + golem_test::source_path("domains/coffee_robot/coffee_robot.pl") +
+                                       " --exo " + golem_test::source_path("domains/coffee_robot/coffee_robot.exo") +
+                                       " --max-steps 3 --quiet",
+                                   false);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.out, Catch::EndsWith("\nat: kitchen\n"));  // gone for the coffee that o2 asked for
 }
 
 TEST_CASE("the JSONL trace with --world: the changes add up to the world at the end", "[trace][world][cli]") {

@@ -298,6 +298,10 @@ void StepsTrace::on_end(const Outcome& outcome) {
     for (std::size_t i = 0; i < plans_.size(); ++i)
         out_ << (i == 0 ? ": " : "; ") << joined(texts_of(plans_[i]), " : ");
     out_ << "\nworld at the end: " << joined(outcome.situation.world(), " ") << '\n';
+    // as the domain's drawing/1 shows it (for blocks: the towers)
+    const detail::Call drawn("golem_drawing_texts",
+                             {detail::Access::term(outcome.situation), detail::Access::context(outcome.situation)});
+    detail::for_each_element(drawn.out(), [&](term_t text) { out_ << detail::text_of(text) << '\n'; });
     flush(out_);
 }
 

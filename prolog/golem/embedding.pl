@@ -20,6 +20,7 @@
             golem_check_program/3,    % +Prog, +Module, +Role
             golem_default_program/2,  % +Module, -Prog
             golem_drawings/2,         % +Module, -Drawings
+            golem_drawing_texts/3,    % +S, +Ctx, -Texts
             golem_make_context/2,     % +Options, -Ctx
             golem_initial_situation/2,% +Ctx, -S0
             golem_step/5,             % +Prog, +S, +Witness0, +Ctx, -Step
@@ -87,6 +88,54 @@ golem_default_program(Module, Prog) :-
 %   the domain was loaded), in declaration order.
 golem_drawings(Module, Drawings) :-
     findall(Drawing, Module:drawing(Drawing), Drawings).
+
+%!  golem_drawing_texts(+S, +Ctx, -Texts) is det.
+%
+%   The domain's drawings of the world in S in words, for the readable
+%   trace's summary: towers(On, Base) as its towers, bottom block first;
+%   places(At) as what is where.
+golem_drawing_texts(S, Ctx, Texts) :-
+    ctx_domain(Ctx, D),
+    golem_world_atoms(S, Ctx, World),
+    findall(Text, ( D:drawing(Drawing), drawing_text(Drawing, World, Text) ), Texts).
+
+drawing_text(towers(On, Base), World, Text) :-
+    findall(Tower,
+            ( member(Atom, World),
+              Atom =.. [Base, Bottom],
+              tower_from(Bottom, On, World, [Bottom], Tower) ),
+            Towers),
+    maplist(words, Towers, TowerTexts),
+    atomic_list_concat(TowerTexts, '; ', Joined),
+    format(string(Text), "towers, bottom first: ~w", [Joined]).
+drawing_text(places(At), World, Text) :-
+    findall(Where,
+            ( member(Atom, World),
+              (   Atom =.. [At, Thing, Place]
+              ->  format(string(Where), "~q at ~q", [Thing, Place])
+              ;   Atom =.. [At, Place],
+                  format(string(Where), "~q", [Place])
+              ) ),
+            Wheres),
+    atomic_list_concat(Wheres, ', ', Joined),
+    format(string(Text), "~w: ~w", [At, Joined]).
+
+%   The tower that stands on Bottom, bottom first (Seen, top first, guards
+%   against a world whose stacking goes round in a circle).
+tower_from(Block, On, World, Seen, Tower) :-
+    (   member(Atom, World),
+        Atom =.. [On, Above, Block],
+        \+ memberchk(Above, Seen)
+    ->  tower_from(Above, On, World, [Above|Seen], Tower)
+    ;   reverse(Seen, Tower)
+    ).
+
+words(Terms, Text) :-
+    maplist(quoted_text, Terms, Words),
+    atomic_list_concat(Words, ' ', Text).
+
+quoted_text(Term, Text) :-
+    format(string(Text), "~q", [Term]).
 
 golem_make_context(Options, Ctx) :-
     golem_context(Options, Ctx).
