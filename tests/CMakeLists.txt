@@ -8,6 +8,7 @@ add_executable(golem_tests
   test_book_idioms.cpp
   test_budgets.cpp
   test_build.cpp
+  test_check.cpp
   test_cli.cpp
   test_conditions.cpp
   test_domain_loading.cpp

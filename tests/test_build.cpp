@@ -48,8 +48,9 @@ TEST_CASE("ConGolog's constructs and search can be built", "[build][congolog]") 
 
 TEST_CASE("atoms that need quotes are quoted", "[build]") {
     const auto toy = golem_test::toy();
-    // argument values are not checked when a program is read: the precondition decides
-    CHECK_NOTHROW(b::program(toy, b::action("put", {"Big Box"})));
+    // a ground action must be one the domain declares: 'Big Box' is no item of the toy domain
+    CHECK_THROWS_WITH(b::program(toy, b::action("put", {"Big Box"})),
+                      Catch::Contains("put('Big Box') is not one of the domain's primitive actions"));
     CHECK(b::action("put", {"Big Box"}).text() == "put('Big Box')");
     CHECK(b::action("put", {"it's"}).text() == "put('it\\'s')");
     CHECK(b::atom("count", {-2}).text() == "count(-2)");

@@ -103,11 +103,8 @@ TEST_CASE("replay --domain replays a recorded run against an edited copy of its 
     CHECK(same.status == 0);
     CHECK_THAT(same.out, Catch::Contains("all the same"));
 
-    // an edit that the run notices: the block f is gone
-    std::string edited = text.str();
-    REQUIRE(edited.find("block(f).") != std::string::npos);
-    edited.replace(edited.find("block(f)."), 9, "");
-    std::ofstream(copy) << edited;
+    // an edit that the run notices: one more block on the table
+    std::ofstream(copy) << text.str() << "\n:- discontiguous block/1.\nblock(z).\n";
     const auto differs = golem_test::cli("replay " + trace + " --domain " + copy, true);
     CHECK(differs.status == 1);
     CHECK_THAT(differs.out, Catch::Contains("the world at the start differs"));

@@ -176,9 +176,8 @@ int check(const RunOptions& o) {
     else
         (void)domain.default_program();  // reads and checks the one the domain gives, if any
     if (!o.exo_file.empty()) golem::ScriptedExogenous::from_file(domain, o.exo_file);
-    std::cout << domain.file().string() << ": ok";
-    if (domain.native_problem()) std::cout << " (regression evaluator only)";
-    std::cout << '\n';
+    std::cout << domain.file().string() << ": ok: " << domain.summary() << "; "
+              << (domain.native_problem() ? "regression evaluator only" : "native evaluator") << '\n';
     return kCompleted;
 }
 

@@ -102,6 +102,11 @@ std::optional<Program> Domain::default_program() const {
     return Program::from_term(*this, detail::record(fetch.out()), ProgramRole::Robot);
 }
 
+std::string Domain::summary() const {
+    const detail::Call fetch("golem_domain_summary", {detail::In::atom(data_->module)});
+    return detail::text_of(fetch.out());
+}
+
 std::vector<std::string> Domain::drawings() const {
     const detail::Call fetch("golem_drawings", {detail::In::atom(data_->module)});
     return detail::writeqs(fetch.out());

@@ -11,7 +11,8 @@
 */
 :- module(golem_declarations,
           [ declaration/3,            % ?Name/?Arity, ?Need, ?Situations
-            declaration/2             % ?Name, ?Arity
+            declaration/2,            % ?Name, ?Arity
+            check_inferences/1        % -Limit
           ]).
 
 %!  declaration(?Indicator, ?Need, ?Situations) is nondet.
@@ -33,3 +34,9 @@ declaration(drawing/1, optional, no).
 %!  declaration(?Name, ?Arity) is nondet.
 declaration(Name, Arity) :-
     declaration(Name/Arity, _, _).
+
+%!  check_inferences(-Limit) is det.
+%
+%   The inference budget of one call of a domain's declaration while it
+%   is checked (at load, and for the actions a program names).
+check_inferences(10000000).

@@ -17,13 +17,12 @@
 :- module(golem_domain,
           [ load_domain/3,            % +File, +Module, -Warnings
             load_domain/4,            % +File, +Module, +Options, -Warnings
-            prepare_domain/1,         % +Module
-            check_inferences/1        % -Limit
+            prepare_domain/1          % +Module
           ]).
 
 :- use_module(syntax).
 :- use_module(programs).
-:- use_module(declarations, [declaration/3]).
+:- use_module(declarations, [declaration/3, check_inferences/1]).
 :- use_module(observation).
 :- use_module(native, [native_clause/3]).
 :- use_module(symmetry, [static_classes/2]).
@@ -41,6 +40,7 @@
     trusted/1,                        % trusted(Module): loading without the domain contract's refusals
     collected/4,                      % collected(Kind, File, Line, Text)
     scanned_fluent/3,                 % scanned_fluent(Module, Name, Arity)
+    situation_head/5,                 % situation_head(Module, Name/Arity, initial|successor, File, Line)
     sensing_added/3.                  % sensing_added(Module, Name, Arity)
 
 %!  load_domain(+File, +Module, -Warnings) is det.
@@ -83,6 +83,7 @@ load_domain(File, Module, Options, Warnings) :-
     (   Errors = [error(F, L, T)|More]
     ->  unload_file(Path),
         retractall(scanned_fluent(Module, _, _)),
+        retractall(situation_head(Module, _, _, _, _)),
         length(More, N),
         errors_message(T, N, Message),
         throw(error(golem_error(load(F, L), Message), _))
@@ -91,10 +92,47 @@ load_domain(File, Module, Options, Warnings) :-
     prepare_domain(Module),
     catch(check_domain(Path, Module), E2, (unload_file(Path), throw(E2))),
     findall(W, procedure_cycle_warning(Module, W), CycleWarnings),
-    append(LoadWarnings, CycleWarnings, Warnings),
+    findall(W, undeclared_fluent_warning(Module, W), FluentWarnings),
+    append([LoadWarnings, FluentWarnings, CycleWarnings], Warnings),
     retractall(scanned_fluent(Module, _, _)),
+    retractall(situation_head(Module, _, _, _, _)),
     note_static_classes(Module),
     note_history_dependence(Module).
+
+note_situation_head(Module, Term) :-
+    (   Term = (Head :- _) -> true ; Head = Term ),
+    callable(Head),
+    functor(Head, Name, Arity),
+    Arity > 0,
+    \+ declaration(Name/Arity, _, _),
+    arg(Arity, Head, Last),
+    nonvar(Last),
+    (   Last == s0
+    ->  Kind = initial
+    ;   Last = do(_, _)
+    ->  Kind = successor
+    ),
+    source_location(File, Line),
+    assertz(situation_head(Module, Name/Arity, Kind, File, Line)).
+
+%   A predicate with a clause for s0 and one for do(A, S), but no
+%   fluent/1 or defined_fluent/1 declaration: a fluent whose declaration
+%   was forgotten.  It still means the same under both evaluators (its
+%   clauses read either evaluator's situations), but it is no part of the
+%   world golem traces and draws, and it makes the recovery search tell
+%   worlds apart by their history.
+undeclared_fluent_warning(Module, warning(File, Line, Text)) :-
+    setof(Name/Arity, F^L^situation_head(Module, Name/Arity, successor, F, L), Predicates),
+    member(Name/Arity, Predicates),
+    findall(Line0-File0, situation_head(Module, Name/Arity, initial, File0, Line0), Initials),
+    min_member(Line-File, Initials),
+    Arity0 is Arity - 1,
+    length(Args, Arity0),
+    maplist(=('_'), Args),
+    atomic_list_concat(Args, ', ', Underscores),
+    format(string(Text),
+           "~w/~d has clauses for s0 and do(A, S) but is not declared a fluent: declare fluent(~w(~w)) (undeclared, it is missing from the world that traces and reports show, and recovery must tell worlds apart by their history)",
+           [Name, Arity, Name, Underscores]).
 
 procedure_cycle_warning(Module, warning(File, Line, Text)) :-
     initial_call_cycle(Module, Head, Cycle),
@@ -212,6 +250,14 @@ user:term_expansion(Term, Expanded) :-
         sensing_clauses(Name, Arity, Sensing),
         append([Native|Sensing], [Guarded], Expanded)
     ).
+%   A clause of an undeclared predicate whose last argument is s0 or
+%   do(A, S) is noted (and the next hook rewrites it): with both kinds it
+%   is a fluent that lacks its declaration (undeclared_fluent_warning/2).
+user:term_expansion(Term, _) :-
+    loading_domain(Module),
+    \+ Term = (:- _),
+    note_situation_head(Module, Term),
+    fail.
 %   Every other clause that takes a situation apart reads native
 %   situations too (golem_situation_patterns).
 user:term_expansion(Term, Expanded) :-
@@ -414,11 +460,6 @@ answers(File, Module, Goal) :-
     ;   Result \= raised(_)
     ),
     !.
-
-%!  check_inferences(-Limit) is det.
-%
-%   The inference budget of one call of a domain's declaration.
-check_inferences(10000000).
 
 declared_fluent(Module, fluent, Pattern) :-
     clause(Module:fluent(Pattern), true).

@@ -20,6 +20,7 @@
             golem_check_program/3,    % +Prog, +Module, +Role
             golem_default_program/2,  % +Module, -Prog
             golem_drawings/2,         % +Module, -Drawings
+            golem_domain_summary/2,   % +Module, -Text
             golem_drawing_texts/3,    % +S, +Ctx, -Texts
             golem_make_context/2,     % +Options, -Ctx
             golem_initial_situation/2,% +Ctx, -S0
@@ -55,6 +56,7 @@
 % operators wherever they are printed from.
 :- initialization(forall(golem_operator(P, T, N), op(P, T, user:N))).
 :- use_module(domain).
+:- use_module(declarations, [check_inferences/1]).
 :- use_module(programs).
 :- use_module(evaluator).
 :- use_module(conditions).
@@ -81,6 +83,33 @@ golem_check_program(Prog, Module, Role) :-
 %!  golem_default_program(+Module, -Prog) is semidet.
 golem_default_program(Module, Prog) :-
     once(Module:default_program(Prog)).
+
+%!  golem_domain_summary(+Module, -Text) is det.
+%
+%   What golem check says of a domain that loads: its actions by name and
+%   arity (from the clause heads, without enumerating their instances),
+%   and how many fluents, defined fluents and procedures it declares.
+golem_domain_summary(Module, Text) :-
+    head_schemas(Module, primitive_action, Actions),
+    head_schemas(Module, exogenous_action, Exogenous0),
+    (   Exogenous0 == []
+    ->  Exogenous = "the primitive actions"
+    ;   atomic_list_concat(Exogenous0, ', ', Exogenous)
+    ),
+    atomic_list_concat(Actions, ', ', ActionText),
+    aggregate_all(count, clause(Module:fluent(_), true), Fluents),
+    aggregate_all(count, clause(Module:defined_fluent(_), true), Defined),
+    aggregate_all(count, clause(Module:proc(_, _), true), Procedures),
+    format(string(Text), "actions ~w; exogenous ~w; ~d fluents, ~d defined; ~d procedures",
+           [ActionText, Exogenous, Fluents, Defined, Procedures]).
+
+head_schemas(Module, Declaration, Schemas) :-
+    Head =.. [Declaration, Action],
+    findall(Schema,
+            ( clause(Module:Head, _), callable(Action), functor(Action, Name, Arity),
+              format(atom(Schema), "~w/~d", [Name, Arity]) ),
+            Schemas0),
+    list_to_set(Schemas0, Schemas).
 
 %!  golem_drawings(+Module, -Drawings) is det.
 %
@@ -235,7 +264,7 @@ golem_failure_occurrence(Exo, S, Ctx, Occurrence) :-
 %
 %   The names and arities (Name-Arity pairs, sorted) of the domain's
 %   primitive actions, for checking that each has a handler.  Found
-%   within the check budget of declarations (golem_domain).
+%   within the check budget of declarations (golem_declarations).
 golem_action_names(Module, NameArities) :-
     check_inferences(Limit),
     call_with_inference_limit(

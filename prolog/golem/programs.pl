@@ -24,7 +24,7 @@
           ]).
 
 :- use_module(syntax).
-:- use_module(declarations, [declaration/2]).
+:- use_module(declarations, [declaration/2, check_inferences/1]).
 :- use_module(conditions).
 :- use_module(constructs).
 :- use_module(input_limits).
@@ -48,8 +48,25 @@ read_program_text(Text, Domain, Role, Prog) :-
     ;   true
     ),
     with_full_stop(String, Clause),
-    read_single_term(Clause, Domain, Prog),
+    read_single_term(Clause, Domain, Prog, Names),
+    (   Role == exogenous
+    ->  check_exogenous_ground(Prog, Names)
+    ;   true
+    ),
     check_program(Prog, Domain, Role).
+
+%   An exogenous program says what the world did: a variable in it would
+%   be run as the first value that fits, which is not what happened.
+check_exogenous_ground(Prog, Names) :-
+    (   member(Name = Var, Names),
+        var(Var)
+    ->  format(string(Msg), "the exogenous program has the variable ~w: it says what the world did, so name the objects (a line such as close_door(o2))",
+               [Name]),
+        golem_throw(program, Msg)
+    ;   term_variables(Prog, [_|_])
+    ->  golem_throw(program, "the exogenous program has an anonymous variable _: it says what the world did, so name the objects")
+    ;   true
+    ).
 
 %!  read_condition_text(+Text, +Domain, -Cond) is det.
 %
@@ -58,7 +75,7 @@ read_condition_text(Text, Domain, Cond) :-
     text_to_string(Text, String0),
     trimmed(String0, String),
     with_full_stop(String, Clause),
-    read_single_term(Clause, Domain, Cond),
+    read_single_term(Clause, Domain, Cond, _),
     check_condition(Cond, Domain).
 
 trimmed(String0, String) :-
@@ -71,14 +88,14 @@ with_full_stop(String, Clause) :-
     ;   string_concat(String, "\n.", Clause)     % on a line of its own: after a % comment too
     ).
 
-read_single_term(Clause, Domain, Term) :-
+read_single_term(Clause, Domain, Term, Names) :-
     (   text_nesting_problem(Clause, Nesting)
     ->  golem_throw(syntax, Nesting)
     ;   true
     ),
     setup_call_cleanup(
         open_string(Clause, Stream),
-        catch(( read_term(Stream, Term, [module(Domain), syntax_errors(error)]),
+        catch(( read_term(Stream, Term, [module(Domain), syntax_errors(error), variable_names(Names)]),
                 read_term(Stream, Next, [module(Domain), syntax_errors(error)])
               ),
               error(syntax_error(What), Where),
@@ -134,8 +151,8 @@ check_program(Prog, Domain, Role, Names) :-
     program_construct(Prog),
     !,
     check_construct(Prog, Domain, Role, Names).
-check_program(Prog, Domain, Role, _) :-
-    check_call_or_action(Prog, Domain, Role).
+check_program(Prog, Domain, Role, Names) :-
+    check_call_or_action(Prog, Domain, Role, Names).
 
 %   Each argument as the construct table (golem_constructs) says: a
 %   program, a condition, or a binder whose name the arguments after it
@@ -179,7 +196,7 @@ check_binder(Construct, V) :-
         golem_throw(program, Msg)
     ).
 
-check_call_or_action(Prog, Domain, Role) :-
+check_call_or_action(Prog, Domain, Role, Names) :-
     (   \+ callable(Prog)
     ->  format(string(Msg), "~q is not a program", [Prog]),
         golem_throw(program, Msg)
@@ -187,10 +204,33 @@ check_call_or_action(Prog, Domain, Role) :-
     ->  check_sensed_action(Prog, Domain)
     ;   Role == robot, is_procedure(Domain, Prog)
     ->  true
-    ;   domain_action(Domain, Role, Prog)
+    ;   declared_action(Prog, Domain, Role, Names)
     ->  true
     ;   unknown_action_message(Prog, Domain, Role, Msg),
         golem_throw(program, Msg)
+    ).
+
+%   Prog is an instance of one of the domain's actions for Role, for some
+%   values of its variables and of the names the binders around it
+%   introduce (pi(b1, ... move(b1, b0))), binding nothing: a procedure's
+%   parameters stay open.
+declared_action(Prog, Domain, Role, Names) :-
+    (   sub_term(Sub, Prog),
+        member(Name, Names),
+        Sub == Name
+    ->  Prog =.. [Functor|Args],
+        maplist(unbound_if_named(Names), Args, Open),
+        Pattern =.. [Functor|Open]
+    ;   Pattern = Prog
+    ),
+    \+ \+ domain_action(Domain, Role, Pattern).
+
+unbound_if_named(Names, Arg, Open) :-
+    (   sub_term(Sub, Arg),
+        member(Name, Names),
+        Sub == Name
+    ->  true                                    % Open stays unbound
+    ;   Open = Arg
     ).
 
 %   sensed(Atom, Value) (footnote 7): Atom a ground atom of a primitive
@@ -212,7 +252,15 @@ check_sensed_action(sensed(Atom, Value), Domain) :-
 unknown_action_message(Prog, Domain, Role, Msg) :-
     functor(Prog, Name, Arity),
     role_noun(Role, Noun),
-    (   similar_arity(Domain, Role, Name, Arity, Known)
+    role_actions(Role, Domain, _:Declaration),
+    (   notation_hint(Prog, Hint)
+    ->  format(string(Msg), "~q is not a program: ~w", [Prog, Hint])
+    ;   functor(Pattern, Name, Arity),
+        \+ \+ domain_action(Domain, Role, Pattern)
+    ->  role_actions_noun(Role, Actions),
+        format(string(Msg), "~q is not one of the domain's ~w: ~w(~q) does not hold (~w/~d is declared, for other arguments)",
+               [Prog, Actions, Declaration, Prog, Name, Arity])
+    ;   similar_arity(Domain, Role, Name, Arity, Known)
     ->  format(string(Msg), "~w ~q has the wrong number of arguments (~d); the domain declares ~w",
                [Noun, Name, Arity, Known])
     ;   Role == robot
@@ -224,6 +272,24 @@ unknown_action_message(Prog, Domain, Role, Msg) :-
 
 role_noun(robot, "action or procedure").
 role_noun(exogenous, "exogenous action").
+
+role_actions_noun(robot, "primitive actions").
+role_actions_noun(exogenous, "exogenous actions").
+
+%!  notation_hint(+Term, -Hint) is semidet.
+%
+%   What to write instead of another notation for a program or condition
+%   (Prolog's, or Reiter's book's).
+notation_hint((_, _), "golem writes a sequence as P1 : P2, as the paper's listing does (',' is no construct)").
+notation_hint((_ ; _), "golem writes a sequence as P1 : P2 and a choice as P1 | P2 (';' is no construct)").
+notation_hint((_ -> _), "golem writes a conditional as if(C, P1, P2)").
+notation_hint(?(_, _), "a test has one condition: write a conjunction as ?(C1 & C2)").
+
+%!  condition_hint(+Atom, -Hint) is semidet.
+condition_hint(\+ _, "write negation as neg(C)").
+condition_hint(not(_), "write negation as neg(C)").
+condition_hint((_, _), "write conjunction as C1 & C2").
+condition_hint((_ ; _), "write disjunction as C1 v C2").
 
 similar_arity(Domain, Role, Name, Arity, Known) :-
     findall(Spec,
@@ -250,16 +316,23 @@ is_procedure(Domain, Call) :-
 %
 %   Action is a primitive action (Role robot) or an exogenous action
 %   (Role exogenous) of Domain.  A ground Action is accepted when the
-%   domain declares an action of its name and arity.  Exogenous actions
-%   default to the primitive actions when the domain declares none.
+%   declaration holds of it (close_door(o9) is refused where o9 is no
+%   office); one that does not answer within the check budget is taken as
+%   holding.  Exogenous actions default to the primitive actions when the
+%   domain declares none.
 domain_action(Domain, Role, Action) :-
     role_actions(Role, Domain, Generator),
     (   ground(Action)
-    ->  functor(Action, Name, Arity),
-        functor(Pattern, Name, Arity),
-        \+ \+ call(Generator, Pattern)
+    ->  declared_instance(Generator, Action)
     ;   call(Generator, Action)
     ).
+
+%   The declaration holds of the ground Action; one that does not answer
+%   within the check budget is taken as holding (it is the domain's to
+%   say, and a run asks Poss anyway).
+declared_instance(Generator, Action) :-
+    check_inferences(Limit),
+    call_with_inference_limit(\+ \+ call(Generator, Action), Limit, _).
 
 role_actions(robot, Domain, Domain:primitive_action).
 role_actions(exogenous, Domain, Generator) :-
@@ -334,6 +407,9 @@ check_condition_atom(Atom, Domain) :-
     ->  true
     ;   domain_predicate(Domain, Atom)
     ->  true
+    ;   condition_hint(Atom, Hint)
+    ->  format(string(Msg), "~q is not a condition: ~w", [Atom, Hint]),
+        golem_throw(program, Msg)
     ;   functor(Atom, Name, Arity),
         format(string(Msg), "unknown condition ~q: ~w/~d is not a fluent or a predicate of the domain",
                [Atom, Name, Arity]),

@@ -42,6 +42,9 @@ public:
     const std::vector<std::string>& warnings() const noexcept;
     /// The domain's default_program/1, if it declares one.
     std::optional<Program> default_program() const;
+    /// What the domain declares, in one line: its actions by name and
+    /// arity, its exogenous actions, how many fluents and procedures.
+    std::string summary() const;
     /// How a run report draws the world: the domain's drawing/1 facts as
     /// written, such as "towers(on,ontable)" (docs/design.md, "How a run
     /// is drawn"); empty when it declares none.
