@@ -2,6 +2,8 @@
 // precondition atom or the test that fails (prolog/golem/explanation.pl).
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "support/prolog_test.hpp"
@@ -39,4 +41,28 @@ TEST_CASE("unrecoverable says what the program can no longer do, and why", "[dia
     CHECK_THAT(out, Catch::Contains("Unrecoverable: after the exogenous program lock(hall,o4):lock(o3,o4) the program "
                                     "can no longer terminate (go(o4) is not possible: locked_between(o3,o4) holds), "
                                     "and no recovery plan of at most 3 actions repairs it.\n"));
+}
+
+TEST_CASE("a refused disturbance shows a disjunctive precondition without situations", "[diagnoses]") {
+    // the mail robot's drop(X), made possible also in o1 for any letter
+    std::ifstream in(golem_test::source_path("tests/domains/mail/mail_delivery.pl"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string domain = text.str();
+    const std::string axiom = "poss(drop(X), S) :- carrying(X, S).";
+    REQUIRE(domain.find(axiom) != std::string::npos);
+    domain.replace(domain.find(axiom), axiom.size(), "poss(drop(X), S) :- carrying(X, S) ; robot_at(o1, S), letter(X).");
+    const std::string file = std::string(GOLEM_TEST_WORK_DIR) + "/mail_disjunctive_poss.pl";
+    std::ofstream(file) << domain;
+    std::ofstream(std::string(GOLEM_TEST_WORK_DIR) + "/mail-drop.exo") << "drop(l2)\n";
+    for (const char* evaluator : {"native", "regression"}) {
+        INFO(evaluator);
+        const auto r = golem_test::cli("run " + file + " --exo " + GOLEM_TEST_WORK_DIR + "/mail-drop.exo --evaluator " +
+                                           evaluator,
+                                       false);
+        CHECK(r.status == 0);
+        CHECK_THAT(r.out, Catch::Contains("Refused: drop(l2) is not possible: carrying(l2);robot_at(o1),letter(l2) "
+                                          "fails; the model is left as it was.\n"));
+        CHECK_THAT(r.out, !Catch::Contains("golem_sit"));
+    }
 }

@@ -23,3 +23,26 @@ TEST_CASE("the prompt reads one exogenous program per line and refuses bad ones"
     CHECK(shown.find("Refused: unknown exogenous action: teleport(f)") != std::string::npos);
     CHECK(prompt.shows_input());
 }
+
+TEST_CASE("a program that could not have happened is asked for again, and the prompt says why", "[interactive]") {
+    const auto blocks = golem_test::blocks();
+    // moveToTable(f): f is on the table already (every block is, in s0)
+    std::istringstream in("moveToTable(f)\nmove(f,e1)\n");
+    std::ostringstream out;
+    golem::InteractiveExogenous prompt(in, out);
+    golem::Monitor probe(golem::Program::parse(blocks, "nil"));
+    CHECK_TERM(blocks, prompt.next(blocks, probe.situation(), 1).to_string(), "move(f,e1)");
+    const std::string shown = out.str();
+    CHECK_THAT(shown, Catch::Contains("Refused: moveToTable(f) is not possible: ontable(f) holds; the model is left "
+                                      "as it was. What did happen?\n>Enter: an exogenous program"));
+}
+
+TEST_CASE("why_impossible says why an exogenous program cannot happen, and nothing when it can", "[interactive]") {
+    const auto blocks = golem_test::blocks();
+    golem::Monitor probe(golem::Program::parse(blocks, "nil"));
+    const auto s0 = probe.situation();
+    CHECK_FALSE(s0.why_impossible(golem::Program::parse_exogenous(blocks, "move(f,e1) : move(n,f)")));
+    const auto why = s0.why_impossible(golem::Program::parse_exogenous(blocks, "move(f,e1) : move(e1,n)"));
+    REQUIRE(why);
+    CHECK(*why == "move(e1,n) is not possible: clear(e1) does not hold");  // f is on e1 by then
+}

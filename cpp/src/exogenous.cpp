@@ -149,7 +149,7 @@ void QueueExogenous::interrupt() {
     pending_->changed.notify_all();
 }
 
-Program InteractiveExogenous::next(const Domain& domain, const Situation&, std::size_t) {
+Program InteractiveExogenous::next(const Domain& domain, const Situation& situation, std::size_t) {
     for (;;) {
         out_ << ">Enter: an exogenous program or noOp if none occurs." << std::endl;
         std::string line;
@@ -164,7 +164,13 @@ Program InteractiveExogenous::next(const Domain& domain, const Situation&, std::
         const std::string text = trimmed(line);
         if (text.empty()) continue;
         try {
-            return Program::parse_exogenous(domain, text);
+            Program program = Program::parse_exogenous(domain, text);
+            // a program that could not have happened here is asked for again, as a bad line is
+            if (const auto why = situation.why_impossible(program)) {
+                out_ << "Refused: " << *why << "; the model is left as it was. What did happen?" << std::endl;
+                continue;
+            }
+            return program;
         } catch (const ExogenousError& e) {
             out_ << "Refused: " << e.what() << std::endl;
         }

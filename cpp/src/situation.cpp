@@ -57,6 +57,12 @@ std::vector<Term> Situation::possible_actions(Actor actor) const {
     return detail::records(possible.out());
 }
 
+std::optional<std::string> Situation::why_impossible(const Program& exogenous) const {
+    const Call why("golem_exogenous_impossibility", {exogenous.term(), situation_, context_}, 1, Determinism::Semidet);
+    if (!why.succeeded()) return std::nullopt;
+    return detail::text_of(why.out());
+}
+
 std::optional<Situation> Situation::after(const Term& action) const {
     const Call successor("golem_successor", {situation_, action, context_}, 1, Determinism::Semidet);
     if (!successor.succeeded()) return std::nullopt;

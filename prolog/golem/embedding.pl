@@ -39,6 +39,7 @@
             golem_sequence_programs/2,% +Programs, -Prog
             golem_possible_actions/4, % +S, +Role, +Ctx, -Actions
             golem_successor/4,        % +S, +Action, +Ctx, -S1
+            golem_exogenous_impossibility/4, % +Exo, +S, +Ctx, -Why
             golem_primitive_fluents/2,% +Module, -Fluents
             golem_read_atoms/3,       % +Texts, +Module, -Atoms
             golem_discrepancies/5,    % +S, +Sensed, +Observed, +Ctx, -Prog
@@ -245,6 +246,12 @@ explained_block(Prog, S, Ctx, Why) :-
 %   situation the disturbance led to.
 golem_exogenous_occurrence(Exo, S, Ctx, Occurrence) :-
     exogenous_occurrence(Exo, S, Occurrence, Ctx).
+
+%!  golem_exogenous_impossibility(+Exo, +S, +Ctx, -Why) is semidet.
+%
+%   Exo could not have happened in S, because of Why (a string).
+golem_exogenous_impossibility(Exo, S, Ctx, Why) :-
+    exogenous_occurrence(Exo, S, impossible(Why), Ctx).
 
 %!  golem_failure_occurrence(+Exo, +S, +Ctx, -Occurrence) is det.
 %

@@ -24,6 +24,7 @@
 :- use_module(constructs, [straight_line/2, program_construct/1]).
 :- use_module(conditions, [holds/3]).
 :- use_module(library(lists)).
+:- use_module(library(apply)).
 
 %!  impossibility(+Exo, +S, -Why, +Ctx) is det.
 %
@@ -44,10 +45,12 @@ first_impossible([A|As], S, Why, Ctx) :-
     ;   format(string(Why), "~q is not possible: no precondition axiom (poss/2) allows it", [A])
     ).
 
-%   The first condition of a matching poss/2 clause that fails in S.  A
-%   condition that takes the situation apart otherwise than as its last
-%   argument (a pattern golem rewrote when the domain loaded) is not
-%   shown: its text would show a situation, which differs from run to run.
+%   The first condition of a matching poss/2 clause that fails in S,
+%   its atoms written without their situation argument (a disjunction
+%   too: "carrying(l2);robot_at(o1) fails").  A condition that takes the
+%   situation apart otherwise than as its last argument (a pattern golem
+%   rewrote when the domain loaded) is not shown: its text would show a
+%   situation, which differs from run to run.
 failed_precondition(A, S, Ctx, Failed) :-
     ctx_domain(Ctx, D),
     clause(D:poss(A, S), Body),
@@ -68,14 +71,33 @@ first_failing(G, _, D, G) :-
     \+ call(D:G).
 
 shown_without_situation(Goal, S) :-
-    (   Goal = (\+ G) -> true ; Goal = not(G) -> true ; G = Goal ),
-    \+ G = _:_,
-    (   situation_free(G, S, _, Atom)
-    ->  Shown = Atom
-    ;   Shown = G
-    ),
+    goal_without_situation(Goal, S, Shown),
+    \+ ( sub_term(T, Shown), nonvar(T), T = _:_ ),
     \+ ( sub_term(T, Shown), T == S ),
     \+ ( sub_term(T, Shown), nonvar(T), T = '$golem_sit'(_) ).
+
+%   Goal with each atom whose last argument is S written without it,
+%   through Prolog's control constructs.
+goal_without_situation(G, _, G) :-
+    var(G),
+    !.
+goal_without_situation(G, S, G1) :-
+    control(G, Parts, G1, Parts1),
+    !,
+    maplist(part_without_situation(S), Parts, Parts1).
+goal_without_situation(G, S, Atom) :-
+    situation_free(G, S, _, Atom),
+    !.
+goal_without_situation(G, _, G).
+
+part_without_situation(S, Part, Part1) :-
+    goal_without_situation(Part, S, Part1).
+
+control((A ; B), [A, B], (A1 ; B1), [A1, B1]).
+control((A , B), [A, B], (A1 , B1), [A1, B1]).
+control((A -> B), [A, B], (A1 -> B1), [A1, B1]).
+control(\+ A, [A], \+ A1, [A1]).
+control(not(A), [A], \+ A1, [A1]).
 
 %   A fluent without its situation argument ("clear(o2) does not hold"),
 %   a negated one ("ontable(r1) holds"), anything else as it stands.
@@ -89,7 +111,8 @@ describe(\+ G, S, D, Text) :- !,
 describe(G, S, D, Text) :-
     (   situation_free(G, S, D, Atom)
     ->  format(string(Text), "~q does not hold", [Atom])
-    ;   format(string(Text), "~q fails", [G])
+    ;   goal_without_situation(G, S, Shown),
+        format(string(Text), "~q fails", [Shown])
     ).
 
 %   G without its situation argument S: a fluent's atom, or a defined

@@ -11,6 +11,8 @@
 
 namespace golem {
 
+class Program;
+
 /// A situation (a history of actions from s0).  Cheap to copy.
 class Situation {
 public:
@@ -55,6 +57,10 @@ public:
     /// do(action, this situation), or nothing when the action is not
     /// possible here.
     std::optional<Situation> after(const Term& action) const;
+    /// Why the exogenous program could not have happened here (the first
+    /// action that is not possible, and the condition of its precondition
+    /// that fails), or nothing when it could.
+    std::optional<std::string> why_impossible(const Program& exogenous) const;
 
     friend bool operator==(const Situation& a, const Situation& b) { return a.situation_ == b.situation_; }
     friend bool operator!=(const Situation& a, const Situation& b) { return !(a == b); }
