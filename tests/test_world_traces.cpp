@@ -112,3 +112,27 @@ TEST_CASE("a trace with --world replays, and --world needs the JSONL trace", "[t
     CHECK(text.status == 2);
     CHECK_THAT(text.out, Catch::Contains("--world is for the JSONL trace"));
 }
+
+TEST_CASE("with --world, each action of a situation is marked as the robot's, the world's or a recovery's",
+          "[trace][world][cli]") {
+    // The paper's final situation (its Section 5.2 trace, oldest first): the first two
+    // disturbances (5 actions), recovery moveToTable(r2), the robot's move(m2,e1), the third
+    // disturbance (3), the three-action recovery, and the robot's last two moves.
+    const std::vector<std::string> expected = {"world",    "world",    "world",    "world", "world",
+                                               "recovery", "robot",    "world",    "world", "world",
+                                               "recovery", "recovery", "recovery", "robot", "robot"};
+    std::istringstream lines(paper_run("--trace jsonl --world --situation-limit 2"));
+    std::string line;
+    while (std::getline(lines, line)) {
+        const auto event = nlohmann::json::parse(line);
+        if (event.at("event") == "end") {
+            CHECK(event.at("situation_by").get<std::vector<std::string>>() == expected);
+            CHECK(event.at("situation").size() == expected.size());
+        }
+        if (event.at("event") == "step" && event.at("n") == 6) {
+            // the step lists the newest two actions: the third disturbance's last, and moveToTable(r2)
+            CHECK(event.at("situation") == nlohmann::json::array({"move(r2,r1)", "moveToTable(r2)"}));
+            CHECK(event.at("situation_by") == nlohmann::json::array({"world", "recovery"}));
+        }
+    }
+}

@@ -40,6 +40,16 @@ std::pair<json, std::size_t> situation_json(const Situation& situation, std::siz
     return {list, static_cast<std::size_t>(earlier)};
 }
 
+/// Who did the last `listed` actions of the situation, oldest first;
+/// "unknown" for actions done before the run began (a monitor started in
+/// a situation other than s0).
+json listed_actors(const std::vector<const char*>& actors, std::size_t listed) {
+    json list = json::array();
+    for (std::size_t i = actors.size(); i < listed; ++i) list.push_back("unknown");
+    for (std::size_t i = actors.size() - std::min(listed, actors.size()); i < actors.size(); ++i) list.push_back(actors[i]);
+    return list;
+}
+
 /// Flushes the trace; a trace that cannot be written is an error, not
 /// a silent loss (disk full, output closed, reader gone).
 void flush(std::ostream& out) {
@@ -160,6 +170,7 @@ void JsonlTrace::on_start(const Monitor& monitor) {
     event["domain_file"] = monitor.domain().file().string();
     if (!source_.empty()) event["exogenous_source"] = source_;
     event["situation_limit"] = situation_limit_;
+    actors_.clear();
     if (world_) {
         last_world_ = monitor.situation().world();
         event["world"] = last_world_;
@@ -178,7 +189,10 @@ void JsonlTrace::on_step(const Step& step) {
                {"situation", std::move(situation)}};
     if (earlier > 0) event["situation_earlier"] = earlier;
     if (world_) {
-        event["by"] = actor(step, plan_ahead_);
+        const char* by = actor(step, plan_ahead_);
+        event["by"] = by;
+        if (step.action) actors_.push_back(by);
+        event["situation_by"] = listed_actors(actors_, event["situation"].size());
         const std::vector<std::string> now = step.situation.world();
         const Changes c = changes(last_world_, now);
         event["added"] = c.added;
@@ -211,6 +225,7 @@ void JsonlTrace::on_exogenous(const Step& step, const ExogenousReport& report) {
         event["added"] = c.added;
         event["removed"] = c.removed;
         last_world_ = now;
+        actors_.insert(actors_.end(), report.actions.size(), "world");
         if (report.outcome == ExogenousOutcome::Recovered) plan_ahead_ = report.plan;
     }
     emit(out_, event);
@@ -230,7 +245,10 @@ void JsonlTrace::on_end(const Outcome& outcome) {
                {"situation", situation_json(outcome.situation, 0).first},
                {"steps", outcome.steps},
                {"message", outcome.message}};
-    if (world_) event["world"] = outcome.situation.world();
+    if (world_) {
+        event["situation_by"] = listed_actors(actors_, event["situation"].size());
+        event["world"] = outcome.situation.world();
+    }
     emit(out_, event);
 }
 

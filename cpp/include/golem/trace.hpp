@@ -55,7 +55,8 @@ public:
     /// With the world: the start event carries the initial world (the
     /// true fluent atoms), each step and exogenous event the atoms it
     /// `added` and `removed`, each step who acted (`by`: robot or
-    /// recovery), and the end event the final world.
+    /// recovery), each step and the end event who did each action of its
+    /// situation (`situation_by`), and the end event the final world.
     void with_world(bool world) { world_ = world; }
     void on_start(const Monitor& monitor) override;
     void on_step(const Step& step) override;
@@ -72,6 +73,7 @@ private:
     bool world_ = false;
     std::vector<std::string> last_world_;
     std::vector<Term> plan_ahead_;  // a recovery's actions not yet taken
+    std::vector<const char*> actors_;  // who did each action of the situation: robot, recovery or world
 };
 
 /// A trace for people: numbered steps with who acted (robot, world or
