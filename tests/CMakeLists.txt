@@ -24,6 +24,7 @@ add_executable(golem_tests
   test_observed_fluents.cpp
   test_paper_trace.cpp
   test_programs.cpp
+  test_progress.cpp
   test_progression.cpp
   test_queue_exogenous.cpp
   test_recovery_differential.cpp

@@ -5,7 +5,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -54,6 +56,32 @@ int exit_status(golem::Status status) {
     }
     return kBadInput;
 }
+
+/// Shows a long search's progress on one line of stderr when stderr is a
+/// terminal, and clears it before the run prints on.
+class ProgressOnTerminal : public golem::Observer {
+public:
+    void on_search_progress(const golem::SearchProgress& p) override {
+        const bool recovery = p.search == golem::SearchProgress::Search::Recovery;
+        std::ostringstream line;
+        line << '\r' << (recovery ? "recovering: " : "looking ahead: ") << p.tested
+             << (recovery ? " worlds tested, plans of length " + std::to_string(p.depth) : " configurations tested")
+             << ", " << static_cast<long long>(static_cast<double>(p.tested) / std::max(p.seconds, 1e-3)) << "/s, "
+             << std::fixed << std::setprecision(1) << p.seconds << " s\033[K";
+        std::cerr << line.str() << std::flush;
+        shown_ = true;
+    }
+    void on_step(const golem::Step&) override { clear(); }
+    void on_exogenous(const golem::Step&, const golem::ExogenousReport&) override { clear(); }
+    void on_end(const golem::Outcome&) override { clear(); }
+
+private:
+    void clear() {
+        if (shown_) std::cerr << "\r\033[K" << std::flush;
+        shown_ = false;
+    }
+    bool shown_ = false;
+};
 
 /// Runs the monitor to its end, SIGINT/SIGTERM stopping it cleanly.
 int run_monitor(golem::Monitor& monitor) {
@@ -154,6 +182,8 @@ int run(const RunOptions& o) {
     }
     std::ostream& out = trace.stream();
     if (o.world && !jsonl) throw golem::UsageError("--world is for the JSONL trace (--trace jsonl)");
+    // first, so that its line is cleared before a trace prints
+    if (::isatty(STDERR_FILENO)) monitor.add_observer(std::make_shared<ProgressOnTerminal>());
     if (jsonl) {
         auto observer = std::make_shared<golem::JsonlTrace>(out, o.domain, source, o.situation_limit);
         observer->with_world(o.world);

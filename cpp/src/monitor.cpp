@@ -12,6 +12,7 @@
 
 #include "golem/error.hpp"
 #include "golem/runtime.hpp"
+#include "native/store.hpp"
 #include "prolog.hpp"
 
 namespace golem {
@@ -286,6 +287,8 @@ StepResult Monitor::Impl::step() {
         for (const auto& observer : observers) observer->on_start(self);
     }
     SteppingScope scope(&stop_requested);
+    const native::ProgressScope progress(  // a long search tells the observers how far it has got
+        [this](const SearchProgress& p) { notify([&](Observer& observer) { observer.on_search_progress(p); }); });
     stepping_thread.store(PL_thread_self());
     struct Done {
         std::atomic<int>& thread;

@@ -219,7 +219,7 @@ side_by_side(Question, Answer, Ctx) :-
         ->  Identify = history
         ;   Identify = world
         ),
-        with_search_table([], Search,
+        with_search_table(lookahead, [], Search,
             setup_call_cleanup(
                 ( engine_create(Question-Answer0,
                                 listing(Question, slice(ticks(0), ListingSlice), Answer0, Ctx),

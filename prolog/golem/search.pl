@@ -72,7 +72,7 @@ breadth_first_plan(Prog, S1, Result, Ctx) :-
     ctx_budget(Ctx, budget(Nodes, Seconds, _)),
     program_classes(D, Prog, Classes),
     get_time(Start),
-    with_search_table(Classes, Search,
+    with_search_table(recovery, Classes, Search,
                       (   search_actions(Classes, D, Search, Symmetric),
                           levels(1, Bound, [S1-[]], Prog, limits(Nodes, Seconds, Start),
                                  search(Search, Symmetric), Ctx, Result)
@@ -91,7 +91,9 @@ levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
     ->  Result = none
     ;   Frontier == []
     ->  Result = none
-    ;   expand(Frontier, Prog, Limits, Search, Ctx, [], Next, Found),
+    ;   Search = search(Table, _),
+        search_depth(Table, Level),
+        expand(Frontier, Prog, Limits, Search, Ctx, [], Next, Found),
         (   Found \== continue
         ->  Result = Found
         ;   reverse(Next, Level1Frontier),

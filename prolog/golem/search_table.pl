@@ -10,7 +10,8 @@
     examines, and stops when the ticks pass its node budget.
 */
 :- module(golem_search_table,
-          [ with_search_table/3,      % +Classes, -Table, :Goal
+          [ with_search_table/4,      % +Kind, +Classes, -Table, :Goal
+            search_depth/2,           % +Table, +Depth
             new_world/2,              % +Table, +NativeS
             new_configuration/3,      % +Table, +Key, +NativeS
             within_node_budget/2,     % +Table, +Nodes
@@ -18,18 +19,25 @@
             candidate_actions/3       % +Table, +NativeS, -Actions
           ]).
 
-:- meta_predicate with_search_table(+, -, 0).
+:- meta_predicate with_search_table(+, +, -, 0).
 
-%!  with_search_table(+Classes, -Table, :Goal) is semidet.
+%!  with_search_table(+Kind, +Classes, -Table, :Goal) is semidet.
 %
 %   Goal runs with a fresh Table whose worlds count objects of each of
 %   Classes (lists of interchangeable atoms; [] for none) as one; the
-%   table is gone afterwards, however Goal ends.
-with_search_table(Classes, Table, Goal) :-
+%   table is gone afterwards, however Goal ends.  Kind (recovery or
+%   lookahead) names the search in its progress reports.
+with_search_table(Kind, Classes, Table, Goal) :-
     setup_call_cleanup(
-        golem_native:golem_native_search_begin(Classes, Table),
+        golem_native:golem_native_search_begin(Kind, Classes, Table),
         Goal,
         golem_native:golem_native_search_end(Table)).
+
+%!  search_depth(+Table, +Depth) is det.
+%
+%   The search now tries plans of length Depth (for its progress reports).
+search_depth(Table, Depth) :-
+    golem_native:golem_native_search_depth(Table, Depth).
 
 %!  new_world(+Table, +NativeS) is semidet.
 %

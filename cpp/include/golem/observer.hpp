@@ -1,11 +1,24 @@
 // The events of a monitored run, for traces and applications.
 #pragma once
 
+#include <cstddef>
+
 #include "golem/step.hpp"
 
 namespace golem {
 
 class Monitor;
+
+/// How far a long search has got: a recovery's breadth-first search for
+/// a plan, or the complete lookahead's breadth-first share.  Told about
+/// once a second after the search has run for a second.
+struct SearchProgress {
+    enum class Search { Recovery, Lookahead };
+    Search search = Search::Recovery;
+    std::size_t tested = 0;  ///< worlds (recovery) or configurations (lookahead) tested so far
+    std::size_t depth = 0;   ///< the plan length being tried (recovery; 0 for the lookahead)
+    double seconds = 0;      ///< since the search began
+};
 
 /// Hears about a monitored run as it happens.  Every method has an empty
 /// default, so an observer overrides only what it needs.  Observers are
@@ -28,6 +41,10 @@ public:
     virtual void on_recovery(const Step&, const ExogenousReport&) {}
     /// Once, when the run has ended.
     virtual void on_end(const Outcome&) {}
+    /// During a search that has run longer than a second, about once a
+    /// second, from inside the search: say something, do not ask the
+    /// monitor or the situation anything.
+    virtual void on_search_progress(const SearchProgress&) {}
 };
 
 }  // namespace golem

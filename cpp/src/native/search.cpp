@@ -16,6 +16,8 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -23,6 +25,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "native/store.hpp"
 #include "native/store_internal.hpp"
 
 namespace golem::native {
@@ -131,9 +134,13 @@ ActionTables& action_tables() {
     return tables;
 }
 
+/// Where the searches on this thread report progress (ProgressScope).
+thread_local const std::function<void(const SearchProgress&)>* progress_sink = nullptr;
+
 class SearchTable {
 public:
-    explicit SearchTable(std::vector<std::vector<atom_t>> classes) : classes_(std::move(classes)) {
+    SearchTable(SearchProgress::Search kind, std::vector<std::vector<atom_t>> classes)
+        : classes_(std::move(classes)), kind_(kind), began_(std::chrono::steady_clock::now()), reported_(began_) {
         for (std::uint32_t c = 0; c < classes_.size(); ++c)
             for (std::uint32_t r = 0; r < classes_[c].size(); ++r) {
                 PL_register_atom(classes_[c][r]);
@@ -180,8 +187,14 @@ public:
     }
 
 
-    /// Counts one situation tested; how many so far.
-    std::size_t tick() { return ++ticks_; }
+    /// Counts one situation tested; how many so far.  Every so often,
+    /// tells the thread's progress sink, if the search has run a second.
+    std::size_t tick() {
+        if (++ticks_ % 512 == 0 && progress_sink != nullptr) report_progress();
+        return ticks_;
+    }
+    /// The plan length the search is trying now.
+    void set_depth(std::size_t depth) { depth_ = depth; }
 
     /// Uses the action table built earlier for this domain and these
     /// classes, if there is one.
@@ -408,6 +421,20 @@ private:
     std::unordered_map<std::size_t, std::vector<std::vector<std::uint64_t>>> seen_;
     std::size_t ticks_ = 0;
     std::shared_ptr<const ActionTable> actions_;
+    SearchProgress::Search kind_;
+    std::chrono::steady_clock::time_point began_;
+    std::chrono::steady_clock::time_point reported_;
+    std::size_t depth_ = 0;
+
+    void report_progress() {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - began_ < std::chrono::seconds(1) || now - reported_ < std::chrono::seconds(1)) return;
+        reported_ = now;
+        try {  // a progress report never breaks the search
+            (*progress_sink)(SearchProgress{kind_, ticks_, depth_, std::chrono::duration<double>(now - began_).count()});
+        } catch (...) {
+        }
+    }
 };
 
 struct Searches {
@@ -415,6 +442,17 @@ struct Searches {
     std::unordered_map<std::int64_t, std::unique_ptr<SearchTable>> open;
     std::int64_t next = 1;
 };
+
+}  // namespace
+
+ProgressScope::ProgressScope(std::function<void(const SearchProgress&)> sink)
+    : sink_(std::move(sink)), previous_(progress_sink) {
+    progress_sink = &sink_;
+}
+
+ProgressScope::~ProgressScope() { progress_sink = previous_; }
+
+namespace {
 
 Searches& searches() {
     static Searches s;
@@ -429,9 +467,14 @@ SearchTable* table(term_t handle) {
     return found == searches().open.end() ? nullptr : found->second.get();
 }
 
-/// golem_native_search_begin(+Classes, -Search): Classes is a list of
-/// lists of atoms (interchangeable objects).
-foreign_t pl_search_begin(term_t classes, term_t search) {
+/// golem_native_search_begin(+Kind, +Classes, -Search): Kind is recovery
+/// or lookahead; Classes is a list of lists of atoms (interchangeable
+/// objects).
+foreign_t pl_search_begin(term_t kind_term, term_t classes, term_t search) {
+    char* kind_name = nullptr;
+    if (!PL_get_atom_chars(kind_term, &kind_name)) return internal::raise("a search kind is an atom");
+    const auto kind = std::string(kind_name) == "lookahead" ? SearchProgress::Search::Lookahead
+                                                            : SearchProgress::Search::Recovery;
     std::vector<std::vector<atom_t>> parsed;
     term_t tail = PL_copy_term_ref(classes);
     term_t head = PL_new_term_ref();
@@ -451,7 +494,7 @@ foreign_t pl_search_begin(term_t classes, term_t search) {
     {
         std::lock_guard<std::mutex> lock(searches().mutex);
         id = searches().next++;
-        searches().open.emplace(id, std::make_unique<SearchTable>(std::move(parsed)));
+        searches().open.emplace(id, std::make_unique<SearchTable>(kind, std::move(parsed)));
     }
     return PL_unify_int64(search, id);
 }
@@ -529,6 +572,16 @@ foreign_t pl_search_tick(term_t search, term_t count) {
     return PL_unify_int64(count, static_cast<int64_t>(t->tick()));
 }
 
+/// golem_native_search_depth(+Search, +Depth): the search now tries
+/// plans of length Depth (for its progress reports).
+foreign_t pl_search_depth(term_t search, term_t depth) {
+    SearchTable* t = table(search);
+    int64_t d = 0;
+    if (t == nullptr || !PL_get_int64(depth, &d)) return internal::raise("no such search or depth");
+    t->set_depth(static_cast<std::size_t>(d));
+    return TRUE;
+}
+
 /// golem_native_search_end(+Search): forgets the search.
 foreign_t pl_search_end(term_t search) {
     int64_t id = 0;
@@ -553,7 +606,8 @@ void register_predicates_of_search() {
         pl_function_t function;
     };
     static const Foreign predicates[] = {
-        {"golem_native_search_begin", 2, reinterpret_cast<pl_function_t>(pl_search_begin)},
+        {"golem_native_search_begin", 3, reinterpret_cast<pl_function_t>(pl_search_begin)},
+        {"golem_native_search_depth", 2, reinterpret_cast<pl_function_t>(pl_search_depth)},
         {"golem_native_search_visit", 3, reinterpret_cast<pl_function_t>(pl_search_visit)},
         {"golem_native_search_visit_keyed", 4, reinterpret_cast<pl_function_t>(pl_search_visit_keyed)},
         {"golem_native_search_cached_actions", 2, reinterpret_cast<pl_function_t>(pl_search_cached_actions)},

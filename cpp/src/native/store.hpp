@@ -9,8 +9,26 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+
+#include "golem/observer.hpp"
 
 namespace golem::native {
+
+/// While one is alive on a thread, the searches on that thread tell it
+/// how far they have got (SearchProgress); the previous one is restored
+/// when it ends.
+class ProgressScope {
+public:
+    explicit ProgressScope(std::function<void(const SearchProgress&)> sink);
+    ~ProgressScope();
+    ProgressScope(const ProgressScope&) = delete;
+    ProgressScope& operator=(const ProgressScope&) = delete;
+
+private:
+    std::function<void(const SearchProgress&)> sink_;
+    const std::function<void(const SearchProgress&)>* previous_;
+};
 
 /// Registers the foreign predicates; called once, before golem's Prolog
 /// sources are loaded.
