@@ -112,3 +112,13 @@ TEST_CASE("other notations for sequence, choice and negation get a hint", "[chec
         CHECK_THAT(r.out, Catch::Contains(c.hint));
     }
 }
+
+TEST_CASE("a warning from SWI-Prolog names the domain's predicates without golem's module for the domain",
+          "[check]") {
+    const std::string file = work_file("discontiguous.pl");
+    std::ofstream(file) << "primitive_action(go).\nposs(go, _).\nproc(a, go).\ndefault_program(a).\nproc(b, go).\n";
+    const auto r = golem_test::cli("check " + file, true);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("warning: " + file + ":5: Clauses of proc/2 are not together in the source-file"));
+    CHECK_THAT(r.out, !Catch::Contains("golem_domain_"));
+}

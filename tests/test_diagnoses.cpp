@@ -35,12 +35,25 @@ TEST_CASE("stuck names the action and the precondition that fails", "[diagnoses]
 }
 
 TEST_CASE("unrecoverable says what the program can no longer do, and why", "[diagnoses]") {
+    // the office robot has go/1 and give_mail/1: neither unlocks a door
     const std::string out = stuck_run("examples/05_robot_loop/office.pl",
                                       "--program 'go(o3) : go(o4) : give_mail(o4)' --mode brave --exo " +
                                           golem_test::source_path("tests/data/office_both_doors_locked.exo"));
     CHECK_THAT(out, Catch::Contains("Unrecoverable: after the exogenous program lock(hall,o4):lock(o3,o4) the program "
-                                    "can no longer terminate (go(o4) is not possible: locked_between(o3,o4) holds), "
+                                    "can no longer terminate (go(o4) is not possible: locked_between(o3,o4) holds, "
+                                    "and no single action of the robot changes that), "
                                     "and no recovery plan of at most 3 actions repairs it.\n"));
+}
+
+TEST_CASE("unrecoverable does not say that nothing changes a condition that an action changes", "[diagnoses]") {
+    // the mail robot's open_door(o3) opens o3 (from the corridor): with no plan allowed, the run is
+    // unrecoverable, but the door is not beyond the robot
+    const std::string exo = std::string(GOLEM_TEST_WORK_DIR) + "/mail-close-o3.exo";
+    std::ofstream(exo) << "close_door(o3)\n";
+    const std::string out = stuck_run("tests/domains/mail/mail_delivery.pl",
+                                      "--program 'go(corridor) : go(o3)' --mode brave --max-recovery 0 --exo " + exo);
+    CHECK_THAT(out, Catch::Contains("(go(o3) is not possible: office(o3)->door_open(o3);true fails), and no recovery "
+                                    "plan of at most 0 actions repairs it.\n"));
 }
 
 TEST_CASE("a refused disturbance shows a disjunctive precondition without situations", "[diagnoses]") {

@@ -42,7 +42,7 @@ has_mail(R, do(A, S)) :-
 
 proc(deliver(R), go(R) : give_mail(R)).
 
-default_program(deliver(o4)).
-
 % The example's round: o4's mail, then o3's.
 proc(round, deliver(o4) : deliver(o3)).
+
+default_program(deliver(o4)).

@@ -346,10 +346,19 @@ user:message_hook(_, Kind, _) :-
     scanning(_).                            % the load proper reports it
 user:message_hook(Message, Kind, Lines) :-
     memberchk(Kind, [error, warning]),
-    collecting(_),
+    collecting(Module),
     message_location(Message, File, Line),
-    located_message_text(Message, Lines, Text),
+    located_message_text(Message, Lines, Text0),
+    without_module_prefix(Text0, Module, Text),
     assertz(collected(Kind, File, Line, Text)).
+
+%   Text without "Module:" before the domain's predicates: the module is
+%   golem's name for the domain, not one its author wrote.
+without_module_prefix(Text0, Module, Text) :-
+    atom_concat(Module, ':', Prefix),
+    atomic_list_concat(Parts, Prefix, Text0),
+    atomic_list_concat(Parts, '', Atom),
+    atom_string(Atom, Text).
 
 %   The text of a message without the location it starts with (the
 %   location is reported on its own).

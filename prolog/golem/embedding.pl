@@ -64,7 +64,7 @@
 :- use_module(transitions).
 :- use_module(interpreters).
 :- use_module(lookahead).
-:- use_module(explanation, [blocked_step/4]).
+:- use_module(explanation, [blocked_step/4, unchanging_block/3]).
 :- use_module(monitor).
 :- use_module(guards, [has_search_block/2, has_interrupts/2]).
 :- use_module(observation).
@@ -215,10 +215,15 @@ stuck_message(brave, Prog, S, Ctx, Message) :-
 %   Why the first thing Prog would do cannot be done (golem_explanation),
 %   within the step's inference budget; fails when that cannot be told.
 explained_block(Prog, S, Ctx, Why) :-
-    ctx_budget(Ctx, budget(_, _, Inferences)),
-    catch(call_with_inference_limit(blocked_step(Prog, S, Why0, Ctx), Inferences, Result), _, fail),
-    Result \== inference_limit_exceeded,
+    within_step_budget(blocked_step(Prog, S, Why0, Ctx), Ctx),
     Why = Why0.
+
+%   Goal (an explanation) succeeds within the step's inference budget;
+%   one that raises or runs out fails.
+within_step_budget(Goal, Ctx) :-
+    ctx_budget(Ctx, budget(_, _, Inferences)),
+    catch(call_with_inference_limit(Goal, Inferences, Result), _, fail),
+    Result \== inference_limit_exceeded.
 
 %!  golem_monitor(+Exo, +Occurrence, +Prog, +S, +Witness0, +Ctx, -Report) is det.
 %
@@ -321,7 +326,10 @@ outcome_report(unrecoverable(S1, Why), Exo, Prog, _, Ctx,
     ),
     (   \+ bounded_trans(Prog, S1, _, _, Ctx),       % and it cannot even take its next step: say why
         explained_block(Prog, S1, Ctx, Blocked)
-    ->  format(string(What), "~w (~w)", [What0, Blocked])
+    ->  (   within_step_budget(unchanging_block(Prog, S1, Ctx), Ctx)
+        ->  format(string(What), "~w (~w, and no single action of the robot changes that)", [What0, Blocked])
+        ;   format(string(What), "~w (~w)", [What0, Blocked])
+        )
     ;   What = What0
     ),
     (   Exo == noOp

@@ -16,7 +16,8 @@
 */
 :- module(golem_explanation,
           [ impossibility/4,          % +Exo, +S, -Why, +Ctx
-            blocked_step/4            % +Prog, +S, -Why, +Ctx
+            blocked_step/4,           % +Prog, +S, -Why, +Ctx
+            unchanging_block/3        % +Prog, +S, +Ctx
           ]).
 
 :- use_module(context).
@@ -170,6 +171,49 @@ first_thing(Call, S, D, Ctx, Thing) :-
     !,
     first_thing(Body, S, D, Ctx, Thing).
 first_thing(A, _, _, _, action(A)).
+
+%!  unchanging_block(+Prog, +S, +Ctx) is semidet.
+%
+%   The first thing Prog would do in S is an action whose failing
+%   precondition condition no single action of the robot changes: after
+%   each primitive action, done from S, the condition is as true or as
+%   false as it is in S.  A cheap sign, for the user, that no plan
+%   repairs it (an action might still change it from elsewhere).
+unchanging_block(Prog, S, Ctx) :-
+    ctx_domain(Ctx, D),
+    first_thing(Prog, S, D, Ctx, action(A)),
+    ground(A),
+    \+ once(possible(A, S, Ctx)),
+    clause(D:poss(A, S), Body),
+    first_failing(Body, S, D, Goal),
+    !,
+    sub_term(T, Goal), T == S,                  % the condition reads the situation
+    !,
+    \+ ( D:primitive_action(B),
+          ground(B),
+          successor(B, S, S1, Ctx),
+          situation_replaced(Goal, S, S1, Goal1),
+          \+ same_truth(D, Goal, Goal1) ).
+
+same_truth(D, G1, G2) :-
+    (   \+ call(D:G1)
+    ->  \+ call(D:G2)
+    ;   \+ \+ call(D:G2)
+    ).
+
+%   T with each occurrence of the situation S (compared with ==) as S1.
+situation_replaced(T, S, S1, T1) :-
+    (   T == S
+    ->  T1 = S1
+    ;   compound(T)
+    ->  T =.. [F|Args],
+        maplist(situation_in(S, S1), Args, Args1),
+        T1 =.. [F|Args1]
+    ;   T1 = T
+    ).
+
+situation_in(S, S1, T, T1) :-
+    situation_replaced(T, S, S1, T1).
 
 thing_reason(test(C), _, Why, _) :-
     format(string(Why), "the test ?(~q) does not hold", [C]).
