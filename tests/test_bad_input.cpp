@@ -79,7 +79,11 @@ TEST_CASE("an exogenous program that cannot happen is refused with the action an
 
 TEST_CASE("a negation with unbound variables (floundering) is an error naming the condition", "[bad-input][program]") {
     const auto toy = golem_test::toy();
-    golem::Monitor monitor(golem::Program::parse(toy, "?(some(p, neg(has(p))))"));
+    // a quantifier of the condition itself: seen when the program is read
+    CHECK_THROWS_WITH(golem::Program::parse(toy, "?(some(p, neg(has(p))))"),
+                      Catch::Contains("the condition some(p,neg(has(p))) would flounder: neg(has(p))"));
+    // a pi variable that no test has bound: seen when the step asks it
+    golem::Monitor monitor(golem::Program::parse(toy, "pi(p, ?(neg(has(p))))"));
     try {
         monitor.run();
         FAIL("no error");
@@ -91,7 +95,7 @@ TEST_CASE("a negation with unbound variables (floundering) is an error naming th
     golem::Monitor bound(golem::Program::parse(toy, "?(some(p, item(p) & neg(has(p))))"));
     CHECK(bound.run().status == golem::Status::Completed);
     const auto cli =
-        golem_test::cli("run " + golem_test::source_path("tests/domains/toy.pl") + " --program '?(some(p, neg(has(p))))'",
+        golem_test::cli("run " + golem_test::source_path("tests/domains/toy.pl") + " --program 'pi(p, ?(neg(has(p))))'",
                         true);
     CHECK(cli.status == 2);
     CHECK(cli.out.find("negates an atom with unbound variables") != std::string::npos);

@@ -27,10 +27,10 @@ TEST_CASE("every construct and connective can be built", "[build]") {
                                      b::action("a"), b::star(b::action("b"))),
                      b::while_loop(b::any_of({b::atom("count", {0}), b::iff(b::atom("all_down"), b::atom("has", {"x2"}))}),
                                    b::action("a")),
-                     b::test(b::some("x", b::all("y", b::atom("item", {"x"}))))}));
+                     b::test(b::some("x", b::all("y", b::implies(b::atom("item", {"y"}), b::atom("has", {"y"})))))}));
     CHECK_TERM(toy, p.to_string(),
                "(either | nil) : if((has(x1) => neg(count(3))), a, star(b)) : "
-               "while((count(0) v (all_down <=> has(x2))), a) : ?(some(x, all(y, item(x))))");
+               "while((count(0) v (all_down <=> has(x2))), a) : ?(some(x, all(y, (item(y) => has(y)))))");
 }
 
 TEST_CASE("ConGolog's constructs and search can be built", "[build][congolog]") {

@@ -122,3 +122,12 @@ TEST_CASE("a warning from SWI-Prolog names the domain's predicates without golem
     CHECK_THAT(r.out, Catch::Contains("warning: " + file + ":5: Clauses of proc/2 are not together in the source-file"));
     CHECK_THAT(r.out, !Catch::Contains("golem_domain_"));
 }
+
+TEST_CASE("a condition that would flounder is refused before the run", "[check][bad-input]") {
+    const auto r = golem_test::cli("check " + kMail + " --program '?(some(x, neg(delivered(x))))'", true);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.out, Catch::Contains("the condition some(x,neg(delivered(x))) would flounder: neg(delivered(x)) is "
+                                      "asked before anything binds its variables"));
+    CHECK(golem_test::cli("check " + kMail + " --program '?(some(x, letter(x) & neg(delivered(x))))'", true).status ==
+          0);
+}

@@ -14,13 +14,16 @@
 */
 :- module(golem_conditions,
           [ holds/3,                  % +Condition, +S, +Ctx
-            is_fluent/2               % +Domain, +Atom
+            is_fluent/2,              % +Domain, +Atom
+            floundering_negation/2    % +Condition, -Negation
           ]).
 
 :- use_module(syntax).
 :- use_module(context).
 :- use_module(evaluator).
 :- use_module(library(error)).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
 :- reexport(constructs, [substitute/4]).   % the paper's delta^v_x, here for conditions' users
 
 %!  holds(+Condition, +S, +Ctx) is nondet.
@@ -94,6 +97,108 @@ not_floundering(Negated, Condition) :-
                [Condition]),
         throw(error(golem_error(floundering, Message), _))
     ).
+
+%!  floundering_negation(+Condition, -Negation) is semidet.
+%
+%   Some negation in Condition would be asked, as holds/3 asks it, while
+%   a variable of one of Condition's own quantifiers is still unbound, so
+%   that holds/3 would raise the floundering error: some(x,
+%   neg(delivered(x))).  Seen from the condition alone, without running
+%   it: an atom binds the quantified variables it names (a comparison
+%   other than =, is, member/2, memberchk/2 and between/3 binds none), a
+%   disjunction only those both branches bind.  Variables from outside
+%   the condition (a pi's) are taken as bound.  Negation is the
+%   quantified variable's name where it was written.
+floundering_negation(Cond, Negation) :-
+    catch(( positive(Cond, [], _), fail ), flounders(Negation), true).
+
+%   positive(+C, +Unbound0, -Unbound): C asked as holds/3 does; Unbound
+%   holds the quantified variables ('$unbound'(Name, _)) not yet bound.
+positive(C, Free, Free) :- var(C), !.
+positive(P & Q, Free0, Free) :- !,
+    positive(P, Free0, Free1),
+    positive(Q, Free1, Free).
+positive(P v Q, Free0, Free) :- !,
+    positive(P, Free0, Free1),
+    positive(Q, Free0, Free2),
+    union_by_identity(Free1, Free2, Free).
+positive(P => Q, Free0, Free) :- !,
+    positive(neg(P) v Q, Free0, Free).
+positive(P <=> Q, Free0, Free) :- !,
+    positive((P => Q) & (Q => P), Free0, Free).
+positive(neg(P), Free0, Free) :- !,
+    negative(P, Free0, Free).
+positive(some(V, P), Free0, Free) :- !,
+    Marker = '$unbound'(V, _),
+    substitute(V, Marker, P, P1),
+    positive(P1, [Marker|Free0], Free1),
+    exclude(==(Marker), Free1, Free).
+positive(all(V, P), Free0, Free) :- !,
+    positive(neg(some(V, neg(P))), Free0, Free).
+positive(Atom, Free0, Free) :-
+    (   binding_atom(Atom)
+    ->  exclude(occurs_in(Atom), Free0, Free)
+    ;   Free = Free0
+    ).
+
+negative(C, Free, Free) :- var(C), !.
+negative(P & Q, Free0, Free) :- !,
+    positive(neg(P) v neg(Q), Free0, Free).
+negative(P v Q, Free0, Free) :- !,
+    positive(neg(P) & neg(Q), Free0, Free).
+negative(P => Q, Free0, Free) :- !,
+    positive(P & neg(Q), Free0, Free).
+negative(P <=> Q, Free0, Free) :- !,
+    positive(neg((P => Q) & (Q => P)), Free0, Free).
+negative(neg(P), Free0, Free) :- !,
+    positive(P, Free0, Free).
+negative(all(V, P), Free0, Free) :- !,
+    positive(some(V, neg(P)), Free0, Free).
+negative(some(V, P), Free, Free) :- !,
+    unbound_in(neg(some(V, P)), Free),
+    positive(some(V, P), Free, _).
+negative(Atom, Free, Free) :-
+    unbound_in(neg(Atom), Free).
+
+%   Negation names none of the unbound variables, or the check stops.
+unbound_in(Negation, Free) :-
+    (   member(Marker, Free),
+        occurs_in(Negation, Marker)
+    ->  named_markers(Negation, Named),
+        throw(flounders(Named))
+    ;   true
+    ).
+
+occurs_in(Term, Marker) :-
+    sub_term(Sub, Term),
+    Sub == Marker,
+    !.
+
+binding_atom(Atom) :-
+    \+ ( compound(Atom),
+          functor(Atom, Name, Arity),
+          memberchk(Name/Arity, [\= /2, == /2, \== /2, < /2, > /2, =< /2, >= /2, =:= /2, =\= /2,
+                                 @< /2, @> /2, @=< /2, @>= /2]) ).
+
+union_by_identity(Xs, Ys, Zs) :-
+    exclude(member_by_identity(Xs), Ys, New),
+    append(Xs, New, Zs).
+
+member_by_identity(Xs, Y) :-
+    member(X, Xs),
+    X == Y,
+    !.
+
+%   The term with each marker written as its variable's name again.
+named_markers(T, T) :- var(T), !.
+named_markers('$unbound'(V, _), V) :- !.
+named_markers(T, T1) :-
+    compound(T),
+    !,
+    T =.. [F|Args],
+    maplist(named_markers, Args, Args1),
+    T1 =.. [F|Args1].
+named_markers(T, T).
 
 %!  connective(?Condition) is nondet.
 %

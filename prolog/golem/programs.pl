@@ -182,7 +182,8 @@ check_argument(programs, Ps, Construct, Domain, Role, Names, Names) :-
         golem_throw(program, Msg)
     ).
 check_argument(condition, C, _, Domain, _, Names, Names) :-
-    check_condition(C, Domain, Names).
+    check_condition(C, Domain, Names),
+    check_not_floundering(C).
 check_argument(binder, V, Construct, _, _, Names, [V|Names]) :-
     check_binder(Construct, V).
 check_argument(name, _, _, _, _, Names, Names).
@@ -362,7 +363,18 @@ foldl_sequence([P|Ps], P : Rest) :-
 %   Cond is built from the connectives over atoms that are fluents,
 %   defined fluents, predicates the domain defines, or comparisons.
 check_condition(Cond, Domain) :-
-    check_condition(Cond, Domain, []).
+    check_condition(Cond, Domain, []),
+    check_not_floundering(Cond).
+
+%   A negation that would flounder (golem_conditions) is an error before
+%   the run, not at the step that asks it.
+check_not_floundering(Cond) :-
+    (   floundering_negation(Cond, Negation)
+    ->  format(string(Msg), "the condition ~q would flounder: ~q is asked before anything binds its variables (bind them first, as some(x, letter(x) & neg(delivered(x))) does)",
+               [Cond, Negation]),
+        golem_throw(program, Msg)
+    ;   true
+    ).
 
 check_condition(C, _, _) :-
     var(C),
