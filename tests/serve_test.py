@@ -145,6 +145,7 @@ def a_second_socket_client_is_told_the_server_is_busy():
             check(server.wait(timeout=60) == 130, "SIGTERM ends the server with status 130")
         except subprocess.TimeoutExpired:
             check(False, "SIGTERM ends the server")
+            server.kill()  # so that reading the rest below ends
         rest = [json.loads(line) for line in first_lines]
         check(rest and rest[-1]["type"] == "finished" and rest[-1]["message"] == "interrupted by SIGTERM",
               "the run in progress ends with its trace: %r" % rest[-2:])

@@ -26,6 +26,15 @@ TEST_CASE("stuck names the test that does not hold: the paper's missing p block"
                                "the test ?(p(b4)) does not hold.\n"));
 }
 
+TEST_CASE("a cautious run that is stuck says where its first choices get stuck off-line", "[diagnoses]") {
+    // makeParis alone: s1 is the base, then the first i, r and a blocks (i1, r1, a1, in the
+    // order the domain declares them) go on it, and no block has the letter p (footnote 9)
+    CHECK_THAT(stuck_run("domains/blocks/blocks.pl", "--program 'makeParis : ?(goal)'"),
+               Catch::Contains("Stuck: no step of the program leads to a terminating execution (taking its first "
+                               "choices off-line, after move(i1,s1):move(r1,i1):move(a1,r1): the test ?(p(b4)) does "
+                               "not hold).\n"));
+}
+
 TEST_CASE("stuck names the action and the precondition that fails", "[diagnoses]") {
     CHECK_THAT(stuck_run("domains/coffee_robot/coffee_robot.pl", "--program charge"),
                Catch::Contains("Stuck: no step of the program is possible: charge is not possible: "

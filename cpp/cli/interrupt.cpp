@@ -89,7 +89,12 @@ StopOnSignal::~StopOnSignal() {
     watch().monitor = nullptr;
 }
 
-bool StopOnSignal::signalled() const noexcept { return watch().signalled.load(); }
+bool StopOnSignal::signalled() const noexcept {
+    // Under the watcher's lock: a run that a signal stopped may end before
+    // the watcher, which stops it first, has noted the signal.
+    std::lock_guard<std::mutex> lock(watch().mutex);
+    return watch().signalled.load();
+}
 
 InterruptibleStdin::int_type InterruptibleStdin::underflow() {
     if (gptr() < egptr()) return traits_type::to_int_type(*gptr());

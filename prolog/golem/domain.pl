@@ -124,9 +124,11 @@ note_situation_head(Module, Term) :-
 undeclared_fluent_warning(Module, warning(File, Line, Text)) :-
     setof(Name/Arity, F^L^situation_head(Module, Name/Arity, successor, F, L), Predicates),
     member(Name/Arity, Predicates),
+    Arity0 is Arity - 1,
+    functor(Pattern, Name, Arity0),
+    \+ declared_fluent(Module, _, Pattern),
     findall(Line0-File0, situation_head(Module, Name/Arity, initial, File0, Line0), Initials),
     min_member(Line-File, Initials),
-    Arity0 is Arity - 1,
     length(Args, Arity0),
     maplist(=('_'), Args),
     atomic_list_concat(Args, ', ', Underscores),

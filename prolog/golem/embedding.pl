@@ -204,12 +204,39 @@ stuck_message(cautious, Prog, S, Ctx, Message) :-
     ;   has_interrupts(Prog, Ctx),
         \+ has_search_block(Prog, Ctx)
     ->  Message = "no step of the program leads to a terminating execution (its interrupts never end: put its tasks in search blocks, or run it with --mode brave; docs/design.md, \"Programs that never end\")"
+    ;   within_step_budget(first_choices_dead_end(Prog, S, Ctx, Done, Why), Ctx)
+    ->  (   Done == []
+        ->  format(string(Message), "no step of the program leads to a terminating execution (taking its first choices off-line: ~w)",
+                   [Why])
+        ;   sequence_program(Done, Path),
+            program_writeq(Path, PathText),
+            format(string(Message), "no step of the program leads to a terminating execution (taking its first choices off-line, after ~w: ~w)",
+                   [PathText, Why])
+        )
     ;   Message = "no step of the program leads to a terminating execution"
     ).
+
 stuck_message(brave, Prog, S, Ctx, Message) :-
     (   explained_block(Prog, S, Ctx, Why)
     ->  format(string(Message), "no step of the program is possible (the brave interpreter reached a dead end): ~w", [Why])
     ;   Message = "no step of the program is possible (the brave interpreter reached a dead end)"
+    ).
+
+%   Where the program gets stuck off-line when it takes the first step
+%   Trans offers each time (the brave interpreter's path, not run): the
+%   actions done on the way, oldest first, and why the next thing cannot
+%   be done.  Fails when that path terminates or gets no explanation.
+first_choices_dead_end(Prog, S, Ctx, Done, Why) :-
+    first_choices_dead_end(Prog, S, S, Ctx, Done, Why).
+
+first_choices_dead_end(Prog, S0, S, Ctx, Done, Why) :-
+    \+ bounded_final(Prog, S, Ctx),
+    (   once(bounded_trans(Prog, S, Prog1, S1, Ctx))
+    ->  first_choices_dead_end(Prog1, S0, S1, Ctx, Done, Why)
+    ;   blocked_step(Prog, S, Why, Ctx),
+        situation_actions(S0, Before, Ctx),
+        situation_actions(S, After, Ctx),
+        append(Before, Done, After)
     ).
 
 %   Why the first thing Prog would do cannot be done (golem_explanation),
