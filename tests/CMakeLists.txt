@@ -50,6 +50,14 @@ target_compile_definitions(golem_tests PRIVATE
   GOLEM_CLI="$<TARGET_FILE:golem-cli>"
   GOLEM_SWIPL="${SWIPL_EXECUTABLE}"
   GOLEM_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+# The long runs (test_long_runs.cpp): 50,000 steps, and 20,000 under the
+# sanitizers, which run them 5 to 10 times slower (still past the 18,000
+# actions at which printing a situation used to crash).
+if(GOLEM_SANITIZE)
+  target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=20000)
+else()
+  target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=50000)
+endif()
 golem_strict_warnings(golem_tests)
 add_dependencies(golem_tests golem-cli)
 catch_discover_tests(golem_tests)

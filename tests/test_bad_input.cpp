@@ -134,6 +134,9 @@ TEST_CASE("programs cannot run code: shell, halt, assertz, other modules", "[bad
 
 TEST_CASE("a stack overflow is caught and the next monitor runs normally", "[bad-input][runaway]") {
     const auto toy = golem_test::toy();
+    // 64 MB rather than the default 1 GB: the same overflow, reached sooner (a minute and a half
+    // under ThreadSanitizer with 1 GB)
+    const golem_test::StackLimit smaller(64LL * 1024 * 1024);
     golem::MonitorOptions listing;
     listing.lookahead = golem::Lookahead::Reference;  // the paper's Do: depth-first without end
     golem::Monitor runaway(golem::Program::parse(toy, "while(true, a)"), listing);

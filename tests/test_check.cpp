@@ -7,7 +7,6 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "support/prolog_test.hpp"
@@ -21,10 +20,7 @@ std::string work_file(const std::string& name) { return std::string(GOLEM_TEST_W
 
 /// The mail domain with its fluent/1 declaration of door_open left out.
 std::string mail_without_door_declaration() {
-    std::ifstream in(kMail);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string domain = text.str();
+    std::string domain = golem_test::file_text(kMail);
     const std::string declaration = "fluent(door_open(_)).\n";
     REQUIRE(domain.find(declaration) != std::string::npos);
     domain.erase(domain.find(declaration), declaration.size());

@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "support/prolog_test.hpp"
@@ -67,10 +66,7 @@ TEST_CASE("unrecoverable does not say that nothing changes a condition that an a
 
 TEST_CASE("a refused disturbance shows a disjunctive precondition without situations", "[diagnoses]") {
     // the mail robot's drop(X), made possible also in o1 for any letter
-    std::ifstream in(golem_test::source_path("tests/domains/mail/mail_delivery.pl"));
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string domain = text.str();
+    std::string domain = golem_test::file_text(golem_test::source_path("tests/domains/mail/mail_delivery.pl"));
     const std::string axiom = "poss(drop(X), S) :- carrying(X, S).";
     REQUIRE(domain.find(axiom) != std::string::npos);
     domain.replace(domain.find(axiom), axiom.size(), "poss(drop(X), S) :- carrying(X, S) ; robot_at(o1, S), letter(X).");

@@ -1,6 +1,7 @@
-// A robot that runs for hours: a run of 50,000 steps prints its whole
-// trace in each format, abbreviating the situation of each step and
-// printing the final one in full (issue 18).
+// A robot that runs for hours: a run of 50,000 steps (20,000 in the
+// sanitizer builds: tests/CMakeLists.txt) prints its whole trace in each
+// format, abbreviating the situation of each step and printing the final
+// one in full (issue 18).
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
@@ -13,9 +14,9 @@
 
 namespace {
 
-constexpr std::size_t kSteps = 50000;
+constexpr std::size_t kSteps = GOLEM_TEST_LONG_RUN_STEPS;
 
-/// The toy domain's counter raised 50,000 times by a loop (brave: the
+/// The toy domain's counter raised kSteps times by a loop (brave: the
 /// cautious lookahead of a loop that long is quadratic by the paper's
 /// definition, and not what this tests).
 golem::Outcome long_run(std::shared_ptr<golem::Observer> trace) {
@@ -36,7 +37,8 @@ std::size_t occurrences(const std::string& text, const std::string& part) {
 
 }  // namespace
 
-TEST_CASE("a 50,000-step run prints its text trace, the final situation in full", "[long]") {
+TEST_CASE("a long run (50,000 steps, or 20,000 under sanitizers) prints its text trace, the final situation in full",
+          "[long]") {
     std::ostringstream out;
     const golem::Outcome outcome = long_run(std::make_shared<golem::TextTrace>(out, false));
     REQUIRE(outcome.status == golem::Status::Completed);
@@ -56,7 +58,8 @@ TEST_CASE("a 50,000-step run prints its text trace, the final situation in full"
                               " earlier actions]") != std::string::npos);
 }
 
-TEST_CASE("a 50,000-step run prints its JSONL trace, every line an event", "[long]") {
+TEST_CASE("a long run (50,000 steps, or 20,000 under sanitizers) prints its JSONL trace, every line an event",
+          "[long]") {
     std::ostringstream out;
     const golem::Outcome outcome = long_run(std::make_shared<golem::JsonlTrace>(out, "toy"));
     REQUIRE(outcome.status == golem::Status::Completed);

@@ -94,17 +94,15 @@ TEST_CASE("replay --domain replays a recorded run against an edited copy of its 
     golem_test::run_command(std::string(GOLEM_CLI) + " run " + kBlocks + " --exo " +
                             golem_test::source_path("domains/blocks/paper-5.2.exo") + " --trace jsonl --world > " +
                             trace);
-    std::ifstream in(kBlocks);
-    std::stringstream text;
-    text << in.rdbuf();
+    const std::string blocks = golem_test::file_text(kBlocks);
     const std::string copy = work_file("blocks-copy.pl");
-    std::ofstream(copy) << text.str() << "\n% an edit that changes nothing the run reads\nunused_fact(1).\n";
+    std::ofstream(copy) << blocks << "\n% an edit that changes nothing the run reads\nunused_fact(1).\n";
     const auto same = golem_test::cli("replay " + trace + " --domain " + copy, true);
     CHECK(same.status == 0);
     CHECK_THAT(same.out, Catch::Contains("all the same"));
 
     // an edit that the run notices: one more block on the table
-    std::ofstream(copy) << text.str() << "\n:- discontiguous block/1.\nblock(z).\n";
+    std::ofstream(copy) << blocks << "\n:- discontiguous block/1.\nblock(z).\n";
     const auto differs = golem_test::cli("replay " + trace + " --domain " + copy, true);
     CHECK(differs.status == 1);
     CHECK_THAT(differs.out, Catch::Contains("the world at the start differs"));

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "support/prolog_test.hpp"
@@ -14,13 +13,6 @@
 namespace {
 
 std::string work_file(const std::string& name) { return std::string(GOLEM_TEST_WORK_DIR) + "/" + name; }
-
-std::string contents(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 std::string paper_trace(const std::string& name, const std::string& options) {
     const std::string trace = work_file(name);
@@ -39,7 +31,7 @@ TEST_CASE("the report of the paper's run is one page that holds the run and load
     const auto r = golem_test::cli("report " + trace + " -o " + work_file("report-paper.html"), false);
     CHECK(r.status == 0);
     CHECK(r.out == "wrote " + work_file("report-paper.html") + ": 12 steps, 3 disturbances, 2 recoveries\n");
-    const std::string page = contents(work_file("report-paper.html"));
+    const std::string page = golem_test::file_text(work_file("report-paper.html"));
     CHECK_THAT(page, Catch::StartsWith("<!DOCTYPE html>"));
     CHECK_THAT(page, Catch::Contains("\"drawings\":[\"towers(on,ontable)\"]"));
     CHECK_THAT(page, Catch::Contains("\"plan\":[\"moveToTable(r2)\",\"moveToTable(r1)\",\"moveToTable(a1)\"]"));
@@ -48,7 +40,7 @@ TEST_CASE("the report of the paper's run is one page that holds the run and load
     CHECK_THAT(page, !Catch::Contains("href=\"http"));
     // without -o, the page is written beside the trace
     CHECK(golem_test::cli("report " + trace, false).status == 0);
-    CHECK(contents(work_file("report-paper.html")) == page);
+    CHECK(golem_test::file_text(work_file("report-paper.html")) == page);
 }
 
 TEST_CASE("a trace without world states is refused, saying how to record one", "[report][bad-input]") {
@@ -60,7 +52,7 @@ TEST_CASE("a trace without world states is refused, saying how to record one", "
 }
 
 TEST_CASE("a trace whose recorded changes do not add up to its world at the end is refused", "[report][bad-input]") {
-    std::string text = contents(paper_trace("report-edited.jsonl", "--world"));
+    std::string text = golem_test::file_text(paper_trace("report-edited.jsonl", "--world"));
     const std::string change = "\"added\":[\"on(m2,e1)\"]";
     REQUIRE(text.find(change) != std::string::npos);
     text.replace(text.find(change), change.size(), "\"added\":[]");
@@ -78,7 +70,7 @@ TEST_CASE("an atom that reads </script> cannot end the page's data", "[report][b
         << "{\"event\":\"end\",\"status\":\"completed\",\"steps\":0,\"message\":\"\",\"world\":[\"'</script><b>x'\"]}\n";
     REQUIRE(golem_test::cli("report " + work_file("report-script.jsonl") + " -o " + work_file("script.html"), false)
                 .status == 0);
-    const std::string page = contents(work_file("script.html"));
+    const std::string page = golem_test::file_text(work_file("script.html"));
     CHECK_THAT(page, !Catch::Contains("</script><b>"));
     CHECK_THAT(page, Catch::Contains("'\\u003c/script>\\u003cb>x'"));
 }

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -111,6 +112,29 @@ CommandResult run_command(const std::string& command) {
 }  // namespace golem_test
 
 namespace golem_test {
+StackLimit::StackLimit(long long bytes) {
+    load_helpers();
+    const Call limit("test_stack_limit", {In::integer(bytes)}, 1, Determinism::Det, "golem_testing");
+    int64_t previous = 0;
+    if (!PL_get_int64(limit.out(0), &previous)) throw std::runtime_error("test_stack_limit gave no limit");
+    previous_ = previous;
+}
+
+StackLimit::~StackLimit() {
+    try {
+        load_helpers();
+        const Call limit("test_stack_limit", {In::integer(previous_)}, 1, Determinism::Det, "golem_testing");
+    } catch (...) {
+    }
+}
+
+std::string file_text(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
 std::string joined(const std::vector<std::string>& texts) {
     std::string out;
     for (const auto& t : texts) out += "  " + t + "\n";

@@ -65,6 +65,21 @@ CommandResult run_command(const std::string& command);
 /// its stderr joins the output when `with_stderr`, else it is dropped.
 CommandResult cli(const std::string& arguments, bool with_stderr);
 
+/// While alive, this thread's Prolog stack limit is `bytes`.
+class StackLimit {
+public:
+    explicit StackLimit(long long bytes);
+    ~StackLimit();
+    StackLimit(const StackLimit&) = delete;
+    StackLimit& operator=(const StackLimit&) = delete;
+
+private:
+    long long previous_ = 0;
+};
+
+/// The whole text of a file (empty when it cannot be read).
+std::string file_text(const std::string& path);
+
 /// The paper's Section 5.2 disturbances (domains/blocks/paper-5.2.exo),
 /// one after each step.
 std::shared_ptr<golem::ScriptedExogenous> paper_exogenous(const golem::Domain& blocks);

@@ -4,7 +4,7 @@
     final/3, holds/3, offline/4, ...) and may mention the variable Ctx,
     which is bound to a context for the domain under test.
 */
-:- module(golem_testing, [test_solutions/5, test_variant/3, test_differential/6]).
+:- module(golem_testing, [test_solutions/5, test_variant/3, test_differential/6, test_stack_limit/2]).
 
 :- use_module(differential).
 
@@ -51,3 +51,10 @@ test_differential(Domain, First, Count, MaxLength, Ok, Report) :-
     ;   Ok = false,
         format(string(Report), "~q", [Result])
     ).
+
+%!  test_stack_limit(+New, -Old) is det.
+%
+%   This thread's Prolog stack limit becomes New bytes; Old is what it was.
+test_stack_limit(New, Old) :-
+    current_prolog_flag(stack_limit, Old),
+    set_prolog_flag(stack_limit, New).
