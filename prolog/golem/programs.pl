@@ -216,14 +216,9 @@ check_call_or_action(Prog, Domain, Role, Names) :-
 %   introduce (pi(b1, ... move(b1, b0))), binding nothing: a procedure's
 %   parameters stay open.
 declared_action(Prog, Domain, Role, Names) :-
-    (   sub_term(Sub, Prog),
-        member(Name, Names),
-        Sub == Name
-    ->  Prog =.. [Functor|Args],
-        maplist(unbound_if_named(Names), Args, Open),
-        Pattern =.. [Functor|Open]
-    ;   Pattern = Prog
-    ),
+    Prog =.. [Functor|Args],
+    maplist(unbound_if_named(Names), Args, Open),
+    Pattern =.. [Functor|Open],
     \+ \+ domain_action(Domain, Role, Pattern).
 
 unbound_if_named(Names, Arg, Open) :-
