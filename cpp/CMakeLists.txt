@@ -24,7 +24,8 @@ add_library(golem ${golem_library_type}
   src/step.cpp
   src/action.cpp
   src/term.cpp
-  src/trace.cpp)
+  src/trace.cpp
+  src/verifier.cpp)
 add_library(golem::golem ALIAS golem)
 if(GOLEM_SANITIZE STREQUAL "address")
   # The sanitizer runtime looks for its default options in the executable:
@@ -61,7 +62,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_page.html GOLEM_REPORT_PAGE)
 configure_file(cli/report_page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report_page.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS cli/report_page.html)
 add_executable(golem-cli cli/main.cpp cli/commands.cpp cli/interrupt.cpp cli/serve.cpp cli/trace_file.cpp
-                         cli/report.cpp)
+                         cli/report.cpp cli/verify.cpp)
 target_include_directories(golem-cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(golem-cli PROPERTIES OUTPUT_NAME golem)
 target_link_libraries(golem-cli PRIVATE golem::golem golem_internal CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)

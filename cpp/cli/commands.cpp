@@ -28,22 +28,6 @@ void print_warnings(const golem::Domain& domain) {
     for (const auto& warning : domain.warnings()) std::cerr << "warning: " << warning << '\n';
 }
 
-golem::Program program_of(const golem::Domain& domain, const std::optional<std::string>& text) {
-    if (text) {
-        if (text->find_first_not_of(" \t\r\n") == std::string::npos)
-            throw golem::ProgramError("--program: the program is empty (leave the option out to run the domain's "
-                                      "default_program/1)");
-        try {
-            return golem::Program::parse(domain, *text);
-        } catch (const golem::ProgramError& e) {
-            throw golem::ProgramError(std::string("--program: ") + e.what());
-        }
-    }
-    if (auto program = domain.default_program()) return *program;
-    throw golem::ProgramError(domain.file().string() +
-                              ": no --program given and the domain declares no default_program/1");
-}
-
 int exit_status(golem::Status status) {
     switch (status) {
         case golem::Status::Completed: return kCompleted;
@@ -92,6 +76,22 @@ int run_monitor(golem::Monitor& monitor) {
 }
 
 }  // namespace
+
+golem::Program program_of(const golem::Domain& domain, const std::optional<std::string>& text) {
+    if (text) {
+        if (text->find_first_not_of(" \t\r\n") == std::string::npos)
+            throw golem::ProgramError("--program: the program is empty (leave the option out to run the domain's "
+                                      "default_program/1)");
+        try {
+            return golem::Program::parse(domain, *text);
+        } catch (const golem::ProgramError& e) {
+            throw golem::ProgramError(std::string("--program: ") + e.what());
+        }
+    }
+    if (auto program = domain.default_program()) return *program;
+    throw golem::ProgramError(domain.file().string() +
+                              ": no --program given and the domain declares no default_program/1");
+}
 
 /// The value of a name the CLI11 options already checked.
 template <typename Enum>

@@ -15,6 +15,7 @@
 #include "options.hpp"
 #include "report.hpp"
 #include "serve.hpp"
+#include "verify.hpp"
 
 namespace {
 
@@ -49,6 +50,43 @@ void add_common_options(CLI::App& command, RunOptions& o) {
                      "domain file is read as data first and must keep to the domain contract");
 }
 
+/// The options of the monitor: golem run's, and golem verify's for the
+/// monitor it checks.
+void add_monitor_options(CLI::App& command, RunOptions& o) {
+    command.add_option("--mode", o.mode, "On-line interpreter: cautious (looks ahead, Section 3) or brave")
+        ->check(CLI::IsMember({"cautious", "brave"}))
+        ->capture_default_str();
+    using Limits = golem::MonitorOptions;
+    command.add_option("--max-recovery", o.max_recovery, "Longest recovery plan to search for")
+        ->check(CLI::Range(std::size_t{0}, Limits::kMaxRecoveryLength))
+        ->capture_default_str();
+    command.add_option("--recovery", o.recovery,
+                       "Recovery search: fast (breadth-first over distinct world states), reference (the "
+                       "paper's iterative deepening; the same plans), or undo-first (undo the disturbance "
+                       "when the domain declares undo/3: not necessarily shortest)")
+        ->check(CLI::IsMember({"fast", "reference", "undo-first"}))
+        ->capture_default_str();
+    command.add_option("--lookahead", o.lookahead,
+                       "Termination check of the cautious interpreter and the monitor: complete (the paper's "
+                       "depth-first search, then a complete one where that does not answer) or reference "
+                       "(depth-first only; may never return)")
+        ->check(CLI::IsMember({"complete", "reference"}))
+        ->capture_default_str();
+    command.add_option("--recovery-nodes", o.recovery_nodes,
+                       "Most situations one recovery may test (0: no limit)")
+        ->check(CLI::Range(std::size_t{0}, Limits::kMaxCount))
+        ->capture_default_str();
+    command.add_option("--lookahead-inferences", o.lookahead_inferences,
+                       "Prolog inferences the paper's depth-first lookahead may use before the complete "
+                       "check takes over")
+        ->check(CLI::Range(std::size_t{1}, Limits::kMaxCount))
+        ->capture_default_str();
+    command.add_option("--recovery-seconds", o.recovery_seconds,
+                       "Most seconds one recovery may take (0: no limit)")
+        ->check(CLI::Range(0.0, Limits::kMaxSeconds) & finite_number)
+        ->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,9 +97,7 @@ int main(int argc, char** argv) {
 
     CLI::App* run_command = app.add_subcommand("run", "Run a program on-line under the execution monitor");
     add_common_options(*run_command, o);
-    run_command->add_option("--mode", o.mode, "On-line interpreter: cautious (looks ahead, Section 3) or brave")
-        ->check(CLI::IsMember({"cautious", "brave"}))
-        ->capture_default_str();
+    add_monitor_options(*run_command, o);
     auto* exo = run_command->add_option("--exo", o.exo_file,
                                         "Exogenous programs, one per line, one consumed after every step "
                                         "(noOp: nothing; % or # starts a comment line)");
@@ -105,38 +141,10 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     using Limits = golem::MonitorOptions;
-    run_command->add_option("--max-recovery", o.max_recovery, "Longest recovery plan to search for")
-        ->check(CLI::Range(std::size_t{0}, Limits::kMaxRecoveryLength))
-        ->capture_default_str();
-    run_command->add_option("--recovery", o.recovery,
-                            "Recovery search: fast (breadth-first over distinct world states), reference (the "
-                            "paper's iterative deepening; the same plans), or undo-first (undo the disturbance "
-                            "when the domain declares undo/3: not necessarily shortest)")
-        ->check(CLI::IsMember({"fast", "reference", "undo-first"}))
-        ->capture_default_str();
-    run_command->add_option("--lookahead", o.lookahead,
-                            "Termination check of the cautious interpreter and the monitor: complete (the paper's "
-                            "depth-first search, then a complete one where that does not answer) or reference "
-                            "(depth-first only; may never return)")
-        ->check(CLI::IsMember({"complete", "reference"}))
-        ->capture_default_str();
-    run_command->add_option("--recovery-nodes", o.recovery_nodes,
-                            "Most situations one recovery may test (0: no limit)")
-        ->check(CLI::Range(std::size_t{0}, Limits::kMaxCount))
-        ->capture_default_str();
-    run_command->add_option("--lookahead-inferences", o.lookahead_inferences,
-                            "Prolog inferences the paper's depth-first lookahead may use before the complete "
-                            "check takes over")
-        ->check(CLI::Range(std::size_t{1}, Limits::kMaxCount))
-        ->capture_default_str();
     run_command->add_option("--max-steps", o.max_steps,
                             "Stop the run (status stopped) after this many steps (0: no limit); how a program "
                             "that never terminates ends")
         ->check(CLI::Range(std::size_t{0}, Limits::kMaxCount))
-        ->capture_default_str();
-    run_command->add_option("--recovery-seconds", o.recovery_seconds,
-                            "Most seconds one recovery may take (0: no limit)")
-        ->check(CLI::Range(0.0, Limits::kMaxSeconds) & finite_number)
         ->capture_default_str();
 
     CLI::App* replay_command = app.add_subcommand(
@@ -160,6 +168,50 @@ int main(int argc, char** argv) {
     serve_command->add_option("--socket", serve_options.socket,
                               "Listen on this Unix domain socket path instead (one client at a time)");
 
+    golem_cli::VerifyCliOptions verify_options;
+    CLI::App* verify_command = app.add_subcommand(
+        "verify", "Check a correctness property of Section 6 on every run within bounds, or find the shortest "
+                  "counterexample (docs/design.md, golem verify)");
+    add_common_options(*verify_command, o);
+    add_monitor_options(*verify_command, o);
+    golem::VerifyOptions& bounds = verify_options.bounds;
+    verify_command->add_option("--property", verify_options.property,
+                               "weak (a program Monitor gives can still end where P holds), strong (Monitor always "
+                               "gives one), even-stronger (and all its executions end where P holds), system (every "
+                               "monitored run that terminates ends where P holds)")
+        ->check(CLI::IsMember({"weak", "strong", "even-stronger", "system"}))
+        ->capture_default_str();
+    verify_command->add_option("--post", bounds.post,
+                               "P, the condition a run must end in (default: the test the program ends in)");
+    verify_command->add_option("--pre", bounds.pre,
+                               "Q, a condition on the situation before a disturbance: only monitor calls where it "
+                               "holds are checked (default: all)");
+    verify_command->add_option("--disturbances", bounds.disturbances,
+                               "Most disturbances (non-empty exogenous programs) on one run")
+        ->check(CLI::Range(std::size_t{0}, std::size_t{1000}))
+        ->capture_default_str();
+    verify_command->add_option("--exo-length", bounds.exo_length,
+                               "Most exogenous actions in one disturbance, each possible where it happens")
+        ->check(CLI::Range(std::size_t{1}, std::size_t{100}))
+        ->capture_default_str();
+    verify_command->add_option("--exo-actions", bounds.exo_actions,
+                               "The exogenous actions tried, as terms separated by commas; instances of them are "
+                               "tried (move(_, m1), moveToTable(n)); default: every declared one");
+    verify_command->add_option("--max-steps", bounds.max_steps, "Most steps of one run (0: no limit)")
+        ->check(CLI::Range(std::size_t{0}, Limits::kMaxCount))
+        ->capture_default_str();
+    verify_command->add_option("--max-configurations", bounds.max_configurations,
+                               "Most configurations examined before the answer is unknown (0: no limit)")
+        ->check(CLI::Range(std::size_t{0}, Limits::kMaxCount))
+        ->capture_default_str();
+    verify_command->add_option("--seconds", bounds.seconds, "Most seconds before the answer is unknown (0: no limit)")
+        ->check(CLI::Range(0.0, Limits::kMaxSeconds) & finite_number)
+        ->capture_default_str();
+    verify_command->add_option("--counterexample", verify_options.counterexample,
+                               "When it fails, write PREFIX.exo (for golem run --exo) and PREFIX.jsonl (its trace, "
+                               "for golem report)");
+    verify_command->add_flag("--json", verify_options.json, "Print the answer as one JSON line");
+
     CLI::App* check_command =
         app.add_subcommand("check", "Load a domain (and a program and exogenous file) and report problems");
     add_common_options(*check_command, o);
@@ -181,6 +233,7 @@ int main(int argc, char** argv) {
         if (*replay_command) return golem_cli::replay(o);
         if (*serve_command) return golem_cli::serve(serve_options);
         if (*report_command) return golem_cli::report(report_options);
+        if (*verify_command) return golem_cli::verify(o, verify_options);
         return golem_cli::check(o);
     } catch (const golem::Error& e) {
         std::cerr << "golem: error: " << e.what() << '\n';

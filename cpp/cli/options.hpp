@@ -43,6 +43,10 @@ struct RunOptions {
 /// domain allows it).
 golem::MonitorOptions monitor_options(const RunOptions& o, const golem::Domain& domain);
 
+/// The program of --program, or the domain's default_program/1; throws
+/// golem::ProgramError naming the option.
+golem::Program program_of(const golem::Domain& domain, const std::optional<std::string>& text);
+
 /// golem run, golem check, golem replay.
 int run(const RunOptions& o);
 int check(const RunOptions& o);

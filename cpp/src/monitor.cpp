@@ -27,33 +27,6 @@ std::string context_name(Recovery recovery) {
     return name;
 }
 
-Term make_context(const Domain& domain, const MonitorOptions& options) {
-    if (options.evaluator == Evaluator::Native && domain.native_problem())
-        throw UsageError("the native evaluator cannot run " + domain.file().string() + ": " + *domain.native_problem() +
-                         " (use the regression evaluator)");
-    if (options.lookahead_inferences == 0 || options.lookahead_inferences > MonitorOptions::kMaxCount)
-        throw UsageError("lookahead_inferences must be from 1 to " + std::to_string(MonitorOptions::kMaxCount));
-    if (options.recovery_nodes > MonitorOptions::kMaxCount)
-        throw UsageError("recovery_nodes must be at most " + std::to_string(MonitorOptions::kMaxCount));
-    if (options.max_recovery > MonitorOptions::kMaxRecoveryLength)
-        throw UsageError("max_recovery must be at most " + std::to_string(MonitorOptions::kMaxRecoveryLength));
-    if (!(options.recovery_seconds >= 0 && options.recovery_seconds <= MonitorOptions::kMaxSeconds))
-        throw UsageError("recovery_seconds must be a number from 0 to 1e9");
-    using detail::In;
-    const detail::Call make(
-        "golem_make_context",
-        {In::options({{"domain", In::atom(domain.module())},
-                      {"mode", In::atom(to_string(options.mode))},
-                      {"evaluator", In::atom(to_string(options.evaluator))},
-                      {"recovery", In::atom(context_name(options.recovery))},
-                      {"lookahead", In::atom(to_string(options.lookahead))},
-                      {"max_recovery", In::integer(static_cast<long long>(options.max_recovery))},
-                      {"recovery_nodes", In::integer(static_cast<long long>(options.recovery_nodes))},
-                      {"recovery_seconds", In::real(options.recovery_seconds)},
-                      {"lookahead_inferences", In::integer(static_cast<long long>(options.lookahead_inferences))}})});
-    return detail::record(make.out());
-}
-
 Situation initial_situation(const Term& context) {
     return detail::Access::situation(detail::record(detail::Call("golem_initial_situation", {context}).out()), context);
 }
@@ -89,6 +62,33 @@ struct Uninterrupted {
 
 }  // namespace
 
+Term detail::monitor_context(const Domain& domain, const MonitorOptions& options) {
+    if (options.evaluator == Evaluator::Native && domain.native_problem())
+        throw UsageError("the native evaluator cannot run " + domain.file().string() + ": " + *domain.native_problem() +
+                         " (use the regression evaluator)");
+    if (options.lookahead_inferences == 0 || options.lookahead_inferences > MonitorOptions::kMaxCount)
+        throw UsageError("lookahead_inferences must be from 1 to " + std::to_string(MonitorOptions::kMaxCount));
+    if (options.recovery_nodes > MonitorOptions::kMaxCount)
+        throw UsageError("recovery_nodes must be at most " + std::to_string(MonitorOptions::kMaxCount));
+    if (options.max_recovery > MonitorOptions::kMaxRecoveryLength)
+        throw UsageError("max_recovery must be at most " + std::to_string(MonitorOptions::kMaxRecoveryLength));
+    if (!(options.recovery_seconds >= 0 && options.recovery_seconds <= MonitorOptions::kMaxSeconds))
+        throw UsageError("recovery_seconds must be a number from 0 to 1e9");
+    using detail::In;
+    const detail::Call make(
+        "golem_make_context",
+        {In::options({{"domain", In::atom(domain.module())},
+                      {"mode", In::atom(to_string(options.mode))},
+                      {"evaluator", In::atom(to_string(options.evaluator))},
+                      {"recovery", In::atom(context_name(options.recovery))},
+                      {"lookahead", In::atom(to_string(options.lookahead))},
+                      {"max_recovery", In::integer(static_cast<long long>(options.max_recovery))},
+                      {"recovery_nodes", In::integer(static_cast<long long>(options.recovery_nodes))},
+                      {"recovery_seconds", In::real(options.recovery_seconds)},
+                      {"lookahead_inferences", In::integer(static_cast<long long>(options.lookahead_inferences))}})});
+    return detail::record(make.out());
+}
+
 /// What a Monitor holds; private, so that the header shows the API alone.
 struct Monitor::Impl {
     Impl(Monitor& self, Program program, MonitorOptions options)
@@ -96,7 +96,7 @@ struct Monitor::Impl {
           initial_program(program),
           program(std::move(program)),
           options(options),
-          context(make_context(this->program.domain(), this->options)),
+          context(detail::monitor_context(this->program.domain(), this->options)),
           situation(initial_situation(context)),
           source(std::make_shared<NoExogenous>()),
           executor(std::make_shared<SimulatedExecutor>()) {}

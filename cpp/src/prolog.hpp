@@ -18,6 +18,8 @@
 
 namespace golem {
 
+struct MonitorOptions;
+
 struct Term::Record {
     explicit Record(record_t r) : handle(r) {}
     ~Record();
@@ -153,6 +155,10 @@ private:
     int inputs_;
     bool succeeded_;
 };
+
+/// The Prolog context (golem_context/2) of a monitor with these options;
+/// UsageError for an option out of range.
+Term monitor_context(const Domain& domain, const MonitorOptions& options);
 
 /// The value of `key` in the dict `dict` (a PrologError when it has none).
 term_t field(term_t dict, const char* key);

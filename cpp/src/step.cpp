@@ -1,6 +1,7 @@
 #include "golem/step.hpp"
 
 #include "golem/action.hpp"
+#include "golem/verifier.hpp"
 
 namespace golem {
 
@@ -31,6 +32,11 @@ constexpr Name<ActionStatus> kActionStatus[] = {{ActionStatus::Running, "running
                                                 {ActionStatus::Succeeded, "succeeded"},
                                                 {ActionStatus::Failed, "failed"},
                                                 {ActionStatus::Aborted, "aborted"}};
+constexpr Name<Property> kProperty[] = {{Property::Weak, "weak"},
+                                       {Property::Strong, "strong"},
+                                       {Property::EvenStronger, "even-stronger"},
+                                       {Property::System, "system"}};
+constexpr Name<Verdict> kVerdict[] = {{Verdict::Holds, "holds"}, {Verdict::Fails, "fails"}, {Verdict::Unknown, "unknown"}};
 
 template <typename Enum, std::size_t N>
 const char* name_of(const Name<Enum> (&table)[N], Enum value) noexcept {
@@ -55,6 +61,8 @@ const char* to_string(ExogenousOutcome outcome) noexcept { return name_of(kOutco
 const char* to_string(Recovery recovery) noexcept { return name_of(kRecovery, recovery); }
 const char* to_string(Lookahead lookahead) noexcept { return name_of(kLookahead, lookahead); }
 const char* to_string(ActionStatus status) noexcept { return name_of(kActionStatus, status); }
+const char* to_string(Property property) noexcept { return name_of(kProperty, property); }
+const char* to_string(Verdict verdict) noexcept { return name_of(kVerdict, verdict); }
 
 template <>
 std::optional<Status> from_string<Status>(std::string_view name) { return value_of(kStatus, name); }
@@ -72,5 +80,9 @@ template <>
 std::optional<Lookahead> from_string<Lookahead>(std::string_view name) { return value_of(kLookahead, name); }
 template <>
 std::optional<ActionStatus> from_string<ActionStatus>(std::string_view name) { return value_of(kActionStatus, name); }
+template <>
+std::optional<Property> from_string<Property>(std::string_view name) { return value_of(kProperty, name); }
+template <>
+std::optional<Verdict> from_string<Verdict>(std::string_view name) { return value_of(kVerdict, name); }
 
 }  // namespace golem

@@ -46,6 +46,7 @@
             golem_fluent_atoms/5,     % +Name, +Arity, +S, +Ctx, -Atoms
             golem_world_atoms/3,      % +S, +Ctx, -Atoms
             golem_native_problem/2,   % +Module, -Problem
+            golem_verify/4,           % +Prog, +Options, +Ctx, -Report
             golem_garbage_collect_atoms/0
           ]).
 
@@ -69,6 +70,7 @@
 :- use_module(guards, [has_search_block/2, has_interrupts/2]).
 :- use_module(observation).
 :- use_module(progression).
+:- use_module(verify).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 
@@ -571,3 +573,120 @@ golem_native_problem(Module, Problem) :-
 %   holds (for golem::native_store_statistics()).
 golem_garbage_collect_atoms :-
     garbage_collect_atoms.
+
+%!  golem_verify(+Prog, +Options, +Ctx, -Report) is det.
+%
+%   golem verify (golem_verify:verify/4) of Prog under the monitor of
+%   Ctx.  Options as verify/4's, with post, pre and exo_actions given as
+%   text (post "": the program's final test; pre "": true; exo_actions
+%   "": every declared exogenous action).  Report is a dict:
+%     - answer: holds, fails or unknown
+%     - message: the one-line answer for the user
+%     - configurations, disturbances, worlds, final, stuck,
+%       unrecoverable, cut, depth: what the search met (verify/4)
+%     - exogenous: the counterexample's exogenous programs, one per
+%       monitor call up to the failing one, as writeq writes them ([]
+%       unless fails)
+%     - step: the step after which it fails (0 unless fails)
+%     - budget: configurations, seconds or check when unknown, else none
+golem_verify(Prog, Options0, Ctx, Report) :-
+    ctx_domain(Ctx, Domain),
+    option(post(PostText), Options0, ""),
+    option(pre(PreText), Options0, ""),
+    option(exo_actions(PatternText), Options0, ""),
+    verify_post(PostText, Prog, Domain, Post),
+    (   PreText == "" -> Pre = true ; read_condition_text(PreText, Domain, Pre) ),
+    (   PatternText == "" -> Patterns = all ; read_action_patterns(PatternText, Domain, Patterns) ),
+    exclude(text_option, Options0, Options1),
+    verify(Prog, [post(Post), pre(Pre), exo_actions(Patterns)|Options1], Answer, Ctx),
+    option(property(Property), Options1, strong),
+    verify_report(Answer, Property, Post, Ctx, Report).
+
+text_option(post(_)).
+text_option(pre(_)).
+text_option(exo_actions(_)).
+
+verify_post("", Prog, Domain, Post) :- !,
+    (   final_test(Prog, Domain, Post0)
+    ->  Post = Post0
+    ;   throw(error(golem_error(usage, "the program does not end in a test ?(Goal): say what must hold at its end with --post"), _))
+    ).
+verify_post(Text, _, Domain, Post) :-
+    read_condition_text(Text, Domain, Post).
+
+verify_report(Answer, Property, Post, Ctx, Report) :-
+    answer_parts(Answer, Name, Stats, Exos, Step, Budget),
+    maplist(program_writeq, Exos, ExoTexts),
+    verify_message(Answer, Property, Post, Ctx, Message),
+    Report = Stats.put(_{answer: Name, message: Message, exogenous: ExoTexts, step: Step, budget: Budget}).
+
+answer_parts(holds(Stats), holds, Stats, [], 0, none).
+answer_parts(fails(counterexample(Exos, Step, _, _), Stats), fails, Stats, Exos, Step, none).
+answer_parts(unknown(Budget, Stats), unknown, Stats, [], 0, Which) :-
+    functor(Budget, Which, _).
+
+property_name(weak, "weak termination and correctness").
+property_name(strong, "strong termination and correctness").
+property_name(even_stronger, "even stronger termination and correctness").
+property_name(system, "the property of the monitored system (every terminating run ends where P holds)").
+
+verify_message(holds(Stats), Property, Post, _, Message) :-
+    property_name(Property, Name),
+    program_writeq(Post, PostText),
+    format(string(Message),
+           "holds within the bounds: ~w, P = ~w (~D configurations, ~D disturbances, ~D distinct worlds)",
+           [Name, PostText, Stats.configurations, Stats.disturbances, Stats.worlds]).
+verify_message(unknown(Budget, Stats), Property, _, _, Message) :-
+    property_name(Property, Name),
+    budget_text(Budget, BudgetText),
+    format(string(Message), "unknown: ~w was not settled: ~w (after ~D configurations)",
+           [Name, BudgetText, Stats.configurations]).
+verify_message(fails(counterexample(Exos, Step, Did, Why), _), Property, Post, _, Message) :-
+    property_name(Property, Name),
+    program_writeq(Post, PostText),
+    exclude(==(noOp), Exos, Disturbances),
+    length(Disturbances, K),
+    (   K == 1 -> Plural = "" ; Plural = "s" ),
+    call_text(Did, Step, Exos, CallText),
+    did_text(Did, DidText),
+    why_text(Why, PostText, WhyText),
+    format(string(Message), "fails: ~w, P = ~w, with ~d disturbance~w: ~w~w ~w",
+           [Name, PostText, K, Plural, CallText, DidText, WhyText]).
+
+call_text(terminated, Step, _, Text) :- !,
+    format(string(Text), "the run terminates after step ~d and", [Step]).
+call_text(_, Step, Exos, Text) :-
+    last(Exos, Exo),
+    (   Exo == noOp
+    ->  format(string(Text), "after step ~d, with nothing exogenous happening, ", [Step])
+    ;   program_writeq(Exo, ExoText),
+        format(string(Text), "after step ~d the exogenous program ~w happens, ", [Step, ExoText])
+    ).
+
+did_text(kept, "the monitor keeps the program, and").
+did_text(irrelevant, "the monitor finds it irrelevant and keeps the program, and").
+did_text(recovered(Plan), Text) :-
+    sequence_program(Plan, PlanProg),
+    program_writeq(PlanProg, PlanText),
+    format(string(Text), "the monitor recovers with the plan ~w, and", [PlanText]).
+did_text(unrecoverable, "the monitor finds no recovery plan").
+did_text(terminated, "").
+
+why_text(no_program(Why), _, Text) :-
+    unrecoverable_reason(Why, Reason),
+    format(string(Text), "so gives no program to resume with: ~w", [Reason]).
+why_text(no_execution, Post, Text) :-
+    format(string(Text), "the program it resumes with has no off-line execution ending where ~w holds", [Post]).
+why_text(bad_execution(Actions), Post, Text) :-
+    sequence_program(Actions, Prog),
+    program_writeq(Prog, ActionsText),
+    format(string(Text), "the program it resumes with has an off-line execution ending where ~w does not hold: ~w",
+           [Post, ActionsText]).
+why_text(bad_end, Post, Text) :-
+    format(string(Text), "ends where ~w does not hold", [Post]).
+
+budget_text(configurations(N), Text) :-
+    format(string(Text), "the search stopped at its budget of ~D configurations", [N]).
+budget_text(seconds(T), Text) :-
+    format(string(Text), "the search stopped at its budget of ~w s", [T]).
+budget_text(check(Message), Message).

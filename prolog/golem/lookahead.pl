@@ -45,7 +45,8 @@
             native_available/0,
             bounded_trans/5,          % +Prog, +S, -Prog1, -S1, +Ctx
             bounded_final/3,          % +Prog, +S, +Ctx
-            native_context/4          % +S, +Ctx, -NativeS, -NativeCtx
+            native_context/4,         % +S, +Ctx, -NativeS, -NativeCtx
+            configuration_key/4       % +Identify, +Prog, +S, -Key
           ]).
 
 :- use_module(context).
@@ -334,9 +335,11 @@ met_configuration(search(Identify, Search, Nodes, _), First0, P-S, Next0, Next) 
     ;   Next = Next0
     ).
 
+%!  configuration_key(+Identify, +Prog, +S, -Key) is det.
+%
 %   The program up to variable renaming (its variant hash), and for a
-%   history-dependent domain the situation itself; the store adds the
-%   world.
+%   history-dependent domain (Identify history) the situation itself;
+%   the store adds the world.
 configuration_key(world, P, _, Key) :-
     variant_sha1(P, Key).
 configuration_key(history, P, S, Key) :-

@@ -15,6 +15,7 @@
 :- module(golem_programs,
           [ read_program_text/4,      % +Text, +Domain, +Role, -Prog
             read_condition_text/3,    % +Text, +Domain, -Cond
+            read_action_patterns/3,   % +Text, +Domain, -Patterns
             check_program/3,          % +Prog, +Domain, +Role
             check_condition/2,        % +Cond, +Domain
             program_text/2,           % +Prog, -String
@@ -77,6 +78,28 @@ read_condition_text(Text, Domain, Cond) :-
     with_full_stop(String, Clause),
     read_single_term(Clause, Domain, Cond, _),
     check_condition(Cond, Domain).
+
+%!  read_action_patterns(+Text, +Domain, -Patterns) is det.
+%
+%   Patterns are the exogenous actions written in Text, separated by
+%   commas (move(_, m1), moveToTable(n)); each must be an instance of a
+%   declared exogenous action.
+read_action_patterns(Text, Domain, Patterns) :-
+    text_to_string(Text, String0),
+    trimmed(String0, String),
+    format(string(Clause), "[~w]\n.", [String]),
+    read_single_term(Clause, Domain, Patterns, _),
+    (   is_list(Patterns), Patterns \== []
+    ->  true
+    ;   golem_throw(syntax, "exogenous actions are written as terms separated by commas")
+    ),
+    forall(member(Pattern, Patterns),
+           (   callable(Pattern),
+               \+ \+ domain_action(Domain, exogenous, Pattern)
+           ->  true
+           ;   format(string(Msg), "~q is not an exogenous action of the domain", [Pattern]),
+               golem_throw(program, Msg)
+           )).
 
 trimmed(String0, String) :-
     split_string(String0, "", " \t\r\n", [String]).

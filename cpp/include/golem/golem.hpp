@@ -18,3 +18,4 @@
 #include "golem/step.hpp"
 #include "golem/term.hpp"
 #include "golem/trace.hpp"
+#include "golem/verifier.hpp"

@@ -10,13 +10,15 @@ namespace golem {
 class Monitor;
 
 /// How far a long search has got: a recovery's breadth-first search for
-/// a plan, or the complete lookahead's breadth-first share.  Told about
-/// once a second after the search has run for a second.
+/// a plan, the complete lookahead's breadth-first share, or golem
+/// verify's search of the closed loop.  Told about once a second after
+/// the search has run for a second.
 struct SearchProgress {
-    enum class Search { Recovery, Lookahead };
+    enum class Search { Recovery, Lookahead, Verify };
     Search search = Search::Recovery;
-    std::size_t tested = 0;  ///< worlds (recovery) or configurations (lookahead) tested so far
-    std::size_t depth = 0;   ///< the plan length being tried (recovery; 0 for the lookahead)
+    std::size_t tested = 0;  ///< worlds (recovery) or configurations (lookahead, verify) tested so far
+    std::size_t depth = 0;   ///< the plan length being tried (recovery), the steps of the run (verify); 0 for
+                             ///< the lookahead
     double seconds = 0;      ///< since the search began
 };
 

@@ -467,14 +467,16 @@ SearchTable* table(term_t handle) {
     return found == searches().open.end() ? nullptr : found->second.get();
 }
 
-/// golem_native_search_begin(+Kind, +Classes, -Search): Kind is recovery
-/// or lookahead; Classes is a list of lists of atoms (interchangeable
-/// objects).
+/// golem_native_search_begin(+Kind, +Classes, -Search): Kind is recovery,
+/// lookahead or verify; Classes is a list of lists of atoms
+/// (interchangeable objects).
 foreign_t pl_search_begin(term_t kind_term, term_t classes, term_t search) {
     char* kind_name = nullptr;
     if (!PL_get_atom_chars(kind_term, &kind_name)) return internal::raise("a search kind is an atom");
-    const auto kind = std::string(kind_name) == "lookahead" ? SearchProgress::Search::Lookahead
-                                                            : SearchProgress::Search::Recovery;
+    const std::string name = kind_name;
+    const auto kind = name == "lookahead" ? SearchProgress::Search::Lookahead
+                      : name == "verify"  ? SearchProgress::Search::Verify
+                                          : SearchProgress::Search::Recovery;
     std::vector<std::vector<atom_t>> parsed;
     term_t tail = PL_copy_term_ref(classes);
     term_t head = PL_new_term_ref();
