@@ -207,6 +207,11 @@ int main(int argc, char** argv) {
     verify_command->add_option("--seconds", bounds.seconds, "Most seconds before the answer is unknown (0: no limit)")
         ->check(CLI::Range(0.0, Limits::kMaxSeconds) & finite_number)
         ->capture_default_str();
+    verify_command->add_option("--threads", bounds.threads,
+                               "Threads examining configurations side by side (one Prolog engine each; the answer "
+                               "is the same)")
+        ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
+        ->capture_default_str();
     verify_command->add_option("--counterexample", verify_options.counterexample,
                                "When it fails, write PREFIX.exo (for golem run --exo) and PREFIX.jsonl (its trace, "
                                "for golem report)");

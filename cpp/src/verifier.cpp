@@ -26,6 +26,8 @@ Verification verify(const Program& program, const VerifyOptions& options) {
         throw UsageError("golem verify identifies worlds in the native store: it needs the native evaluator");
     if (!(options.seconds >= 0 && options.seconds <= MonitorOptions::kMaxSeconds))
         throw UsageError("the verification's seconds must be a number from 0 to 1e9");
+    if (options.threads == 0 || options.threads > 256)
+        throw UsageError("the verification's threads must be from 1 to 256");
     const Term context = detail::monitor_context(program.domain(), options.monitor);
     using detail::In;
     const native::ProgressScope progress([&options](const SearchProgress& p) {
@@ -42,7 +44,8 @@ Verification verify(const Program& program, const VerifyOptions& options) {
                       {"exo_length", In::integer(static_cast<long long>(options.exo_length))},
                       {"max_steps", In::integer(static_cast<long long>(options.max_steps))},
                       {"max_configurations", In::integer(static_cast<long long>(options.max_configurations))},
-                      {"seconds", In::real(options.seconds)}}),
+                      {"seconds", In::real(options.seconds)},
+                      {"threads", In::integer(static_cast<long long>(options.threads))}}),
          context});
     const term_t report = verified.out();
     Verification v;

@@ -39,7 +39,7 @@
 :- module(golem_verify,
           [ verify/4,                 % +Prog, +Options, -Answer, +Ctx
             final_test/3,             % +Prog, +Domain, -Cond
-            check_at_monitor_call/9   % +Property, +Post, +Pre, +Prog, +S, +Outcome, -Verdict, +Nodes, +Ctx
+            check_at_monitor_call/10  % +Property, +Post, +Pre, +Prog, +S, +Outcome, +Witness, -Verdict, +Nodes, +Ctx
           ]).
 
 :- use_module(context).
@@ -52,11 +52,13 @@
 :- use_module(programs, [domain_action/3, sequence_program/2]).
 :- use_module(situation_patterns, [history_dependent/1]).
 :- use_module(search_table).
-:- use_module(library(heaps)).
 :- use_module(library(option)).
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(library(ordsets)).
+:- use_module(library(thread)).
 
 %!  verify(+Prog, +Options, -Answer, +Ctx) is det.
 %
@@ -68,10 +70,17 @@
 %     - disturbances(K)       most disturbances on a run (default 1)
 %     - exo_length(L)         most actions in one exogenous program (default 1)
 %     - exo_actions(Patterns) the exogenous actions tried: instances of
-%                             these (default: all declared)
+%                             these (default all: every declared one)
 %     - max_steps(N)          most steps of a run (0: no limit; default 0)
 %     - max_configurations(M) budget of configurations (0: none; default 1000000)
 %     - seconds(T)            budget of seconds (0: none; default 0)
+%     - threads(T)            threads examining configurations side by
+%                             side (default 1); the answer is the same
+%     - reuse_witnesses(B)    whether an execution the interpreter or the
+%                             monitor found answers "has δ' an execution
+%                             ending where P holds?" when it ends there
+%                             (default true; false: always search, for
+%                             testing that both agree)
 %   Answer is one of
 %     - holds(Stats)
 %     - fails(Counterexample, Stats): Counterexample is
@@ -87,28 +96,27 @@
 %       terminated where P does not hold)
 %     - unknown(Budget, Stats): Budget is configurations(M), seconds(T)
 %       or check(Message) (a check of the monitor stopped at its budget)
-%   Stats is a dict: configurations, disturbances, worlds, and the ends
-%   of runs met: final, stuck, unrecoverable, cut (at max_steps); depth,
-%   the most steps of a configuration examined.
+%   Stats is a dict: configurations (distinct ones examined),
+%   disturbances (distinct monitor calls with a disturbance examined),
+%   worlds (distinct worlds of the configurations), the ends of runs met
+%   (final, stuck, unrecoverable, cut at max_steps), and depth (the most
+%   steps of a configuration examined).
 verify(Prog, Options, Answer, Ctx) :-
-    verify_spec(Options, Spec),
+    verify_spec(Options, Ctx, Spec),
     (   native_available, ctx_evaluator(Ctx, golem_native)
     ->  true
     ;   throw(error(golem_error(usage, "golem verify identifies worlds in the native store: it needs the native evaluator"), _))
     ),
-    ctx_domain(Ctx, Domain),
-    (   history_dependent(Domain)
-    ->  Identify = history
-    ;   Identify = world
-    ),
     initial_situation(S0, Ctx),
     get_time(Start),
     Counts = counts(0, 0, 0, 0, 0, 0, 0, 0),
-    with_search_table(verify, [], Visited,
-        with_search_table(verify, [], Worlds,
-            ( singleton_heap(Heap, p(0, 0, 0), state(0, 0, Prog, S0, none, [])),
-              Search = search(Spec, Identify, Visited, Worlds, Counts, Start),
-              explore(Heap, 1, Search, Answer0, Ctx) ))),
+    with_search_table(verify, [], Table,
+        setup_call_cleanup(
+            true,
+            ( Search = search(Spec, Table, Counts, Start),
+              pend(Search, [state(0, 0, Prog, S0, none, [])], [], Classes),
+              explore(Classes, Search, Answer0, Ctx) ),
+            drop_pending(Table))),
     counts_dict(Counts, Stats),
     answer_with(Answer0, Stats, Answer).
 
@@ -116,7 +124,12 @@ answer_with(holds, Stats, holds(Stats)).
 answer_with(fails(Counterexample), Stats, fails(Counterexample, Stats)).
 answer_with(unknown(Budget), Stats, unknown(Budget, Stats)).
 
-verify_spec(Options, spec(Property, Post, Pre, K, L, Patterns, MaxSteps, MaxConfigurations, Seconds)) :-
+%   The options, checked, and how configurations and monitor calls are
+%   identified: by world, or for a domain whose clauses take situations
+%   apart by history (golem_situation_patterns); a monitor call by its
+%   outcome's inputs, which include the situation before the disturbance
+%   only for undo-first recovery (golem_search).
+verify_spec(Options, Ctx, Spec) :-
     option(property(Property), Options, strong),
     must_be(oneof([weak, strong, even_stronger, system]), Property),
     option(post(Post), Options),
@@ -131,7 +144,31 @@ verify_spec(Options, spec(Property, Post, Pre, K, L, Patterns, MaxSteps, MaxConf
     option(max_configurations(MaxConfigurations), Options, 1000000),
     must_be(nonneg, MaxConfigurations),
     option(seconds(Seconds), Options, 0),
-    must_be(number, Seconds).
+    must_be(number, Seconds),
+    option(threads(Threads), Options, 1),
+    must_be(positive_integer, Threads),
+    option(reuse_witnesses(Reuse), Options, true),
+    must_be(boolean, Reuse),
+    ctx_domain(Ctx, Domain),
+    (   history_dependent(Domain) -> Identify = history ; Identify = world ),
+    (   ctx_recovery(Ctx, undo_first) -> CallsBy = history ; CallsBy = Identify ),
+    exogenous_actions(Domain, Patterns, Actions),
+    Spec = spec{property: Property, post: Post, pre: Pre, disturbances: K, exo_length: L, actions: Actions,
+                max_steps: MaxSteps, max_configurations: MaxConfigurations, seconds: Seconds, threads: Threads,
+                identify: Identify, calls_by: CallsBy, reuse_witnesses: Reuse}.
+
+%   The ground exogenous actions tried, in declaration order, each once.
+exogenous_actions(Domain, Patterns, Actions) :-
+    findall(A, ( domain_action(Domain, exogenous, A), ground(A), tried(Patterns, A) ), Actions0),
+    list_to_set(Actions0, Actions).
+
+tried(all, _).
+tried(Patterns, A) :-
+    is_list(Patterns),
+    memberchk_subsumed(Patterns, A).
+
+memberchk_subsumed([Pattern|Patterns], A) :-
+    (   subsumes_term(Pattern, A) -> true ; memberchk_subsumed(Patterns, A) ).
 
 % counts(Configurations, Disturbances, Worlds, Final, Stuck, Unrecoverable, Cut, Depth)
 count(Counts, Which) :-
@@ -157,154 +194,263 @@ counts_dict(counts(C, D, W, F, St, U, Cut, Depth),
               depth: Depth}).
 
 % ---------------------------------------------------------------------------
-% The closed loop, configuration by configuration
+% The closed loop, in order of disturbances and steps
 
-%   The heap holds what is still to be examined, in order of
-%   (disturbances, steps, the order it was made in):
+%   What is still to be examined waits in classes, one per (disturbances,
+%   steps), taken in that order; within a class, first made first.  An
+%   item is one of
 %     - state(K, Depth, Prog, S, Witness, Exos): a configuration reached
 %       with K disturbances after Depth steps, Exos the exogenous programs
 %       of its monitor calls, newest first;
-%     - call(K, Depth, Prog, S, Witness, Exo, Occurrence, Exos): the
-%       monitor call after step Depth that left (Prog, S), with exogenous
-%       program Exo, the K-th disturbance (or noOp).
-%   A monitor call is checked when it comes off the heap, not when the
-%   step before it is taken, so that every call with fewer disturbances,
-%   and every call with as many after fewer steps, is checked before it.
-explore(Heap0, Made0, Search, Answer, Ctx) :-
-    (   get_from_heap(Heap0, _, Item, Heap1)
-    ->  (   over_budget(Search, Budget)
-        ->  Answer = unknown(Budget)
-        ;   catch(examine(Item, Search, Result, Ctx), error(golem_error(budget, Message), _),
-                  Result = unknown(check(Message))),
-            (   Result = next(Items)
-            ->  foldl(push_item, Items, Heap1-Made0, Heap2-Made),
-                explore(Heap2, Made, Search, Answer, Ctx)
-            ;   Answer = Result
-            )
+%     - call(K, Depth, Prog, S, Witness, Exo, Actions, Exos): the monitor
+%       call after step Depth that left (Prog, S), the world doing Exo
+%       (noOp, or the K-th disturbance: Actions, each possible where it
+%       happens);
+%     - disturbances(K, Depth, Prog, S, Witness, Exos): the monitor calls
+%       there with each possible K-th disturbance, made when their class
+%       comes (so that what waits is not every disturbance of every
+%       configuration with fewer).
+%   A monitor call is checked when its class comes, not when the step
+%   before it is taken, so that every call with fewer disturbances, and
+%   every call with as many after fewer steps, is checked before it: the
+%   first that fails is a shortest counterexample.
+%
+%   The items of a class are taken together, as a batch.  The main thread
+%   keeps the table of what was met (configurations, monitor calls and
+%   worlds, in the native store): it drops what was met before, in
+%   order, and counts the rest against the budget.  The rest are
+%   examined side by side (threads), each on its own (Trans, the monitor,
+%   the property's check), and their answers are taken in order: the
+%   first that settles the question settles it, as it would one by one.
+%
+%   Waiting items are kept in the recorded database, outside Prolog's
+%   stacks: they may be many, and the garbage collector would otherwise
+%   go over all of them again and again.
+explore([], _, holds, _).
+explore([Class|Classes0], Search, Answer, Ctx) :-
+    Search = search(Spec, _, _, _),
+    taken(Search, Class, Batch),
+    (   over_time(Search)
+    ->  Answer = unknown(seconds(Spec.seconds))
+    ;   once(new_items(Batch, Search, New, Exhausted, Ctx)),
+        examine_all(New, Spec, Results, Ctx),
+        settle(Results, Search, Settled),
+        (   nonvar(Settled)
+        ->  Answer = Settled
+        ;   nonvar(Exhausted)
+        ->  Answer = Exhausted
+        ;   foldl(result_items, Results, Made, []),
+            pend(Search, Made, Classes0, Classes),
+            explore(Classes, Search, Answer, Ctx)
         )
-    ;   Answer = holds
     ).
 
-push_item(Item, Heap0-Made0, Heap-Made) :-
+result_items(result(_, Items, _), Made0, Made) :-
+    append(Items, Made, Made0).
+
+%   Items wait in their classes; Classes (an ordered set of K-Depth) gains
+%   theirs.
+pend(Search, Items, Classes0, Classes) :-
+    foldl(pend_item(Search), Items, Classes0, Classes).
+
+pend_item(search(_, Table, _, _), Item, Classes0, Classes) :-
     arg(1, Item, K),
     arg(2, Item, Depth),
-    add_to_heap(Heap0, p(K, Depth, Made0), Item, Heap),
-    Made is Made0 + 1.
+    class_key(Table, K-Depth, Key),
+    recordz(Key, Item),
+    ord_add_element(Classes0, K-Depth, Classes).
 
-over_budget(search(Spec, _, _, _, Counts, Start), Budget) :-
-    Spec = spec(_, _, _, _, _, _, _, MaxConfigurations, Seconds),
-    arg(1, Counts, Examined),
-    (   MaxConfigurations > 0, Examined >= MaxConfigurations
-    ->  Budget = configurations(MaxConfigurations)
-    ;   Seconds > 0, get_time(Now), Now - Start > Seconds
-    ->  Budget = seconds(Seconds)
-    ).
+%   The items of a class, in the order they were made, no longer waiting.
+taken(search(_, Table, _, _), Class, Items) :-
+    class_key(Table, Class, Key),
+    findall(Item, recorded(Key, Item), Items),
+    forall(recorded(Key, _, Ref), erase(Ref)).
 
-%   What one item leads to: next(Items) to examine, or the answer
-%   (fails(...) or unknown(...)) when it settles it.
-examine(state(K, Depth, Prog, S, Witness, Exos), Search, Result, Ctx) :-
-    Search = search(Spec, Identify, Visited, Worlds, Counts, _),
-    Spec = spec(Property, Post, _, _, _, _, MaxSteps, _, _),
-    state_key(Identify, MaxSteps, K, Prog, S, Key),
-    (   \+ new_configuration(Visited, Key, S)
-    ->  Result = next([])
-    ;   count(Counts, configurations),
-        search_depth(Visited, Depth),
-        within_node_budget(Visited, 0),                   % a tick, for progress reports
-        deepest(Counts, Depth),
-        (   new_world(Worlds, S) -> count(Counts, worlds) ; true ),
-        (   bounded_final(Prog, S, Ctx)
-        ->  count(Counts, final),
-            (   Property == system,
-                \+ holds_once(Post, S, Ctx)
-            ->  reverse(Exos, Calls),
-                Result = fails(counterexample(Calls, Depth, terminated, bad_end))
-            ;   Result = next([])
-            )
-        ;   MaxSteps > 0, Depth >= MaxSteps
-        ->  count(Counts, cut),
-            Result = next([])
-        ;   online_step(Prog, S, Witness, Prog1, S1, Witness1, Ctx)
-        ->  Depth1 is Depth + 1,
-            findall(Exo-Occurrence, disturbance(Spec, K, S1, Exo, Occurrence, Ctx), Disturbances0),
-            distinct_worlds(Disturbances0, Disturbances),
-            maplist(monitor_call(K, Depth1, Prog1, S1, Witness1, Exos), Disturbances, Calls),
-            Result = next(Calls)
-        ;   count(Counts, stuck),
-            Result = next([])
+class_key(Table, K-Depth, Key) :-
+    format(atom(Key), "golem_verify ~w ~d ~d", [Table, K, Depth]).
+
+%   However the search ends, nothing of it waits on.
+drop_pending(Table) :-
+    format(atom(Prefix), "golem_verify ~w ", [Table]),
+    forall(( current_key(Key), atom(Key), sub_atom(Key, 0, _, _, Prefix), recorded(Key, _, Ref) ),
+           erase(Ref)).
+
+over_time(search(Spec, _, _, Start)) :-
+    Spec.seconds > 0,
+    get_time(Now),
+    Now - Start > Spec.seconds.
+
+%   The items of a batch not met before, in order, ready to examine (a
+%   monitor call with the situation its disturbance leads to), counted;
+%   a configuration also counts its world and its steps.  The budget of
+%   configurations stops the batch at the configuration that would pass
+%   it: Exhausted is then unknown(configurations(Max)).
+new_items([], _, [], _, _).
+new_items([Item|Items], Search, New, Exhausted, Ctx) :-
+    Search = search(Spec, Table, Counts, _),
+    (   Item = state(K, Depth, Prog, S, _, _)
+    ->  item_key(Spec.identify, Spec.max_steps, K, state, Prog, S, Key),
+        (   \+ new_configuration(Table, Key, S)
+        ->  new_items(Items, Search, New, Exhausted, Ctx)
+        ;   Max = Spec.max_configurations,
+            arg(1, Counts, Examined),
+            Max > 0, Examined >= Max
+        ->  New = [],
+            Exhausted = unknown(configurations(Max))
+        ;   count(Counts, configurations),
+            search_depth(Table, Depth),
+            within_node_budget(Table, 0),                % a tick, for progress reports
+            deepest(Counts, Depth),
+            (   new_world(Table, S) -> count(Counts, worlds) ; true ),
+            New = [Item|New1],
+            new_items(Items, Search, New1, Exhausted, Ctx)
         )
+    ;   Item = disturbances(K, Depth, Prog, S, Witness, Exos)
+    ->  findall(call(K, Depth, Prog, S, Witness, Exo, Actions, Exos),
+                disturbance(Spec, S, Exo, Actions, Ctx),
+                Calls),
+        append(Calls, Items, Items1),
+        new_items(Items1, Search, New, Exhausted, Ctx)
+    ;   Item = call(K, Depth, Prog, S, Witness, Exo, Actions, Exos),
+        foldl(successor_in(Ctx), Actions, S, S1),
+        item_key(Spec.calls_by, Spec.max_steps, K, call(Exo, Spec.pre, S, Ctx), Prog, S1, Key),
+        (   new_configuration(Table, Key, S1)
+        ->  (   Exo == noOp -> true ; count(Counts, disturbances) ),
+            New = [call(K, Depth, Prog, S, Witness, Exo, S1, Exos)|New1]
+        ;   New = New1
+        ),
+        new_items(Items, Search, New1, Exhausted, Ctx)
     ).
-examine(call(K, Depth, Prog, S, Witness, Exo, Occurrence, Exos), Search, Result, Ctx) :-
-    Search = search(Spec, _, _, _, Counts, _),
-    Spec = spec(Property, Post, Pre, _, _, _, _, _, _),
-    (   Exo == noOp -> true ; count(Counts, disturbances) ),
+
+successor_in(Ctx, A, S, S1) :-
+    successor(A, S, S1, Ctx).
+
+%   What identifies an item: the program up to variable renaming and the
+%   world (or history); for a monitor call, also whether anything
+%   happened and whether Q holds before it; and the disturbances so far
+%   when runs are cut at a number of steps (a configuration met again
+%   with fewer disturbances has more steps left only then).
+item_key(Identify, MaxSteps, K, What, Prog, S, Key) :-
+    configuration_key(Identify, Prog, S, Key0),
+    what_key(What, WhatKey),
+    (   MaxSteps > 0
+    ->  format(string(Key), "~w ~w ~d", [Key0, WhatKey, K])
+    ;   format(string(Key), "~w ~w", [Key0, WhatKey])
+    ).
+
+what_key(state, state).
+what_key(call(Exo, Pre, S, Ctx), Key) :-
+    (   Exo == noOp -> Happened = none ; Happened = occurred ),
+    (   holds_once(Pre, S, Ctx) -> Checked = checked ; Checked = unchecked ),
+    format(string(Key), "call ~w ~w", [Happened, Checked]).
+
+%   The results in order; the first that settles the question, if any.
+settle([], _, _).
+settle([result(Answer, _, Ends)|Results], Search, Settled) :-
+    Search = search(_, _, Counts, _),
+    maplist(count(Counts), Ends),
+    (   Answer == next
+    ->  settle(Results, Search, Settled)
+    ;   Settled = Answer
+    ).
+
+%   Each item examined, in one thread or, for a batch of several, dealt
+%   round the threads (one goal per thread: its items are copied to it,
+%   and their results back, once), the results in the items' order.
+examine_all(Items, Spec, Results, Ctx) :-
+    length(Items, N),
+    Threads is min(Spec.threads, N),
+    (   Threads > 1
+    ->  numlist(1, N, Numbers),
+        pairs_keys_values(Numbered, Numbers, Items),
+        numlist(1, Threads, Hands),
+        maplist(hand_goal(Numbered, Threads, Spec, Ctx), Hands, HandResults, Goals),
+        concurrent(Threads, Goals, []),
+        append(HandResults, NumberedResults0),
+        keysort(NumberedResults0, NumberedResults),
+        pairs_values(NumberedResults, Results)
+    ;   maplist(examine_caught(Spec, Ctx), Items, Results)
+    ).
+
+%   The goal of thread Hand: the items numbered Hand, Hand + Threads, ...
+hand_goal(Numbered, Threads, Spec, Ctx, Hand, Results, maplist(examine_numbered(Spec, Ctx), Mine, Results)) :-
+    include(dealt_to(Hand, Threads), Numbered, Mine).
+
+dealt_to(Hand, Threads, I-_) :-
+    (I - Hand) mod Threads =:= 0.
+
+examine_numbered(Spec, Ctx, I-Item, I-Result) :-
+    examine_caught(Spec, Ctx, Item, Result).
+
+%!  examine_caught(+Spec, +Ctx, +Item, -Result) is det.
+%
+%   Result is result(Answer, Items, Ends): Answer is next, fails(...) or
+%   unknown(...); Items are what follows the item (when next); Ends are
+%   the ends of runs it met, to count.
+examine_caught(Spec, Ctx, Item, Result) :-
+    catch(once(examine(Item, Spec, Result, Ctx)),     % the domain's clauses may leave choice points
+          error(golem_error(budget, Message), _),
+          Result = result(unknown(check(Message)), [], [])).
+
+examine(state(K, Depth, Prog, S, Witness, Exos), Spec, Result, Ctx) :-
+    (   bounded_final(Prog, S, Ctx)
+    ->  (   Spec.property == system,
+            \+ holds_once(Spec.post, S, Ctx)
+        ->  reverse(Exos, Calls),
+            Result = result(fails(counterexample(Calls, Depth, terminated, bad_end)), [], [final])
+        ;   Result = result(next, [], [final])
+        )
+    ;   Spec.max_steps > 0, Depth >= Spec.max_steps
+    ->  Result = result(next, [], [cut])
+    ;   online_step(Prog, S, Witness, Prog1, S1, Witness1, Ctx)
+    ->  Depth1 is Depth + 1,
+        (   K < Spec.disturbances
+        ->  K1 is K + 1,
+            Next = [call(K, Depth1, Prog1, S1, Witness1, noOp, [], Exos),
+                    disturbances(K1, Depth1, Prog1, S1, Witness1, Exos)]
+        ;   Next = [call(K, Depth1, Prog1, S1, Witness1, noOp, [], Exos)]
+        ),
+        Result = result(next, Next, [])
+    ;   Result = result(next, [], [stuck])
+    ).
+examine(call(K, Depth, Prog, S, Witness, Exo, S1, Exos), Spec, Result, Ctx) :-
+    (   Exo == noOp -> Occurrence = none ; Occurrence = occurred(S1) ),
     occurrence_outcome(Occurrence, Prog, S, Outcome, Witness0, Ctx),
     (   Outcome == no_exogenous -> Witness1 = Witness ; Witness1 = Witness0 ),
     ctx_budget(Ctx, budget(Nodes, _, _)),
-    check_at_monitor_call(Property, Post, Pre, Prog, S, Outcome, Verdict, Nodes, Ctx),
+    (   Spec.reuse_witnesses == true -> Known = Witness1 ; Known = none ),
+    check_at_monitor_call(Spec.property, Spec.post, Spec.pre, Prog, S, Outcome, Known, Verdict, Nodes, Ctx),
     (   Verdict \== holds
     ->  reverse([Exo|Exos], Calls),
         monitor_did(Outcome, Did),
-        verdict_result(Verdict, Calls, Depth, Did, Result)
-    ;   outcome_configuration(Outcome, Prog, S, Prog1, S1)
-    ->  Result = next([state(K, Depth, Prog1, S1, Witness1, [Exo|Exos])])
-    ;   count(Counts, unrecoverable),
-        Result = next([])
+        verdict_result(Verdict, Calls, Depth, Did, Answer),
+        Result = result(Answer, [], [])
+    ;   outcome_configuration(Outcome, Prog, S, Prog1, S2)
+    ->  Result = result(next, [state(K, Depth, Prog1, S2, Witness1, [Exo|Exos])], [])
+    ;   Result = result(next, [], [unrecoverable])
     ).
 
-monitor_call(K, Depth, Prog, S, Witness, Exos, Exo-Occurrence, call(K1, Depth, Prog, S, Witness, Exo, Occurrence, Exos)) :-
-    (   Exo == noOp -> K1 = K ; K1 is K + 1 ).
 
-%   The program up to variable renaming and the world (or history), and
-%   the disturbances so far when runs are cut at a number of steps: a
-%   configuration met again with fewer disturbances has more steps left
-%   only then.
-state_key(Identify, MaxSteps, K, Prog, S, Key) :-
-    configuration_key(Identify, Prog, S, Key0),
-    (   MaxSteps > 0
-    ->  format(string(Key), "~w ~d", [Key0, K])
-    ;   Key = Key0
-    ).
-
-%!  disturbance(+Spec, +K, +S, -Exo, -Occurrence, +Ctx) is nondet.
+%!  disturbance(+Spec, +S, -Exo, -Actions, +Ctx) is nondet.
 %
-%   What the world may do at a monitor call in S after K disturbances:
-%   nothing (noOp), or, while K is below the bound, an exogenous program
-%   of 1 to L actions, shortest first, each in declaration order and
-%   possible where it happens.
-disturbance(_, _, _, noOp, none, _).
-disturbance(spec(_, _, _, MaxK, L, Patterns, _, _, _), K, S, Exo, occurred(S1), Ctx) :-
-    K < MaxK,
-    ctx_domain(Ctx, Domain),
-    findall(A, ( domain_action(Domain, exogenous, A), ground(A), tried(Patterns, A) ), Actions0),
-    list_to_set(Actions0, Actions),
-    between(1, L, Length),
-    length(Exos, Length),
-    possible_sequence(Exos, Actions, S, S1, Ctx),
-    sequence_program(Exos, Exo).
+%   What the world may do at a monitor call in S as a disturbance: an
+%   exogenous program Exo of 1 to L Actions, shortest first, each in
+%   declaration order and possible where it happens.
+disturbance(Spec, S, Exo, Actions, Ctx) :-
+    between(1, Spec.exo_length, Length),
+    length(Actions, Length),
+    possible_sequence(Actions, Spec.actions, S, Ctx),
+    sequence_program(Actions, Exo).
 
-tried(all, _).
-tried(Patterns, A) :-
-    is_list(Patterns),
-    member(Pattern, Patterns),
-    subsumes_term(Pattern, A), !.
-
-possible_sequence([], _, S, S, _).
-possible_sequence([A|As], Actions, S, Sn, Ctx) :-
+possible_sequence([], _, _, _).
+possible_sequence([A|As], Actions, S, Ctx) :-
     member(A, Actions),
     possible(A, S, Ctx),
-    successor(A, S, S1, Ctx),
-    possible_sequence(As, Actions, S1, Sn, Ctx).
-
-%   The first exogenous program to each world (noOp, which the monitor
-%   treats as nothing having happened, is kept apart).
-distinct_worlds(Disturbances0, Disturbances) :-
-    with_search_table(verify, [], Seen,
-        include(first_to_world(Seen), Disturbances0, Disturbances)).
-
-first_to_world(_, _-none).
-first_to_world(Seen, _-occurred(S1)) :-
-    new_world(Seen, S1).
+    (   As == []
+    ->  true
+    ;   successor(A, S, S1, Ctx),
+        possible_sequence(As, Actions, S1, Ctx)
+    ).
 
 verdict_result(unknown(Message), _, _, _, unknown(check(Message))).
 verdict_result(fails(Why), Calls, Depth, Did, fails(counterexample(Calls, Depth, Did, Why))).
@@ -319,20 +465,22 @@ monitor_did(impossible(_), kept).
 % ---------------------------------------------------------------------------
 % Section 6's properties at one monitor call
 
-%!  check_at_monitor_call(+Property, +Post, +Pre, +Prog, +S, +Outcome, -Verdict, +Nodes, +Ctx) is det.
+%!  check_at_monitor_call(+Property, +Post, +Pre, +Prog, +S, +Outcome, +Witness, -Verdict, +Nodes, +Ctx) is det.
 %
 %   Whether the monitor call that gave Outcome (monitor_exogenous/6) for
 %   Prog after the step that left S has the Property, with P = Post and
-%   Q(δ, s, s') = Pre holding in s.  Verdict is holds, fails(Why) (see
-%   verify/4) or unknown(Message), when the check of every execution of
-%   δ' stops at Nodes configurations.  The system property is a property
-%   of runs, not of monitor calls: it holds at each of them.
-check_at_monitor_call(system, _, _, _, _, _, holds, _, _) :- !.
-check_at_monitor_call(Property, Post, Pre, Prog, S, Outcome, Verdict, Nodes, Ctx) :-
+%   Q(δ, s, s') = Pre holding in s.  Witness is an off-line execution the
+%   interpreter or the monitor found for the configuration execution
+%   resumes in (golem_lookahead), or none.  Verdict is holds, fails(Why)
+%   (see verify/4) or unknown(Message), when the check of every execution
+%   of δ' stops at Nodes configurations.  The system property is a
+%   property of runs, not of monitor calls: it holds at each of them.
+check_at_monitor_call(system, _, _, _, _, _, _, holds, _, _) :- !.
+check_at_monitor_call(Property, Post, Pre, Prog, S, Outcome, Witness, Verdict, Nodes, Ctx) :-
     (   \+ holds_once(Pre, S, Ctx)
     ->  Verdict = holds
     ;   outcome_configuration(Outcome, Prog, S, Prog1, S1)
-    ->  resumed_check(Property, Post, Prog1, S1, Verdict, Nodes, Ctx)
+    ->  resumed_check(Property, Post, Prog1, S1, Witness, Verdict, Nodes, Ctx)
     ;   Outcome = unrecoverable(_, Why)
     ->  (   Property == weak
         ->  Verdict = holds
@@ -342,15 +490,31 @@ check_at_monitor_call(Property, Post, Pre, Prog, S, Outcome, Verdict, Nodes, Ctx
     ).
 
 %   Do(δ', s', s'') ∧ P(s'') for some s'' (weak, strong), and for even
-%   stronger every terminating execution ending where P holds.
-resumed_check(Property, Post, Prog, S, Verdict, Nodes, Ctx) :-
-    copy_term(Prog, Copy),
-    (   \+ terminates((Copy : ?(Post)), S, Ctx)
-    ->  Verdict = fails(no_execution)
+%   stronger every terminating execution ending where P holds.  A
+%   witness, an execution of δ' from s' found before, that ends where P
+%   holds answers the first question without searching.
+resumed_check(Property, Post, Prog, S, Witness, Verdict, Nodes, Ctx) :-
+    (   witness_end(Witness, Prog, S, End),
+        holds_once(Post, End, Ctx)
+    ->  true
+    ;   copy_term(Prog, Copy),
+        terminates((Copy : ?(Post)), S, Ctx)
+    ->  true
+    ;   Verdict = fails(no_execution)
+    ),
+    (   nonvar(Verdict)
+    ->  true
     ;   Property == even_stronger
     ->  every_execution(Prog, S, Post, Verdict, Nodes, Ctx)
     ;   Verdict = holds
     ).
+
+%   Where the witness's execution ends, when it is one of Prog from S
+%   (up to variable renaming).
+witness_end(witness(P, S0, _, Steps), Prog, S, End) :-
+    S0 == S,
+    P =@= Prog,
+    (   last(Steps, step(_, End, _)) -> true ; End = S ).
 
 %   Every terminating execution of Prog from S ends where Post holds:
 %   breadth-first over the configurations Trans reaches, each once, so

@@ -49,6 +49,8 @@ struct VerifyOptions {
     std::size_t max_steps = 0;                 ///< most steps of a run (0: no limit)
     std::size_t max_configurations = 1000000;  ///< budget (0: no limit)
     double seconds = 0;                        ///< budget (0: no limit)
+    std::size_t threads = 1;  ///< Prolog threads examining configurations side by side (the answer and the
+                              ///< counts do not depend on it)
     MonitorOptions monitor;                    ///< mode, recovery and budgets of the monitor checked
                                                ///< (its max_steps is not used: see max_steps)
     /// Told about once a second how far the search has got (from inside it).

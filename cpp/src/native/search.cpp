@@ -23,6 +23,7 @@
 #include <mutex>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "native/store.hpp"
@@ -157,35 +158,24 @@ public:
     /// Whether n's world is one this search has not seen (and notes it).
     /// False with an exception pending when the world cannot be computed.
     /// With a key (a program's text), the pair (key, world) is what is
-    /// noted.
+    /// noted.  Each distinct world is kept once, however many keys it is
+    /// met with: a keyed entry holds the key and the world's number.
     bool visit(Node* n, const std::string& key, bool* is_new) {
         std::vector<Fact> facts;
         if (!world(n, &facts)) return false;
         canonicalize(&facts);
-        std::vector<std::uint64_t> flat;
-        flat.reserve(facts.size() * 4 + key.size() + 1);
-        for (char c : key) flat.push_back(static_cast<unsigned char>(c));
-        flat.push_back(0xfffffffffffffffeULL);
-        std::size_t h = 1469598103934665603ULL;
-        for (const Fact& f : facts) {
-            flat.push_back(0xffffffff00000000ULL | f.fluent);
-            for (const Code& c : f.args) {
-                flat.push_back(c.kind);
-                flat.push_back(c.payload);
-            }
+        const std::uint32_t id = world_number(facts);
+        if (key.empty()) {
+            *is_new = !met_unkeyed_[id];
+            met_unkeyed_[id] = true;
+            return true;
         }
-        for (std::uint64_t w : flat) h = internal::combine(h, w);
-        auto& bucket = seen_[h];
-        for (const auto& other : bucket)
-            if (other == flat) {
-                *is_new = false;
-                return true;
-            }
-        bucket.push_back(std::move(flat));
-        *is_new = true;
+        std::string entry = key;
+        entry.push_back('\0');
+        entry.append(reinterpret_cast<const char*>(&id), sizeof id);
+        *is_new = keyed_.insert(std::move(entry)).second;
         return true;
     }
-
 
     /// Counts one situation tested; how many so far.  Every so often,
     /// tells the thread's progress sink, if the search has run a second.
@@ -418,7 +408,31 @@ private:
     std::vector<std::vector<atom_t>> classes_;
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::unordered_map<std::string, std::uint64_t> compounds_;
-    std::unordered_map<std::size_t, std::vector<std::vector<std::uint64_t>>> seen_;
+    /// The number of a world (its facts, canonical), new or met before.
+    std::uint32_t world_number(const std::vector<Fact>& facts) {
+        std::vector<std::uint64_t> flat;
+        flat.reserve(facts.size() * 4);
+        std::size_t h = 1469598103934665603ULL;
+        for (const Fact& f : facts) {
+            flat.push_back(0xffffffff00000000ULL | f.fluent);
+            for (const Code& c : f.args) {
+                flat.push_back(c.kind);
+                flat.push_back(c.payload);
+            }
+        }
+        for (std::uint64_t w : flat) h = internal::combine(h, w);
+        auto& bucket = worlds_[h];
+        for (const auto& [other, id] : bucket)
+            if (other == flat) return id;
+        const auto id = static_cast<std::uint32_t>(met_unkeyed_.size());
+        bucket.emplace_back(std::move(flat), id);
+        met_unkeyed_.push_back(false);
+        return id;
+    }
+
+    std::unordered_map<std::size_t, std::vector<std::pair<std::vector<std::uint64_t>, std::uint32_t>>> worlds_;
+    std::vector<bool> met_unkeyed_;          // by world number: met by an unkeyed visit
+    std::unordered_set<std::string> keyed_;  // key, '\0', world number
     std::size_t ticks_ = 0;
     std::shared_ptr<const ActionTable> actions_;
     SearchProgress::Search kind_;
