@@ -30,6 +30,7 @@ add_executable(golem_tests
   test_recovery_differential.cpp
   test_replay.cpp
   test_report.cpp
+  test_verify.cpp
   test_runaways.cpp
   test_recovery_search.cpp
   test_random_adversary.cpp

@@ -594,13 +594,25 @@ golem_verify(Prog, Options0, Ctx, Report) :-
     option(post(PostText), Options0, ""),
     option(pre(PreText), Options0, ""),
     option(exo_actions(PatternText), Options0, ""),
-    verify_post(PostText, Prog, Domain, Post),
-    (   PreText == "" -> Pre = true ; read_condition_text(PreText, Domain, Pre) ),
-    (   PatternText == "" -> Patterns = all ; read_action_patterns(PatternText, Domain, Patterns) ),
+    naming_input("the postcondition P", verify_post(PostText, Prog, Domain, Post)),
+    (   PreText == ""
+    ->  Pre = true
+    ;   naming_input("the condition Q", read_condition_text(PreText, Domain, Pre))
+    ),
+    (   PatternText == ""
+    ->  Patterns = all
+    ;   naming_input("the exogenous actions to try", read_action_patterns(PatternText, Domain, Patterns))
+    ),
     exclude(text_option, Options0, Options1),
     verify(Prog, [post(Post), pre(Pre), exo_actions(Patterns)|Options1], Answer, Ctx),
     option(property(Property), Options1, strong),
     verify_report(Answer, Property, Post, Ctx, Report).
+
+%   Goal reads one input; its errors say which.
+naming_input(What, Goal) :-
+    catch(Goal, error(golem_error(Kind, Message0), Context),
+          ( format(string(Message), "~w: ~w", [What, Message0]),
+            throw(error(golem_error(Kind, Message), Context)) )).
 
 text_option(post(_)).
 text_option(pre(_)).
@@ -609,7 +621,7 @@ text_option(exo_actions(_)).
 verify_post("", Prog, Domain, Post) :- !,
     (   final_test(Prog, Domain, Post0)
     ->  Post = Post0
-    ;   throw(error(golem_error(usage, "the program does not end in a test ?(Goal): say what must hold at its end with --post"), _))
+    ;   throw(error(golem_error(usage, "the program does not end in a test ?(Goal): say what must hold at its end (golem verify --post)"), _))
     ).
 verify_post(Text, _, Domain, Post) :-
     read_condition_text(Text, Domain, Post).

@@ -190,7 +190,7 @@ deepest(Counts, Depth) :-
     (   Depth > D0 -> nb_setarg(8, Counts, Depth) ; true ).
 
 counts_dict(counts(C, D, W, F, St, U, Cut, Depth),
-            _{configurations: C, disturbances: D, worlds: W, final: F, stuck: St, unrecoverable: U, cut: Cut,
+            stats{configurations: C, disturbances: D, worlds: W, final: F, stuck: St, unrecoverable: U, cut: Cut,
               depth: Depth}).
 
 % ---------------------------------------------------------------------------
