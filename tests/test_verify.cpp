@@ -33,7 +33,8 @@ const Vocabulary kThreeBlocks{
     {"move(a,b)", "move(b,c)", "move(a,c)", "move(c,a)", "moveToTable(a)", "moveToTable(b)", "moveToTable(c)"},
     {"on(a,b)", "on(b,c)", "ontable(a)", "clear(b)", "tower", "neg(on(a,c))", "on(a,b) & ontable(c)",
      "some(x, on(x,c))"},
-    {"pi(x, ?(clear(x) & neg(ontable(x))) : moveToTable(x))", "pi(x, ?(clear(x)) : move(x,c))"},
+    {"pi(x, ?(clear(x) & neg(ontable(x))) : moveToTable(x))", "pi(x, ?(clear(x)) : move(x,c))",
+     "unstack"},  // a loop whose every execution ends: each round puts a block on the table
     {"ontable(c)", "clear(a)", "neg(on(c,a))", "ontable(b)", "clear(c) & ontable(b)"}};
 
 const Vocabulary kFragileWorld{{"pickup", "putdown", "go(r1)", "go(r2)", "go(r3)"},
@@ -223,6 +224,33 @@ TEST_CASE("golem verify equals a brute-force enumeration on a history-dependent 
     check_spread(tally, 2);
 }
 
+TEST_CASE("a run cut at its step bound is followed again where it comes back with more disturbances but fewer steps",
+          "[verify]") {
+    // Take the tower a-b-c down, then ?(ontable(a)): four steps (a test and
+    // a move for each of a and b) and the final test, the fifth.  With at
+    // most 4 steps the undisturbed run is cut before its final test.  A
+    // world that takes b down itself after step 2 saves the robot two
+    // steps: the configuration (the loop, every block on the table) comes
+    // again after 2 steps instead of 4, so the final test is step 3, and a
+    // second disturbance then undoes ontable(a) where nothing repairs it
+    // any more (nil terminates).  The first such second disturbance in
+    // declaration order is move(a,b).
+    const golem::Domain domain = golem::Domain::load(golem_test::source_path("tests/domains/verify/three_blocks.pl"));
+    golem::VerifyOptions options;
+    options.disturbances = 2;
+    options.max_steps = 4;
+    const auto found = golem::verify(golem::Program::parse(domain, "unstack : ?(ontable(a))"), options);
+    CHECK(found.verdict == golem::Verdict::Fails);
+    CHECK(found.step == 3);
+    CHECK(found.exogenous == std::vector<std::string>{"noOp", "moveToTable(b)", "move(a,b)"});
+    // with room for the whole run the same failure comes after the final
+    // test of the undisturbed run, step 5, with one disturbance
+    options.max_steps = 0;
+    const auto unbounded = golem::verify(golem::Program::parse(domain, "unstack : ?(ontable(a))"), options);
+    CHECK(unbounded.step == 5);
+    CHECK(unbounded.exogenous == std::vector<std::string>{"noOp", "noOp", "noOp", "noOp", "move(a,b)"});
+}
+
 TEST_CASE("the brave interpreter on the paper's program fails with no disturbance: it commits to makeParis",
           "[verify]") {
     golem::VerifyOptions options;
@@ -257,8 +285,8 @@ TEST_CASE("the paper's program with the monitor's recovery bound 1 fails strong 
     const auto found = golem::verify(program, options);
     REQUIRE(found.verdict == golem::Verdict::Fails);
     CHECK_THAT(found.message, Catch::Contains("no recovery plan of at most 1 actions repairs it"));
-    // the paper's first disturbance, cut to what already breaks the tower
-    // being built: n onto m1 (its top is no longer clear), f onto n
+    // step 2 picked m1 for rome's "m"; n onto m1 and f onto n bury it under
+    // two blocks, and no plan of one action frees it
     CHECK(found.exogenous == std::vector<std::string>{"noOp", "move(n,m1):move(f,n)"});
 
     std::vector<golem::Program> script;
@@ -270,6 +298,24 @@ TEST_CASE("the paper's program with the monitor's recovery bound 1 fails strong 
     const golem::Outcome outcome = monitor.run();
     CHECK(outcome.status == golem::Status::Unrecoverable);
     CHECK(outcome.steps == found.step);
+
+    // the command line writes the same counterexample, and the command it
+    // gives to replay it (with --max-recovery 1) ends the same way
+    const std::string prefix = work_path("paper-max-recovery-1");
+    const auto cli = golem_test::cli("verify " + kBlocks + " --max-recovery 1 --exo-length 3 --exo-actions '" +
+                                         *options.exo_actions + "' --pre 'neg(goal)' --counterexample " + prefix,
+                                     false);
+    CHECK(cli.status == 1);
+    std::istringstream exo_file(golem_test::file_text(prefix + ".exo"));
+    std::string comment, how, command;
+    std::getline(exo_file, comment);
+    std::getline(exo_file, how);
+    std::getline(exo_file, command);
+    REQUIRE(command.rfind("% golem run ", 0) == 0);
+    CHECK_THAT(command, Catch::Contains("--max-recovery 1"));
+    const auto replayed = golem_test::cli(command.substr(std::string("% golem ").size()) + " --trace jsonl", false);
+    CHECK(replayed.status == 1);
+    CHECK_THAT(replayed.out, Catch::Contains("\"event\":\"end\",\"status\":\"unrecoverable\""));
 
     // with the paper's bound of 3 every such disturbance is repaired
     options.monitor.max_recovery = 3;

@@ -23,6 +23,36 @@ void show_progress(const golem::SearchProgress& p) {
     std::cerr << line.str() << std::flush;
 }
 
+/// A word for the shell, in single quotes when it needs them.
+std::string shell_word(const std::string& word) {
+    if (word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=") ==
+        std::string::npos)
+        return word;
+    std::string quoted = "'";
+    for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
+/// The golem run command that replays the counterexample: the program and
+/// the monitor options given, and the exogenous file.
+std::string replay_command(const RunOptions& run, const std::string& exo_path) {
+    const RunOptions defaults;
+    std::ostringstream command;
+    command << "golem run " << shell_word(run.domain);
+    if (run.program) command << " --program " << shell_word(*run.program);
+    if (run.trusted_domain) command << " --trusted-domain";
+    if (run.mode != defaults.mode) command << " --mode " << run.mode;
+    if (run.max_recovery != defaults.max_recovery) command << " --max-recovery " << run.max_recovery;
+    if (run.recovery != defaults.recovery) command << " --recovery " << run.recovery;
+    if (run.lookahead != defaults.lookahead) command << " --lookahead " << run.lookahead;
+    if (run.recovery_nodes != defaults.recovery_nodes) command << " --recovery-nodes " << run.recovery_nodes;
+    if (run.recovery_seconds != defaults.recovery_seconds) command << " --recovery-seconds " << run.recovery_seconds;
+    if (run.lookahead_inferences != defaults.lookahead_inferences)
+        command << " --lookahead-inferences " << run.lookahead_inferences;
+    command << " --exo " << shell_word(exo_path);
+    return command.str();
+}
+
 /// The counterexample as files: the exogenous programs, one per monitor
 /// call, and the JSONL trace (with the world, for golem report) of
 /// golem run --exo replaying them.
@@ -34,7 +64,7 @@ void write_counterexample(const golem::Program& program, const golem::MonitorOpt
         std::ofstream exo(exo_path, std::ios::out | std::ios::trunc);
         exo << "% golem verify's counterexample: " << found.message << "\n"
             << "% one exogenous program per monitor call (after each step); replay it with\n"
-            << "% golem run " << run.domain << " --exo " << exo_path << "\n";
+            << "% " << replay_command(run, exo_path) << "\n";
         for (const auto& line : found.exogenous) exo << line << ".\n";
         if (!exo.flush()) throw golem::Error(exo_path + ": cannot write the counterexample");
     }
@@ -49,7 +79,7 @@ void write_counterexample(const golem::Program& program, const golem::MonitorOpt
     if (!trace.flush()) throw golem::Error(trace_path + ": cannot write the counterexample's trace");
 }
 
-nlohmann::json counts_json(const golem::VerifyCounts& c) {
+nlohmann::ordered_json counts_json(const golem::VerifyCounts& c) {
     return {{"configurations", c.configurations},
             {"disturbances", c.disturbances},
             {"worlds", c.worlds},
@@ -79,7 +109,7 @@ int verify(const RunOptions& run, const VerifyCliOptions& cli) {
     if (found.verdict == golem::Verdict::Fails && !cli.counterexample.empty())
         write_counterexample(program, options.monitor, run, found, cli.counterexample);
     if (cli.json) {
-        nlohmann::json line = {{"event", "verdict"},
+        nlohmann::ordered_json line = {{"event", "verdict"},
                                {"verdict", golem::to_string(found.verdict)},
                                {"property", cli.property},
                                {"message", found.message},
@@ -90,6 +120,7 @@ int verify(const RunOptions& run, const VerifyCliOptions& cli) {
             if (!cli.counterexample.empty()) {
                 line["exo_file"] = cli.counterexample + ".exo";
                 line["trace_file"] = cli.counterexample + ".jsonl";
+                line["replay"] = replay_command(run, cli.counterexample + ".exo");
             }
         }
         if (found.verdict == golem::Verdict::Unknown) line["budget"] = found.budget;
@@ -101,9 +132,9 @@ int verify(const RunOptions& run, const VerifyCliOptions& cli) {
             for (std::size_t i = 0; i < found.exogenous.size(); ++i)
                 std::cout << "  " << (i + 1) << ": " << found.exogenous[i] << '\n';
             if (!cli.counterexample.empty())
-                std::cout << "written to " << cli.counterexample << ".exo (golem run " << run.domain << " --exo "
-                          << cli.counterexample << ".exo replays it) and " << cli.counterexample
-                          << ".jsonl (golem report draws it)\n";
+                std::cout << "written to " << cli.counterexample << ".exo ("
+                          << replay_command(run, cli.counterexample + ".exo") << " replays it) and "
+                          << cli.counterexample << ".jsonl (golem report draws it)\n";
         }
     }
     std::cout.flush();

@@ -23,12 +23,13 @@
 
     The search is explicit-state: a configuration is met once, identified
     by the program up to variable renaming and the world (the native
-    store), and configurations are taken in order of disturbances, then
-    steps, so that the first violation found is one with the fewest
-    disturbances and, among those, the fewest steps.  At one monitor call,
-    two exogenous programs that lead to the same world lead to the same
-    answer of the monitor (it reads only the world), so only the first of
-    them is examined.
+    store), and so is a monitor call, by its program, the world the
+    disturbance leads to, whether anything happened and whether Q holds
+    (the monitor's answer depends on nothing else).  Monitor calls are
+    checked in order of disturbances, then steps, so that the first
+    violation found is one with the fewest disturbances and, among those,
+    the fewest steps.  The search needs the native store: in plain swipl
+    verify/4 raises a usage error.
 
     Symmetry reduction is not applied: the monitor's recovery takes the
     first shortest plan in declaration order, which does not commute with
@@ -109,7 +110,8 @@ verify(Prog, Options, Answer, Ctx) :-
     ),
     initial_situation(S0, Ctx),
     get_time(Start),
-    Counts = counts(0, 0, 0, 0, 0, 0, 0, 0),
+    Counts = stats{configurations: 0, disturbances: 0, worlds: 0, final: 0, stuck: 0, unrecoverable: 0, cut: 0,
+                   depth: 0},
     with_search_table(verify, [], Table,
         setup_call_cleanup(
             true,
@@ -117,7 +119,7 @@ verify(Prog, Options, Answer, Ctx) :-
               pend(Search, [state(0, 0, Prog, S0, none, [])], [], Classes),
               explore(Classes, Search, Answer0, Ctx) ),
             drop_pending(Table))),
-    counts_dict(Counts, Stats),
+    duplicate_term(Counts, Stats),
     answer_with(Answer0, Stats, Answer).
 
 answer_with(holds, Stats, holds(Stats)).
@@ -170,28 +172,15 @@ tried(Patterns, A) :-
 memberchk_subsumed([Pattern|Patterns], A) :-
     (   subsumes_term(Pattern, A) -> true ; memberchk_subsumed(Patterns, A) ).
 
-% counts(Configurations, Disturbances, Worlds, Final, Stuck, Unrecoverable, Cut, Depth)
+%   The counts (a dict, see verify/4) go up by one, or to a new depth;
+%   they are kept across the search's recursion (nb_set_dict/3).
 count(Counts, Which) :-
-    count_arg(Which, I),
-    arg(I, Counts, N0),
+    get_dict(Which, Counts, N0),
     N is N0 + 1,
-    nb_setarg(I, Counts, N).
-
-count_arg(configurations, 1).
-count_arg(disturbances, 2).
-count_arg(worlds, 3).
-count_arg(final, 4).
-count_arg(stuck, 5).
-count_arg(unrecoverable, 6).
-count_arg(cut, 7).
+    nb_set_dict(Which, Counts, N).
 
 deepest(Counts, Depth) :-
-    arg(8, Counts, D0),
-    (   Depth > D0 -> nb_setarg(8, Counts, Depth) ; true ).
-
-counts_dict(counts(C, D, W, F, St, U, Cut, Depth),
-            stats{configurations: C, disturbances: D, worlds: W, final: F, stuck: St, unrecoverable: U, cut: Cut,
-              depth: Depth}).
+    (   Depth > Counts.depth -> nb_set_dict(depth, Counts, Depth) ; true ).
 
 % ---------------------------------------------------------------------------
 % The closed loop, in order of disturbances and steps
@@ -293,7 +282,7 @@ new_items([Item|Items], Search, New, Exhausted, Ctx) :-
         (   \+ new_configuration(Table, Key, S)
         ->  new_items(Items, Search, New, Exhausted, Ctx)
         ;   Max = Spec.max_configurations,
-            arg(1, Counts, Examined),
+            Examined = Counts.configurations,
             Max > 0, Examined >= Max
         ->  New = [],
             Exhausted = unknown(configurations(Max))

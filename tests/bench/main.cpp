@@ -2,7 +2,7 @@
 // side by side in one run (issue 4's benchmarks).  Prints medians and the
 // machine they ran on; asserts nothing.
 //
-//   golem-bench [--smoke] [--only paper|queries|long|recovery|planner|congolog]
+//   golem-bench [--smoke] [--only paper|queries|long|recovery|planner|congolog|verify]
 //   (--smoke: tiny sizes, to check it runs; its numbers mean nothing)
 //
 // 1. The Section 5.2 trace in-process (Prolog already started).
@@ -24,6 +24,11 @@
 //    interrupts (a program that never ends) for 10,000 monitored steps
 //    against a seeded adversary: step latency at the start and the end,
 //    and memory.
+// 7. golem verify (issue 15): strong correctness of the paper's program
+//    over every single move or moveToTable at every monitor call before
+//    the goal holds (--pre neg(goal)): one disturbance, then two, with 1
+//    and 2 threads (configurations per second, speed-up), and the same
+//    with 20 blocks (no symmetry reduction: docs/design.md, golem verify).
 #include <SWI-Prolog.h>
 #include <pthread.h>
 
@@ -436,6 +441,53 @@ void congolog(bool smoke) {
     std::cout << " peak " << golem_bench::peak_rss_mib() << " MiB (of the whole benchmark)\n";
 }
 
+struct VerifyTime {
+    double seconds = 0;
+    golem::Verification found;
+};
+
+VerifyTime time_verify(const golem::Domain& d, std::size_t disturbances, std::size_t threads, double budget) {
+    golem::VerifyOptions options;
+    options.pre = "neg(goal)";
+    options.disturbances = disturbances;
+    options.threads = threads;
+    options.seconds = budget;
+    VerifyTime t;
+    t.seconds = seconds([&] { t.found = golem::verify(*d.default_program(), options); });
+    return t;
+}
+
+void verify_line(const char* what, std::size_t n, std::size_t k, std::size_t threads, const VerifyTime& t) {
+    const auto& c = t.found.counts;
+    std::cout << std::fixed << std::setprecision(2) << std::setw(4) << n << std::setw(3) << k << std::setw(4)
+              << threads << std::setw(10) << t.seconds << std::setw(11) << c.configurations << std::setw(12)
+              << c.disturbances << std::setw(9) << c.worlds << std::setw(10) << std::setprecision(0)
+              << static_cast<double>(c.configurations + c.disturbances) / t.seconds << "  "
+              << golem::to_string(t.found.verdict) << what << std::endl;
+}
+
+void verification(bool smoke) {
+    std::cout << "\n7. golem verify: strong correctness of tower : ?(goal), every move and moveToTable possible at "
+                 "every\n   monitor call before the goal holds (--pre neg(goal)); N blocks, K disturbances, T "
+                 "threads;\n   rate: (configurations + monitor calls with a disturbance) per second; one run each\n"
+              << std::setw(4) << "N" << std::setw(3) << "K" << std::setw(4) << "T" << std::setw(10) << "seconds"
+              << std::setw(11) << "configs" << std::setw(12) << "disturbed" << std::setw(9) << "worlds"
+              << std::setw(10) << "rate/s" << "  answer\n";
+    const golem::Domain paper = golem::Domain::load(GOLEM_SOURCE_DIR "/domains/blocks/blocks.pl");
+    const double budget = smoke ? 5 : 600;
+    verify_line("", 14, 1, 1, time_verify(paper, 1, 1, budget));
+    if (smoke) return;
+    const VerifyTime one = time_verify(paper, 2, 1, budget);
+    verify_line("", 14, 2, 1, one);
+    const VerifyTime two = time_verify(paper, 2, 2, budget);
+    std::ostringstream speedup;
+    speedup << std::fixed << std::setprecision(2) << " (speed-up " << one.seconds / two.seconds << "x)";
+    verify_line(speedup.str().c_str(), 14, 2, 2, two);
+    const golem::Domain twenty = blocks_with(20);
+    verify_line("", 20, 1, 1, time_verify(twenty, 1, 1, budget));
+    verify_line(" (a budget of 300 s)", 20, 2, 2, time_verify(twenty, 2, 2, 300));
+}
+
 int run(bool smoke, const std::string& only) {
     try {
         golem_bench::print_machine(std::cout);
@@ -449,6 +501,7 @@ int run(bool smoke, const std::string& only) {
         if (only.empty() || only == "recovery") recoveries(smoke);
         if (only.empty() || only == "planner") planner(smoke);
         if (only.empty() || only == "congolog") congolog(smoke);
+        if (only.empty() || only == "verify") verification(smoke);
         return 0;
     } catch (const golem::Error& e) {
         std::cerr << "golem-bench: " << e.what() << '\n';
@@ -467,7 +520,7 @@ int main(int argc, char** argv) {
         } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
             only = argv[++i];
         } else {
-            std::cerr << "usage: golem-bench [--smoke] [--only paper|queries|long|recovery|planner|congolog]\n";
+            std::cerr << "usage: golem-bench [--smoke] [--only paper|queries|long|recovery|planner|congolog|verify]\n";
             return 2;
         }
     }

@@ -1,7 +1,7 @@
 % The blocks world of the paper's Section 5.1 with three blocks, small
 % enough for tests/test_verify.cpp to enumerate every run of the closed
 % loop one by one (tests/support/verify_brute_force.pl) and compare with
-% golem verify.  Initially a is on b, and b and c are on the table.
+% golem verify.  Initially a is on b and b on c: a tower.
 
 block(a).  block(b).  block(c).
 
@@ -17,16 +17,17 @@ fluent(ontable(_)).
 fluent(clear(_)).
 
 on(a, b, s0).
+on(b, c, s0).
 on(X, Y, do(A, S)) :-
     A = move(X, Y)
     ;   on(X, Y, S), A \= moveToTable(X), A \= move(X, _).
 
-ontable(b, s0).  ontable(c, s0).
+ontable(c, s0).
 ontable(X, do(A, S)) :-
     A = moveToTable(X)
     ;   ontable(X, S), A \= move(X, _).
 
-clear(a, s0).  clear(c, s0).
+clear(a, s0).
 clear(X, do(A, S)) :-
     (A = move(Y, _) ; A = moveToTable(Y)), on(Y, X, S)
     ;   clear(X, S), A \= move(_, X).
@@ -34,4 +35,7 @@ clear(X, do(A, S)) :-
 defined_fluent(tower).
 tower(S) :- on(a, b, S), on(b, c, S).
 
-default_program(pi(x, ?(on(x, b)) : moveToTable(x)) : move(b, c) : move(a, b) : ?(tower)).
+% Take the tower down, block by block.
+proc(unstack, while(some(x, block(x) & neg(ontable(x))), pi(x, ?(clear(x) & neg(ontable(x))) : moveToTable(x)))).
+
+default_program(unstack : ?(ontable(a))).
