@@ -381,6 +381,43 @@ TEST_CASE("the paper's domain verifies with single moves that leave the letters'
                                           "finds it irrelevant and keeps the program"));
 }
 
+TEST_CASE("a long verification tells how far it has got, and golem verify shows it on a terminal",
+          "[verify][progress]") {
+    golem::VerifyOptions options;
+    options.pre = "neg(goal)";
+    options.disturbances = 2;  // about a minute here: stopped at 2.5 s
+    options.seconds = 2.5;
+    std::vector<golem::SearchProgress> seen;
+    options.on_progress = [&seen](const golem::SearchProgress& p) {
+        if (p.search == golem::SearchProgress::Search::Verify) seen.push_back(p);
+    };
+    const auto found = golem::verify(golem::Program::parse(golem_test::blocks(), "tower : ?(goal)"), options);
+    CHECK(found.verdict == golem::Verdict::Unknown);
+    CHECK(found.budget == "seconds");
+    REQUIRE_FALSE(seen.empty());
+    std::size_t tested = 0;
+    for (const auto& p : seen) {
+        CHECK(p.seconds >= 1.0);  // nothing is said of a search in its first second
+        CHECK(p.tested > tested);
+        CHECK(p.depth <= found.counts.depth);
+        tested = p.tested;
+    }
+    // a tick for each configuration and each monitor call examined (noOp too)
+    CHECK(tested >= found.counts.configurations);
+
+    // script(1) gives the command a terminal; its output is what the terminal showed
+    const auto r = golem_test::run_command("script -qec \"" + std::string(GOLEM_CLI) + " verify " + kBlocks +
+                                           " --pre 'neg(goal)' --disturbances 2 --seconds 2.5\" /dev/null");
+    CHECK(r.status == 3);
+    CHECK_THAT(r.out, Catch::Contains("\rverifying: ") &&
+                          Catch::Contains(" configurations and monitor calls, runs of up to "));
+    CHECK_THAT(r.out, Catch::Contains("\r\033[Kunknown: strong termination and correctness was not settled"));
+    // and nothing of it where stderr is not a terminal
+    const auto plain = golem_test::cli("verify " + kBlocks + " --pre 'neg(goal)' --disturbances 2 --seconds 1.5", true);
+    CHECK(plain.status == 3);
+    CHECK_THAT(plain.out, !Catch::Contains("verifying:"));
+}
+
 TEST_CASE("golem verify: threads give the same answer and counts, a budget gives unknown, bad input is refused",
           "[verify][cli]") {
     const std::string base = "verify " + kBlocks + " --pre 'neg(goal)' --json";

@@ -17,7 +17,7 @@ namespace {
 void show_progress(const golem::SearchProgress& p) {
     if (p.search != golem::SearchProgress::Search::Verify) return;
     std::ostringstream line;
-    line << "\rverifying: " << p.tested << " configurations, runs of up to " << p.depth << " steps, "
+    line << "\rverifying: " << p.tested << " configurations and monitor calls, runs of up to " << p.depth << " steps, "
          << static_cast<long long>(static_cast<double>(p.tested) / std::max(p.seconds, 1e-3)) << "/s, " << std::fixed
          << std::setprecision(1) << p.seconds << " s\033[K";
     std::cerr << line.str() << std::flush;

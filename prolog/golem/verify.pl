@@ -197,8 +197,8 @@ deepest(Counts, Depth) :-
 %       happens);
 %     - disturbances(K, Depth, Prog, S, Witness, Exos): the monitor calls
 %       there with each possible K-th disturbance, made when their class
-%       comes (so that what waits is not every disturbance of every
-%       configuration with fewer).
+%       comes (taken/4; so that what waits is not every disturbance of
+%       every configuration with fewer).
 %   A monitor call is checked when its class comes, not when the step
 %   before it is taken, so that every call with fewer disturbances, and
 %   every call with as many after fewer steps, is checked before it: the
@@ -217,11 +217,23 @@ deepest(Counts, Depth) :-
 %   go over all of them again and again.
 explore([], _, holds, _).
 explore([Class|Classes0], Search, Answer, Ctx) :-
+    taken(Search, Class, Batch, Ctx),
+    chunk_size(Search, Size),
+    chunks(Batch, Size, Chunks),
+    explore_chunks(Chunks, Search, Classes0, Classes, Answer0, Ctx),
+    (   var(Answer0)
+    ->  explore(Classes, Search, Answer, Ctx)
+    ;   Answer = Answer0
+    ).
+
+%   A batch is examined a chunk at a time, so that the clock is read
+%   often enough for --seconds; in order, as one batch would be.
+explore_chunks([], _, Classes, Classes, _, _).
+explore_chunks([Chunk|Chunks], Search, Classes0, Classes, Answer, Ctx) :-
     Search = search(Spec, _, _, _),
-    taken(Search, Class, Batch),
     (   over_time(Search)
     ->  Answer = unknown(seconds(Spec.seconds))
-    ;   once(new_items(Batch, Search, New, Exhausted, Ctx)),
+    ;   once(new_items(Chunk, Search, New, Exhausted, Ctx)),
         examine_all(New, Spec, Results, Ctx),
         settle(Results, Search, Settled),
         (   nonvar(Settled)
@@ -229,9 +241,31 @@ explore([Class|Classes0], Search, Answer, Ctx) :-
         ;   nonvar(Exhausted)
         ->  Answer = Exhausted
         ;   foldl(result_items, Results, Made, []),
-            pend(Search, Made, Classes0, Classes),
-            explore(Classes, Search, Answer, Ctx)
+            pend(Search, Made, Classes0, Classes1),
+            explore_chunks(Chunks, Search, Classes1, Classes, Answer, Ctx)
         )
+    ).
+
+chunk_size(search(Spec, _, _, _), Size) :-
+    Size is 128 * Spec.threads.
+
+%!  chunks(+List, +Size, -Chunks) is det.
+%
+%   List cut into Chunks of Size elements, the last one shorter.
+chunks([], _, []).
+chunks([X|Xs], Size, [Chunk|Chunks]) :-
+    first_elements(Size, [X|Xs], Chunk, Rest),
+    chunks(Rest, Size, Chunks).
+
+first_elements(N, List, First, Rest) :-
+    (   N =:= 0
+    ->  First = [], Rest = List
+    ;   List = []
+    ->  First = [], Rest = []
+    ;   List = [X|Xs],
+        First = [X|First1],
+        N1 is N - 1,
+        first_elements(N1, Xs, First1, Rest)
     ).
 
 result_items(result(_, Items, _), Made0, Made) :-
@@ -249,11 +283,22 @@ pend_item(search(_, Table, _, _), Item, Classes0, Classes) :-
     recordz(Key, Item),
     ord_add_element(Classes0, K-Depth, Classes).
 
-%   The items of a class, in the order they were made, no longer waiting.
-taken(search(_, Table, _, _), Class, Items) :-
+%   The items of a class, in the order they were made, no longer
+%   waiting; the disturbances of a monitor call made into its calls.
+taken(search(Spec, Table, _, _), Class, Items, Ctx) :-
     class_key(Table, Class, Key),
-    findall(Item, recorded(Key, Item), Items),
-    forall(recorded(Key, _, Ref), erase(Ref)).
+    findall(Item, recorded(Key, Item), Items0),
+    forall(recorded(Key, _, Ref), erase(Ref)),
+    foldl(disturbed_calls(Spec, Ctx), Items0, Items, []).
+
+disturbed_calls(Spec, Ctx, Item, Items0, Items) :-
+    (   Item = disturbances(K, Depth, Prog, S, Witness, Exos)
+    ->  findall(call(K, Depth, Prog, S, Witness, Exo, Actions, Exos),
+                disturbance(Spec, S, Exo, Actions, Ctx),
+                Calls),
+        append(Calls, Items, Items0)
+    ;   Items0 = [Item|Items]
+    ).
 
 class_key(Table, K-Depth, Key) :-
     format(atom(Key), "golem_verify ~w ~d ~d", [Table, K, Depth]).
@@ -287,24 +332,19 @@ new_items([Item|Items], Search, New, Exhausted, Ctx) :-
         ->  New = [],
             Exhausted = unknown(configurations(Max))
         ;   count(Counts, configurations),
-            search_depth(Table, Depth),
-            within_node_budget(Table, 0),                % a tick, for progress reports
             deepest(Counts, Depth),
+            search_depth(Table, Counts.depth),           % for progress reports: the longest run so far,
+            within_node_budget(Table, 0),                % and a tick
             (   new_world(Table, S) -> count(Counts, worlds) ; true ),
             New = [Item|New1],
             new_items(Items, Search, New1, Exhausted, Ctx)
         )
-    ;   Item = disturbances(K, Depth, Prog, S, Witness, Exos)
-    ->  findall(call(K, Depth, Prog, S, Witness, Exo, Actions, Exos),
-                disturbance(Spec, S, Exo, Actions, Ctx),
-                Calls),
-        append(Calls, Items, Items1),
-        new_items(Items1, Search, New, Exhausted, Ctx)
     ;   Item = call(K, Depth, Prog, S, Witness, Exo, Actions, Exos),
         foldl(successor_in(Ctx), Actions, S, S1),
         item_key(Spec.calls_by, Spec.max_steps, K, call(Exo, Spec.pre, S, Ctx), Prog, S1, Key),
         (   new_configuration(Table, Key, S1)
         ->  (   Exo == noOp -> true ; count(Counts, disturbances) ),
+            within_node_budget(Table, 0),                % a tick, for progress reports
             New = [call(K, Depth, Prog, S, Witness, Exo, S1, Exos)|New1]
         ;   New = New1
         ),

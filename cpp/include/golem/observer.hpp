@@ -16,7 +16,8 @@ class Monitor;
 struct SearchProgress {
     enum class Search { Recovery, Lookahead, Verify };
     Search search = Search::Recovery;
-    std::size_t tested = 0;  ///< worlds (recovery) or configurations (lookahead, verify) tested so far
+    std::size_t tested = 0;  ///< worlds (recovery), configurations (lookahead), or configurations and monitor
+                             ///< calls (verify) tested so far
     std::size_t depth = 0;   ///< the plan length being tried (recovery), the steps of the run (verify); 0 for
                              ///< the lookahead
     double seconds = 0;      ///< since the search began

@@ -53,7 +53,9 @@ struct VerifyOptions {
                               ///< counts do not depend on it)
     MonitorOptions monitor;                    ///< mode, recovery and budgets of the monitor checked
                                                ///< (its max_steps is not used: see max_steps)
-    /// Told about once a second how far the search has got (from inside it).
+    /// Told about once a second, after the first, how far the search has got
+    /// (Search::Verify), and about any long search of the monitor inside it
+    /// (from inside the search: say something, ask nothing of golem).
     std::function<void(const SearchProgress&)> on_progress;
 };
 

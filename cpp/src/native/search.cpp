@@ -180,7 +180,10 @@ public:
     /// Counts one situation tested; how many so far.  Every so often,
     /// tells the thread's progress sink, if the search has run a second.
     std::size_t tick() {
-        if (++ticks_ % 512 == 0 && progress_sink != nullptr) report_progress();
+        // golem verify ticks once per configuration, each far slower than a
+        // world tested: every tick may report
+        const std::size_t every = kind_ == SearchProgress::Search::Verify ? 1 : 512;
+        if (++ticks_ % every == 0 && progress_sink != nullptr) report_progress();
         return ticks_;
     }
     /// The plan length the search is trying now.
