@@ -246,8 +246,10 @@ explore_chunks([Chunk|Chunks], Search, Classes0, Classes, Answer, Ctx) :-
         )
     ).
 
+%   About half a second of work per thread on the paper's domain: the
+%   clock is read often enough, and a chunk is worth handing to threads.
 chunk_size(search(Spec, _, _, _), Size) :-
-    Size is 128 * Spec.threads.
+    Size is 1024 * Spec.threads.
 
 %!  chunks(+List, +Size, -Chunks) is det.
 %

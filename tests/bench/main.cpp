@@ -486,6 +486,8 @@ void verification(bool smoke) {
     const golem::Domain twenty = blocks_with(20);
     verify_line("", 20, 1, 1, time_verify(twenty, 1, 1, budget));
     verify_line(" (a budget of 300 s)", 20, 2, 2, time_verify(twenty, 2, 2, 300));
+    std::cout << std::setprecision(1) << "   peak resident " << golem_bench::peak_rss_mib()
+              << " MiB (of the whole benchmark)\n";
 }
 
 int run(bool smoke, const std::string& only) {
