@@ -425,6 +425,12 @@ TEST_CASE("golem verify: threads give the same answer and counts, a budget gives
     const auto two = golem_test::cli(base + " --threads 2", false);
     CHECK(one.status == 0);
     CHECK(one.out == two.out);
+    // and where it fails, having examined part of a batch of a few hundred
+    // monitor calls: the same counts too
+    const auto fails_one = golem_test::cli("verify " + kBlocks + " --json --threads 1", false);
+    const auto fails_two = golem_test::cli("verify " + kBlocks + " --json --threads 2", false);
+    CHECK(fails_one.status == 1);
+    CHECK(fails_one.out == fails_two.out);
 
     const auto unknown = golem_test::cli("verify " + kBlocks + " --max-configurations 5", false);
     CHECK(unknown.status == 3);

@@ -246,10 +246,11 @@ explore_chunks([Chunk|Chunks], Search, Classes0, Classes, Answer, Ctx) :-
         )
     ).
 
-%   About half a second of work per thread on the paper's domain: the
-%   clock is read often enough, and a chunk is worth handing to threads.
-chunk_size(search(Spec, _, _, _), Size) :-
-    Size is 1024 * Spec.threads.
+%   About a second of work on the paper's domain: the clock is read often
+%   enough, and a chunk is worth handing to threads.  The same for any
+%   number of threads, so that a search that fails has counted the same
+%   configurations whatever the number of threads.
+chunk_size(_, 2048).
 
 %!  chunks(+List, +Size, -Chunks) is det.
 %
