@@ -690,8 +690,11 @@ why_text(no_program(Why), _, Text) :-
 why_text(no_execution, Post, Text) :-
     format(string(Text), "the program it resumes with has no off-line execution ending where ~w holds", [Post]).
 why_text(bad_execution(Actions), Post, Text) :-
-    sequence_program(Actions, Prog),
-    program_writeq(Prog, ActionsText),
+    (   Actions == []
+    ->  ActionsText = "the one that does no action"
+    ;   sequence_program(Actions, Prog),
+        program_writeq(Prog, ActionsText)
+    ),
     format(string(Text), "the program it resumes with has an off-line execution ending where ~w does not hold: ~w",
            [Post, ActionsText]).
 why_text(bad_end, Post, Text) :-
