@@ -112,6 +112,24 @@ TEST_CASE("an action built at run time deeper than the writer's bound is written
     }
 }
 
+TEST_CASE("a fluent atom nested deeper than the native store's bound is an error naming the fluent, not a crash",
+          "[limits][native]") {
+    // The readable trace's world and golem verify's worlds make the store
+    // write every fluent atom; SWI-Prolog's writer recurses on the C stack.
+    const std::string domain = golem_test::source_path("tests/domains/limits/deep_action.pl");
+    const char* message = "the axioms of fluent carried/1 give an atom with an argument nested deeper than 10000 levels";
+    const auto steps = golem_test::cli("run " + domain + " --quiet", true);
+    CHECK(steps.status == 2);
+    CHECK_THAT(steps.out, Catch::Contains(message));
+    const auto verify = golem_test::cli("verify " + domain + " --post true", true);
+    CHECK(verify.status == 2);
+    CHECK_THAT(verify.out, Catch::Contains(message));
+    // the paper's regression evaluator keeps no atoms: the summary is written abbreviated
+    const auto regression = golem_test::cli("run " + domain + " --quiet --evaluator regression", false);
+    CHECK(regression.status == 0);
+    CHECK_THAT(regression.out, Catch::Contains("carried(wrapped(wrapped(") && Catch::Contains("..."));
+}
+
 TEST_CASE("input files must be regular files of a bounded size, and lines of a bounded length",
           "[limits][exogenous][cli]") {
     const std::string fifo = work_path("limits.fifo");

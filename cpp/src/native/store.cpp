@@ -192,6 +192,33 @@ foreign_t type_error(const char* expected, term_t culprit) {
 // ---------------------------------------------------------------------------
 // Computing a fluent's atoms at a node
 
+/// How deep a term may be for the store to write it as text: SWI-Prolog's
+/// writer recurses on the C stack (prolog/golem/input_limits.pl,
+/// max_term_depth/1, bounds what golem reads the same way).
+constexpr std::size_t kMaxStoredDepth = 10000;
+
+/// Whether t nests deeper than kMaxStoredDepth levels (list tails do not
+/// count), found without recursion.
+bool too_deep(term_t t) {
+    static const atom_t list_cell = PL_new_atom("[|]");
+    std::vector<std::pair<term_t, std::size_t>> open{{PL_copy_term_ref(t), 0}};
+    while (!open.empty()) {
+        auto [term, depth] = open.back();
+        open.pop_back();
+        if (depth > kMaxStoredDepth) return true;
+        atom_t name = 0;
+        size_t arity = 0;
+        if (!PL_get_name_arity(term, &name, &arity)) continue;
+        for (size_t i = 1; i <= arity; ++i) {
+            term_t arg = PL_new_term_ref();
+            _PL_get_arg(i, term, arg);
+            const bool tail = arity == 2 && i == 2 && name == list_cell;
+            open.emplace_back(arg, tail ? depth : depth + 1);
+        }
+    }
+    return false;
+}
+
 /// Converts a ground argument; false when it is not ground.
 bool to_value(term_t arg, Value* v) {
     atom_t a = 0;
@@ -264,11 +291,16 @@ ListPtr compute_list(Node* n, std::size_t f) {
             term_t head = PL_new_term_ref();
             term_t arg = PL_new_term_ref();
             bool ground = true;
-            while (ground && PL_get_list(tail, head, tail)) {
+            bool deep = false;
+            while (ground && !deep && PL_get_list(tail, head, tail)) {
                 ++count;
                 for (std::size_t a = 1; a <= arity; ++a) {
                     Value v;
                     _PL_get_arg(a, head, arg);
+                    if (too_deep(arg)) {
+                        deep = true;
+                        break;
+                    }
                     if (!to_value(arg, &v)) {
                         ground = false;
                         break;
@@ -278,7 +310,13 @@ ListPtr compute_list(Node* n, std::size_t f) {
                     values.push_back(std::move(v));
                 }
             }
-            if (!ground) {
+            if (deep) {
+                AtomList discard(arity, std::move(values));
+                raise(std::string("the axioms of fluent ") + PL_atom_chars(PL_functor_name(functor)) + "/" +
+                      std::to_string(arity) + " give an atom with an argument nested deeper than " +
+                      std::to_string(kMaxStoredDepth) +
+                      " levels, which the native evaluator cannot store; use the regression evaluator");
+            } else if (!ground) {
                 // values registered so far are released with the list
                 AtomList discard(arity, std::move(values));
                 char* s = nullptr;
