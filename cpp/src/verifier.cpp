@@ -14,8 +14,8 @@ const char* prolog_name(Property property) {
 }
 
 std::size_t count_of(term_t report, const char* key) {
-    long long value = 0;
-    if (!PL_get_int64(detail::field(report, key), reinterpret_cast<int64_t*>(&value)) || value < 0) return 0;
+    int64_t value = 0;
+    if (!PL_get_int64(detail::field(report, key), &value) || value < 0) return 0;
     return static_cast<std::size_t>(value);
 }
 

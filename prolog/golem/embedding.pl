@@ -606,7 +606,7 @@ golem_verify(Prog, Options0, Ctx, Report) :-
     exclude(text_option, Options0, Options1),
     verify(Prog, [post(Post), pre(Pre), exo_actions(Patterns)|Options1], Answer, Ctx),
     option(property(Property), Options1, strong),
-    verify_report(Answer, Property, Post, Ctx, Report).
+    verify_report(Answer, Property, Post, Report).
 
 %   Goal reads one input; its errors say which.
 naming_input(What, Goal) :-
@@ -626,10 +626,10 @@ verify_post("", Prog, Domain, Post) :- !,
 verify_post(Text, _, Domain, Post) :-
     read_condition_text(Text, Domain, Post).
 
-verify_report(Answer, Property, Post, Ctx, Report) :-
+verify_report(Answer, Property, Post, Report) :-
     answer_parts(Answer, Name, Stats, Exos, Step, Budget),
     maplist(program_writeq, Exos, ExoTexts),
-    verify_message(Answer, Property, Post, Ctx, Message),
+    verify_message(Answer, Property, Post, Message),
     Report = Stats.put(_{answer: Name, message: Message, exogenous: ExoTexts, step: Step, budget: Budget}).
 
 answer_parts(holds(Stats), holds, Stats, [], 0, none).
@@ -642,18 +642,18 @@ property_name(strong, "strong termination and correctness").
 property_name(even_stronger, "even stronger termination and correctness").
 property_name(system, "the property of the monitored system (every terminating run ends where P holds)").
 
-verify_message(holds(Stats), Property, Post, _, Message) :-
+verify_message(holds(Stats), Property, Post, Message) :-
     property_name(Property, Name),
     program_writeq(Post, PostText),
     format(string(Message),
            "holds within the bounds: ~w, P = ~w (~D configurations, ~D disturbances, ~D distinct worlds)",
            [Name, PostText, Stats.configurations, Stats.disturbances, Stats.worlds]).
-verify_message(unknown(Budget, Stats), Property, _, _, Message) :-
+verify_message(unknown(Budget, Stats), Property, _, Message) :-
     property_name(Property, Name),
     budget_text(Budget, BudgetText),
     format(string(Message), "unknown: ~w was not settled: ~w (after ~D configurations)",
            [Name, BudgetText, Stats.configurations]).
-verify_message(fails(counterexample(Exos, Step, Did, Why), _), Property, Post, _, Message) :-
+verify_message(fails(counterexample(Exos, Step, Did, Why), _), Property, Post, Message) :-
     property_name(Property, Name),
     program_writeq(Post, PostText),
     exclude(==(noOp), Exos, Disturbances),
