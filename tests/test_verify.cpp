@@ -402,8 +402,11 @@ TEST_CASE("a long verification tells how far it has got, and golem verify shows 
         CHECK(p.depth <= found.counts.depth);
         tested = p.tested;
     }
-    // a tick for each configuration and each monitor call examined (noOp too)
-    CHECK(tested >= found.counts.configurations);
+    // a tick for each configuration and each monitor call examined (noOp
+    // too, at most one per configuration), not for each world the monitor
+    // tests; reports come at most once a second, so the last one says less
+    // than the end does
+    CHECK(tested <= 2 * found.counts.configurations + found.counts.disturbances);
 
     // script(1) gives the command a terminal; its output is what the terminal showed
     const auto r = golem_test::run_command("script -qec \"" + std::string(GOLEM_CLI) + " verify " + kBlocks +
