@@ -25,7 +25,7 @@
 :- use_module(declarations, [declaration/3, check_inferences/1]).
 :- use_module(observation).
 :- use_module(native, [native_clause/3]).
-:- use_module(symmetry, [static_classes/2]).
+:- use_module(symmetry, [theory_classes/3]).
 :- use_module(situation_patterns).
 :- use_module(clause_goals).
 :- use_module(domain_source).
@@ -407,12 +407,13 @@ prepare_domain(Module) :-
            ;   dynamic(Module:Name/Arity)
            )).
 
-%   The objects the domain's static facts and rules cannot tell apart
-%   (golem_symmetry) depend on the domain alone: worked out once, here,
-%   for every recovery search to read.
+%   The objects the domain's theory cannot tell apart (golem_symmetry)
+%   depend on the domain alone: worked out once, here, for every recovery
+%   search to read, with the static predicates whose extensions were not
+%   looked at.
 note_static_classes(Module) :-
-    static_classes(Module, Classes),
-    assertz(Module:'$golem_static_classes'(Classes)).
+    theory_classes(Module, Classes, Internal),
+    assertz(Module:'$golem_symmetry'(Classes, Internal)).
 
 %   Whether some clause takes situations apart (it was rewritten to call
 %   golem_situation_patterns) depends on the domain alone: noted once, for
