@@ -50,6 +50,25 @@ set_target_properties(golem PROPERTIES POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 golem_strict_warnings(golem)
 
+# golem's Prolog sources compiled into a SWI-Prolog saved state
+# (share/golem/golem.prc), which the runtime starts from instead of
+# compiling the sources at every start (issue 13; see runtime.cpp for when
+# it does not).  Rebuilt whenever a source changes.  autoload(false):
+# library predicates are autoloaded on first use, as when the sources are
+# compiled (a state that resolved them while saving would turn autoloading
+# off, and domains that call member/2 unimported would fail).
+file(GLOB_RECURSE golem_prolog_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/prolog/*.pl)
+set(golem_prolog_state ${PROJECT_BINARY_DIR}/share/golem/golem.prc)
+add_custom_command(OUTPUT ${golem_prolog_state}
+  COMMAND ${SWIPL_EXECUTABLE} -q --no-packs -f none
+          -g "use_module('${PROJECT_SOURCE_DIR}/prolog/golem/embedding.pl'), qsave_program('${golem_prolog_state}', [stand_alone(false), foreign(no_save), autoload(false), goal(true), toplevel(halt)])"
+          -t halt
+  DEPENDS ${golem_prolog_sources}
+  COMMENT "Saving golem's Prolog sources as a compiled state"
+  VERBATIM)
+add_custom_target(golem_prolog_state ALL DEPENDS ${golem_prolog_state})
+add_dependencies(golem golem_prolog_state)
+
 # Internal: the library's private helpers (calling the embedding, the
 # options' JSON form) for the CLI, the tests and golem-bench, which are
 # built with it.  Not installed.
@@ -75,3 +94,4 @@ install(TARGETS golem EXPORT golemTargets
 install(DIRECTORY include/golem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS golem-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/prolog/ DESTINATION ${CMAKE_INSTALL_DATADIR}/golem/prolog)
+install(FILES ${golem_prolog_state} DESTINATION ${CMAKE_INSTALL_DATADIR}/golem)

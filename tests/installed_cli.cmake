@@ -23,3 +23,28 @@ endif()
 if(NOT out MATCHES "\"status\":\"completed\"")
   message(FATAL_ERROR "the installed golem's run did not complete:\n${out}")
 endif()
+
+# golem starts from the compiled state installed beside the sources
+# (share/golem/golem.prc) while no source is newer than it: a source
+# broken, but dated before the state, is never compiled ...
+set(source ${WORK_DIR}/moved/share/golem/prolog/golem/explanation.pl)
+if(NOT EXISTS ${WORK_DIR}/moved/share/golem/golem.prc)
+  message(FATAL_ERROR "the compiled state was not installed")
+endif()
+file(APPEND ${source} "\nthis is not Prolog (\n")
+execute_process(COMMAND touch -d "2000-01-01" ${source})
+execute_process(COMMAND ${WORK_DIR}/moved/bin/golem check blocks.pl
+                WORKING_DIRECTORY ${WORK_DIR}/data
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR err MATCHES "explanation.pl")
+  message(FATAL_ERROR "golem did not start from its compiled state (${rc}): ${err}")
+endif()
+# ... and once it is newer (edited after the build), the sources are
+# compiled, so the edit is what runs: here, a syntax error naming the file.
+file(TOUCH ${source})
+execute_process(COMMAND ${WORK_DIR}/moved/bin/golem check blocks.pl
+                WORKING_DIRECTORY ${WORK_DIR}/data
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT err MATCHES "explanation.pl")
+  message(FATAL_ERROR "golem started from a compiled state older than an edited source (${rc}): ${err}")
+endif()

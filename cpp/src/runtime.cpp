@@ -3,7 +3,6 @@
 #include <SWI-Prolog.h>
 #include <dlfcn.h>
 
-#include <array>
 #include <cstdlib>
 #include <mutex>
 #include <string>
@@ -36,15 +35,57 @@ fs::path own_binary_dir() {
     return ec ? fs::path() : exe.parent_path();
 }
 
-fs::path find_prolog_dir() {
+/// Where golem's Prolog lives: the sources, and the compiled state saved
+/// beside them when golem was built (share/golem/golem.prc), if it can be
+/// used.
+struct PrologFiles {
+    fs::path sources;  ///< the directory holding golem.pl and golem/
+    fs::path state;    ///< empty: compile the sources
+};
+
+fs::file_time_type modified(const fs::path& file) {
+    std::error_code ec;
+    const auto time = fs::last_write_time(file, ec);
+    return ec ? fs::file_time_type::max() : time;
+}
+
+/// The file libswipl was loaded from (a state saved by another SWI-Prolog
+/// cannot be restored).
+fs::path libswipl_file() {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&PL_initialise), &info) != 0 && info.dli_fname != nullptr)
+        return fs::path(info.dli_fname);
+    return {};
+}
+
+/// `state` if it is newer than every Prolog source under `sources` and
+/// than libswipl; otherwise empty, and the sources are compiled.  A
+/// source edited after the build is so never shadowed by the state.
+fs::path usable_state(const fs::path& state, const fs::path& sources) {
+    std::error_code ec;
+    if (!fs::is_regular_file(state, ec)) return {};
+    const auto saved = modified(state);
+    const fs::path library = libswipl_file();
+    if (library.empty() || modified(library) > saved) return {};
+    for (auto it = fs::recursive_directory_iterator(sources, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
+        if (it->path().extension() == ".pl" && modified(it->path()) > saved) return {};
+    return ec ? fs::path() : state;
+}
+
+PrologFiles find_prolog_files() {
     std::vector<fs::path> tried;
     if (const char* env = std::getenv("GOLEM_PROLOG_DIR"); env != nullptr && *env != '\0') {
-        if (holds_sources(env)) return fs::path(env);
+        // sources named by hand are compiled as they are
+        if (holds_sources(env)) return {fs::path(env), {}};
         throw Error(std::string("GOLEM_PROLOG_DIR=") + env + " does not hold golem's Prolog sources (golem/embedding.pl)");
     }
     const fs::path beside = own_binary_dir() / ".." / "share" / "golem" / "prolog";
     for (const fs::path& dir : {beside, fs::path(GOLEM_INSTALL_PROLOG_DIR)}) {
-        if (holds_sources(dir)) return fs::weakly_canonical(dir);
+        if (holds_sources(dir)) {
+            const fs::path sources = fs::weakly_canonical(dir);
+            return {sources, usable_state(dir.parent_path() / "golem.prc", sources)};
+        }
         tried.push_back(dir);
     }
     std::string message = "cannot find golem's Prolog sources; looked in:";
@@ -79,18 +120,25 @@ void attach_engine_to_this_thread() {
 }
 }  // namespace detail
 
-Runtime::Runtime() : prolog_dir_(find_prolog_dir()) {
+Runtime::Runtime() {
+    const PrologFiles files = find_prolog_files();
+    prolog_dir_ = files.sources;
     // Never the application's argv: libswipl exits on options it does
     // not know.  --no-signals leaves the application's signal handlers
-    // alone; -f none skips the user's init file.
-    std::array<std::string, 7> args{GOLEM_SWIPL_ARGV0, "-q", "--no-signals", "--no-packs", "-f", "none", ""};
-    std::array<char*, 7> argv{};
-    for (std::size_t i = 0; i + 1 < args.size(); ++i) argv[i] = args[i].data();
-    argv[6] = nullptr;
-    if (!PL_initialise(6, argv.data())) throw Error("cannot start SWI-Prolog");
+    // alone; -f none skips the user's init file; -x starts from golem's
+    // compiled state.
+    std::vector<std::string> args{GOLEM_SWIPL_ARGV0, "-q", "--no-signals", "--no-packs", "-f", "none"};
+    if (!files.state.empty()) {
+        args.emplace_back("-x");
+        args.push_back(files.state.string());
+    }
+    std::vector<char*> argv;
+    for (auto& arg : args) argv.push_back(arg.data());
+    argv.push_back(nullptr);
+    if (!PL_initialise(static_cast<int>(args.size()), argv.data())) throw Error("cannot start SWI-Prolog");
     native::register_predicates();
     detail::install_interrupt_handler();
-    load_semantics(prolog_dir_);
+    if (files.state.empty()) load_semantics(prolog_dir_);
 }
 
 Runtime& Runtime::instance() {
