@@ -5,7 +5,9 @@
 //   golem-bench [--smoke] [--only paper|queries|long|recovery|planner|congolog|verify]
 //   (--smoke: tiny sizes, to check it runs; its numbers mean nothing)
 //
-// 1. The Section 5.2 trace in-process (Prolog already started).
+// 1. The Section 5.2 trace in-process (Prolog already started), and as a
+//    whole process (golem run, from the compiled state and compiling the
+//    sources) against swipl -q -g halt, alternately in one run.
 // 2. One fluent query at situation length 10, 100, 1,000, 10,000: the
 //    ground query clear(r1) and the enumeration of every on(X, Y).
 // 3. A long monitored run: rounds of "build rome, put everything back"
@@ -31,6 +33,9 @@
 //    with 20 blocks (no symmetry reduction: docs/design.md, golem verify).
 #include <SWI-Prolog.h>
 #include <pthread.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -111,6 +116,57 @@ void queries(const golem::Domain& blocks, bool smoke) {
     }
 }
 
+extern "C" char** environ;
+
+/// Wall-clock seconds of running `argv` to its end, its output discarded;
+/// `compile_sources` sets GOLEM_PROLOG_DIR, so that golem compiles its
+/// Prolog sources instead of restoring its compiled state.
+double process_seconds(std::vector<std::string> argv, bool compile_sources) {
+    std::vector<std::string> env;
+    for (char** e = environ; *e != nullptr; ++e)
+        if (std::strncmp(*e, "GOLEM_PROLOG_DIR=", 17) != 0) env.emplace_back(*e);
+    if (compile_sources) env.emplace_back("GOLEM_PROLOG_DIR=" GOLEM_SOURCE_DIR "/prolog");
+    std::vector<char*> args, envp;
+    for (auto& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    for (auto& e : env) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    pid_t pid = 0;
+    int status = 0;
+    const double s = seconds([&] {
+        check(posix_spawn(&pid, args[0], &actions, nullptr, args.data(), envp.data()) == 0, "starting a process");
+        waitpid(pid, &status, 0);
+    });
+    posix_spawn_file_actions_destroy(&actions);
+    check(WIFEXITED(status) && WEXITSTATUS(status) == 0, "a whole-process run");
+    return s;
+}
+
+void whole_process(bool smoke) {
+    const int runs = smoke ? 1 : 21;
+    const std::vector<std::string> run{GOLEM_CLI, "run", GOLEM_SOURCE_DIR "/domains/blocks/blocks.pl", "--exo",
+                                       GOLEM_SOURCE_DIR "/domains/blocks/paper-5.2.exo"};
+    const std::vector<std::string> check_only{GOLEM_CLI, "check", GOLEM_SOURCE_DIR "/domains/blocks/blocks.pl"};
+    const std::vector<std::string> swipl{GOLEM_SWIPL, "-q", "-g", "halt"};
+    std::vector<double> state, sources, checked, bare;
+    for (int i = 0; i < runs; ++i) {  // alternately, so that a slow spell hits all alike
+        state.push_back(process_seconds(run, false));
+        sources.push_back(process_seconds(run, true));
+        checked.push_back(process_seconds(check_only, false));
+        bare.push_back(process_seconds(swipl, false));
+    }
+    const double st = median(state), so = median(sources), ch = median(checked), sw = median(bare);
+    std::cout << "   whole process, wall clock (median of " << runs << ", alternately): golem run of the trace "
+              << std::setprecision(1) << st * 1e3 << " ms from the compiled state, " << so * 1e3
+              << " ms compiling the sources; golem check " << ch * 1e3 << " ms; swipl -q -g halt " << sw * 1e3
+              << " ms\n   golem run / swipl: " << std::setprecision(2) << st / sw << "x (compiling the sources: "
+              << so / sw << "x)\n";
+}
+
 double paper_trace_seconds(const golem::Domain& blocks, golem::Evaluator evaluator, bool listing_search) {
     golem::MonitorOptions options;
     options.evaluator = evaluator;
@@ -145,6 +201,7 @@ void paper_trace(const golem::Domain& blocks, bool smoke) {
               << "   regression evaluator, the listing's searches (the paper's implementation): " << r * 1e3 << " ms\n"
               << std::setprecision(1) << "   evaluator: native " << r / n << "x faster than regression; search: fast "
               << n / f << "x faster than the listing's; together " << r / f << "x\n";
+    whole_process(smoke);
 }
 
 /// Rounds of work from one situation to the next, for `steps` steps.
