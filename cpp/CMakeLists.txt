@@ -12,6 +12,7 @@ add_library(golem ${golem_library_type}
   src/error.cpp
   src/exogenous.cpp
   src/monitor.cpp
+  src/native/check_memo.cpp
   src/native/search.cpp
   src/native/store.cpp
   src/observed_fluents.cpp

@@ -44,7 +44,8 @@ add_executable(golem_tests
   test_term.cpp
   test_threads.cpp
   test_transitions.cpp
-  test_symmetry.cpp)
+  test_symmetry.cpp
+  test_check_memo.cpp)
 target_include_directories(golem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(golem_tests PRIVATE golem::golem golem_internal Catch2::Catch2 swipl::libswipl nlohmann_json::nlohmann_json)
 target_compile_definitions(golem_tests PRIVATE

@@ -36,6 +36,7 @@
 :- use_module(lookahead).
 :- use_module(symmetry).
 :- use_module(search_table).
+:- use_module(check_memo).
 :- use_module(situation_patterns, [history_dependent/1]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -74,8 +75,9 @@ breadth_first_plan(Prog, S1, Result, Ctx) :-
     get_time(Start),
     with_search_table(recovery, Classes, Search,
                       (   search_actions(Classes, D, Search, Symmetric),
-                          levels(1, Bound, [S1-[]], Prog, limits(Nodes, Seconds, Start),
-                                 search(Search, Symmetric), Ctx, Result)
+                          with_check_memo(Memo,
+                                          levels(1, Bound, [S1-[]], Prog, limits(Nodes, Seconds, Start),
+                                                 search(Search, Symmetric, Memo), Ctx, Result))
                       )).
 
 %   With interchangeable objects, and only ground primitive actions, the
@@ -91,7 +93,7 @@ levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
     ->  Result = none
     ;   Frontier == []
     ->  Result = none
-    ;   Search = search(Table, _),
+    ;   Search = search(Table, _, _),
         search_depth(Table, Level),
         expand(Frontier, Prog, Limits, Search, Ctx, [], Next, Found),
         (   Found \== continue
@@ -107,7 +109,7 @@ levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
 %   path); Found is continue, or the result.
 expand([], _, _, _, _, Next, Next, continue).
 expand([S-Path|Rest], Prog, Limits, Search, Ctx, Next0, Next, Found) :-
-    Search = search(Table, _),
+    Search = search(Table, _, _),
     (   \+ new_world(Table, S)
     ->  expand(Rest, Prog, Limits, Search, Ctx, Next0, Next, Found)
     ;   successors(S, Search, Ctx, Actions),
@@ -127,7 +129,8 @@ try_actions([Tagged|As], S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found)
     ->  successor(A, S, S2, Ctx),
         (   over_budget(Limits, Search, Over)
         ->  Found = Over, Next = Next0
-        ;   terminates(Prog, S2, Ctx)
+        ;   Search = search(_, _, Memo),
+            remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
         ->  reverse([A|Path], Plan),
             Found = plan(Plan, true), Next = Next0
         ;   try_actions(As, S, Path, Prog, Limits, Search, Ctx, [S2-[A|Path]|Next0], Next, Found)
@@ -140,7 +143,7 @@ possible_action(candidate(A), S, Ctx, A) :-
     once(possible(A, S, Ctx)).
 
 %   Counts the situation about to be tested against the budgets.
-over_budget(limits(Nodes, Seconds, Start), search(Table, _), Over) :-
+over_budget(limits(Nodes, Seconds, Start), search(Table, _, _), Over) :-
     (   \+ within_node_budget(Table, Nodes)
     ->  Over = budget(nodes, Nodes)
     ;   Seconds > 0,
@@ -158,7 +161,7 @@ over_budget(limits(Nodes, Seconds, Start), search(Table, _), Over) :-
 %   world as it is, so the earlier action leads to the same world up to
 %   the swap, and it is met first.  (Trying a ground action once per way
 %   its precondition holds only repeats a world already tested.)
-successors(S, search(Table, Symmetric), Ctx, Actions) :-
+successors(S, search(Table, Symmetric, _), Ctx, Actions) :-
     (   Symmetric == true
     ->  candidate_actions(Table, S, Candidates),
         maplist(tagged(candidate), Candidates, Actions)

@@ -7,6 +7,7 @@
 :- module(golem_testing, [test_solutions/5, test_variant/3, test_differential/6, test_stack_limit/2]).
 
 :- use_module(differential).
+:- use_module(check_memo_differential).
 :- use_module(verify_brute_force).
 
 :- initialization(see_semantics).
@@ -14,7 +15,7 @@
 see_semantics :-
     forall(member(M, [golem_syntax, golem_context, golem_evaluator, golem_conditions,
                       golem_transitions, golem_interpreters, golem_lookahead, golem_monitor,
-                      golem_recovery, golem_programs, golem_verify]),
+                      golem_recovery, golem_programs, golem_verify, golem_check_memo]),
            add_import_module(golem_testing, M, end)).
 
 %!  test_solutions(+Domain, +Text, +OptionsText, -Count, -Solutions) is det.

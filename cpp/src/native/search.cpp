@@ -488,6 +488,7 @@ SearchTable* table(term_t handle) {
 /// lookahead or verify; Classes is a list of lists of atoms
 /// (interchangeable objects).
 foreign_t pl_search_begin(term_t kind_term, term_t classes, term_t search) {
+    internal::taint_check();
     char* kind_name = nullptr;
     if (!PL_get_atom_chars(kind_term, &kind_name)) return internal::raise("a search kind is an atom");
     const std::string name = kind_name;
@@ -535,6 +536,7 @@ bool search_and_domain(term_t search, term_t domain, SearchTable** t, atom_t* mo
 }
 
 foreign_t visit(term_t search, term_t node, const std::string& key, term_t fresh) {
+    internal::taint_check();
     SearchTable* t = nullptr;
     Node* n = nullptr;
     bool is_new = false;
@@ -560,6 +562,7 @@ foreign_t pl_search_visit_keyed(term_t search, term_t node, term_t key, term_t f
 /// search uses the actions an earlier search of Domain with the same
 /// classes was given.
 foreign_t pl_search_cached_actions(term_t search, term_t domain) {
+    internal::taint_check();
     SearchTable* t = nullptr;
     atom_t module = 0;
     return search_and_domain(search, domain, &t, &module) && t->use_cached_actions(module);
@@ -568,6 +571,7 @@ foreign_t pl_search_cached_actions(term_t search, term_t domain) {
 /// golem_native_search_actions(+Search, +Domain, +Actions): the ground
 /// primitive actions of Domain, in declaration order.
 foreign_t pl_search_actions(term_t search, term_t domain, term_t actions) {
+    internal::taint_check();
     SearchTable* t = nullptr;
     atom_t module = 0;
     if (!search_and_domain(search, domain, &t, &module)) return FALSE;
@@ -577,6 +581,7 @@ foreign_t pl_search_actions(term_t search, term_t domain, term_t actions) {
 /// golem_native_search_candidates(+Search, +Node, -Actions): the actions,
 /// in declaration order, that no earlier action dominates in Node's world.
 foreign_t pl_search_candidates(term_t search, term_t node, term_t actions) {
+    internal::taint_check();
     SearchTable* t = nullptr;
     Node* n = nullptr;
     return search_and_node(search, node, &t, &n) && t->candidates(n, actions);
@@ -586,6 +591,7 @@ foreign_t pl_search_candidates(term_t search, term_t node, term_t actions) {
 /// (the node budget of either search: golem_search_table); Count is how
 /// many so far.
 foreign_t pl_search_tick(term_t search, term_t count) {
+    internal::taint_check();
     SearchTable* t = table(search);
     if (t == nullptr) return internal::raise("no such search");
     return PL_unify_int64(count, static_cast<int64_t>(t->tick()));
@@ -594,6 +600,7 @@ foreign_t pl_search_tick(term_t search, term_t count) {
 /// golem_native_search_depth(+Search, +Depth): the search now tries
 /// plans of length Depth (for its progress reports).
 foreign_t pl_search_depth(term_t search, term_t depth) {
+    internal::taint_check();
     SearchTable* t = table(search);
     int64_t d = 0;
     if (t == nullptr || !PL_get_int64(depth, &d)) return internal::raise("no such search or depth");
@@ -603,6 +610,7 @@ foreign_t pl_search_depth(term_t search, term_t depth) {
 
 /// golem_native_search_end(+Search): forgets the search.
 foreign_t pl_search_end(term_t search) {
+    internal::taint_check();
     int64_t id = 0;
     if (!PL_get_int64(search, &id)) return FALSE;
     std::unique_ptr<SearchTable> gone;

@@ -4,6 +4,7 @@
 #include <SWI-Stream.h>
 #include <SWI-Prolog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <cstring>
@@ -190,6 +191,57 @@ foreign_t type_error(const char* expected, term_t culprit) {
 }
 
 // ---------------------------------------------------------------------------
+// What a check reads of its world
+
+CheckRecording*& check_recording() {
+    thread_local CheckRecording* recording = nullptr;
+    return recording;
+}
+
+Read read_of(const AtomList& list, std::uint32_t fluent, std::size_t arity, const Value* query, const bool* bound) {
+    Read r;
+    r.fluent = fluent;
+    if (arity == 0) {
+        r.count = list.count();
+        return r;
+    }
+    bool all_bound = true;
+    for (std::size_t a = 0; a < arity; ++a) {
+        r.bound.push_back(bound[a] ? 1 : 0);
+        if (bound[a]) r.values.push_back(query[a]);
+        all_bound = all_bound && bound[a];
+    }
+    if (all_bound) {
+        r.count = list.contains(query) ? 1 : 0;
+        return r;
+    }
+    for (std::size_t i = 0; i < list.count(); ++i) {
+        const Value* t = list.tuple(i);
+        bool match = true;
+        for (std::size_t a = 0; a < arity && match; ++a) match = !bound[a] || query[a] == t[a];
+        if (!match) continue;
+        ++r.count;
+        for (std::size_t a = 0; a < arity; ++a)
+            if (!bound[a]) r.answer.push_back(t[a]);
+    }
+    return r;
+}
+
+/// Notes a question the recorded check asked of node n: kept when n is
+/// the check's world; implied when n is a situation the check reached
+/// (its atoms follow from what was read of the world) or when the world's
+/// own atoms are being computed (from its parent); anything else taints.
+void note_read(CheckRecording* r, const Node* n, std::size_t f, std::size_t arity, const Value* query,
+               const bool* bound, const AtomList& list) {
+    if (n == r->root) {
+        r->reads.push_back(read_of(list, static_cast<std::uint32_t>(f), arity, query, bound));
+    } else if (r->reached.count(n) == 0 &&
+               std::find(r->filling.begin(), r->filling.end(), r->root) == r->filling.end()) {
+        r->tainted = true;
+    }
+}
+
+// ---------------------------------------------------------------------------
 // Computing a fluent's atoms at a node
 
 /// How deep a term may be for the store to write it as text: SWI-Prolog's
@@ -273,6 +325,14 @@ bool put_axiom_situation(term_t t, Node* n) {
 /// Runs the axioms of fluent f at n (nested Prolog query); exceptions
 /// are left pending for the caller.  Null on failure.
 ListPtr compute_list(Node* n, std::size_t f) {
+    CheckRecording* recording = check_recording();
+    if (recording != nullptr) recording->filling.push_back(n);
+    struct Filled {
+        CheckRecording* recording;
+        ~Filled() {
+            if (recording != nullptr) recording->filling.pop_back();
+        }
+    } filled{recording};
     DomainStore* d = n->domain;
     const functor_t functor = d->fluents[f];
     const std::size_t arity = PL_functor_arity(functor);
@@ -379,6 +439,7 @@ ListPtr list_at(Node* n, std::size_t f) {
 
 /// golem_native_root(+Module, -Root): the node of s0 for Module.
 foreign_t pl_root(term_t module, term_t root) {
+    taint_check();
     reclaim();
     atom_t m = 0;
     if (!PL_get_atom(module, &m)) return type_error("atom", module);
@@ -437,6 +498,12 @@ foreign_t pl_child(term_t node, term_t action, term_t child) {
     record_t r = PL_record(action);
     if (r == nullptr) return FALSE;
     Node* c = make_node(n->domain, n, r);
+    if (CheckRecording* recording = check_recording()) {
+        if (n == recording->root || recording->reached.count(n) != 0)
+            recording->reached.insert(c);
+        else
+            recording->tainted = true;
+    }
     if (!unify_node(child, c)) {
         // not held by anyone: free it at once
         c->refs.store(1);
@@ -466,18 +533,19 @@ foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
     const std::size_t arity = PL_functor_arity(functor);
     ListPtr list = list_at(n, found->second);
     if (!list) return FALSE;  // exception pending, or the axioms failed
+    CheckRecording* recording = start == 0 ? check_recording() : nullptr;
 
     if (arity == 0) {
+        if (recording != nullptr) note_read(recording, n, found->second, 0, nullptr, nullptr, *list);
         if (start >= list->count()) return FALSE;
         if (start + 1 == list->count()) return TRUE;
         PL_retry(static_cast<intptr_t>(start + 1));
     }
 
     // Which arguments are bound, and to what (fluents have few arguments).
-    constexpr std::size_t kMaxArity = 16;
-    if (arity > kMaxArity) return raise("fluents with more than 16 arguments are not supported natively");
-    Value query[kMaxArity];
-    bool bound[kMaxArity];
+    if (arity > kMaxFluentArity) return raise("fluents with more than 16 arguments are not supported natively");
+    Value query[kMaxFluentArity];
+    bool bound[kMaxFluentArity];
     bool all_bound = true;
     term_t arg = PL_new_term_ref();
     for (std::size_t a = 0; a < arity; ++a) {
@@ -485,6 +553,7 @@ foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
         bound[a] = to_value(arg, &query[a]);
         all_bound = all_bound && bound[a];
     }
+    if (recording != nullptr) note_read(recording, n, found->second, arity, query, bound, *list);
     if (all_bound) return start == 0 && list->contains(query);
 
     const std::size_t count = list->count();
@@ -523,6 +592,7 @@ foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
 
 /// golem_native_parent(+Node, -Parent, -Action): Node is do(Action, Parent).
 foreign_t pl_parent(term_t node, term_t parent, term_t action) {
+    taint_check();
     Node* n = nullptr;
     if (!get_node(node, &n)) return type_error("golem_situation", node);
     if (n->parent == nullptr) return FALSE;
@@ -532,6 +602,7 @@ foreign_t pl_parent(term_t node, term_t parent, term_t action) {
 
 /// golem_native_history(+Node, -Actions): the actions from s0, oldest first.
 foreign_t pl_history(term_t node, term_t actions) {
+    taint_check();
     Node* n = nullptr;
     if (!get_node(node, &n)) return type_error("golem_situation", node);
     term_t list = PL_new_term_ref();
@@ -546,6 +617,7 @@ foreign_t pl_history(term_t node, term_t actions) {
 /// actions (all when fewer), oldest first, and how many actions the
 /// history has; without walking the whole history.
 foreign_t pl_recent(term_t node, term_t limit, term_t actions, term_t length) {
+    taint_check();
     Node* n = nullptr;
     if (!get_node(node, &n)) return type_error("golem_situation", node);
     size_t wanted = 0;
@@ -566,6 +638,7 @@ foreign_t pl_recent(term_t node, term_t limit, term_t actions, term_t length) {
 using namespace internal;
 
 void register_predicates_of_search();
+void register_predicates_of_check_memo();
 
 void register_predicates() {
     PL_register_foreign_in_module("golem_native", "golem_native_root", 2, reinterpret_cast<pl_function_t>(pl_root), 0);
@@ -578,6 +651,7 @@ void register_predicates() {
     PL_register_foreign_in_module("golem_native", "golem_native_recent", 4,
                                   reinterpret_cast<pl_function_t>(pl_recent), 0);
     register_predicates_of_search();
+    register_predicates_of_check_memo();
 }
 
 StoreStatistics statistics() {

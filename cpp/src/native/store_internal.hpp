@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace golem::native::internal {
@@ -111,11 +112,64 @@ struct DomainStore {
     Node* root = nullptr;
 };
 
+// ---------------------------------------------------------------------------
+// What a check reads of its world (check_memo.cpp)
+
+/// The most arguments a fluent may have in the native store.
+constexpr std::size_t kMaxFluentArity = 16;
+
+/// One question a check asked of the world it started from, a fluent
+/// with some arguments bound, and the answer: the matching atoms in the
+/// axioms' order.
+struct Read {
+    std::uint32_t fluent = 0;
+    std::vector<std::uint8_t> bound;  // per argument: 1 when bound
+    std::vector<Value> values;        // the bound arguments, in order
+    std::size_t count = 0;            // atoms that matched
+    std::vector<Value> answer;        // their unbound arguments, flattened
+
+    bool same_question(const Read& o) const {
+        return fluent == o.fluent && bound == o.bound && values == o.values;
+    }
+    bool same_answer(const Read& o) const { return count == o.count && answer == o.answer; }
+};
+
+/// The question `pattern` (arity arguments, bound[a] when bound) asks of
+/// fluent `fluent` with atoms `list`, answered.
+Read read_of(const AtomList& list, std::uint32_t fluent, std::size_t arity, const Value* query, const bool* bound);
+
+/// While a check runs (a deterministic Prolog run from one situation,
+/// such as "does the rest of the program terminate from here?"), what it
+/// reads of that situation's world.  Questions asked of situations the
+/// check reached from it are not noted: their atoms follow from what it
+/// read of the world.  Anything else a check might depend on (a parent,
+/// a history, a search table) taints the recording.
+struct CheckRecording {
+    Node* root = nullptr;
+    std::unordered_set<const Node*> reached;  // situations the check made from root
+    std::vector<const Node*> filling;         // nodes whose atoms are being computed, innermost last
+    std::vector<Read> reads;
+    bool tainted = false;
+};
+
+/// The recording of the check running on this thread, if any.
+CheckRecording*& check_recording();
+
+/// Notes that the check in progress, if any, used the store otherwise
+/// than by asking its world's atoms and making successors (a check that
+/// searches, or reads a history, depends on more than its world).
+inline void taint_check() {
+    if (CheckRecording* r = check_recording()) r->tainted = true;
+}
+
 /// A node from a term holding its blob; false when it is not one.
 bool get_node(term_t t, Node** n);
 /// Fluent f's atoms at n, computed if need be (null: failure or a
 /// pending Prolog exception).
 ListPtr list_at(Node* n, std::size_t f);
+/// Adds a reference to n / drops one.
+void retain(Node* n);
+void release(Node* n);
 /// Raises error(golem_error(native, Message), _) in Prolog.
 foreign_t raise(const std::string& message);
 /// Converts a ground argument; false when it is not ground.

@@ -1,0 +1,282 @@
+// Internal: failed checks remembered by what they read (issue 13).
+//
+// The fast recovery search runs, for each world it tests, the rest of the
+// program off-line: a deterministic Prolog run whose only input from the
+// world is the answers to the questions it asks of it (a fluent, some
+// arguments bound: which atoms match, in the axioms' order).  Situations
+// the run reaches from the world add nothing: their atoms follow from the
+// world's.  So a world that gives the same answers to the same questions,
+// asked in the same order, as a world whose check failed, fails too.
+//
+// The memo is a decision tree: each inner node one question, each edge
+// one answer, each leaf a failed check.  A world walks down it by asking
+// its own atoms, with store lookups and no Prolog; reaching a leaf, its
+// check fails.  A check that used the store otherwise (a history, a
+// search of its own), or raised an exception, is not remembered.
+#include <SWI-Prolog.h>
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "native/store_internal.hpp"
+
+namespace golem::native {
+namespace {
+
+using internal::CheckRecording;
+using internal::ListPtr;
+using internal::Node;
+using internal::Read;
+using internal::Value;
+
+/// The answers the tree keeps, at most (beyond, it stops growing).
+constexpr std::size_t kMaxKeptValues = 4'000'000;
+
+std::size_t answer_hash(const Read& r) {
+    std::size_t h = internal::combine(17, r.count);
+    for (const Value& v : r.answer) h = internal::combine(h, v.hash());
+    return h;
+}
+
+/// One node of the decision tree.
+struct Decision {
+    bool fails = false;  // a leaf: a check that got here failed
+    bool asks = false;   // an inner node: question is what checks ask next here
+    Read question;
+    struct Edge {
+        std::size_t hash;
+        Read answer;
+        std::unique_ptr<Decision> next;
+    };
+    std::vector<Edge> edges;
+
+    Decision* follow(const Read& answer) const {
+        const std::size_t h = answer_hash(answer);
+        for (const Edge& e : edges)
+            if (e.hash == h && e.answer.same_answer(answer)) return e.next.get();
+        return nullptr;
+    }
+};
+
+/// The failed checks of one search (one remaining program, one context).
+class CheckMemo {
+public:
+    CheckMemo() = default;
+    CheckMemo(const CheckMemo&) = delete;
+    CheckMemo& operator=(const CheckMemo&) = delete;
+    ~CheckMemo() {
+        for (atom_t a : registered_) PL_unregister_atom(a);
+    }
+
+    /// Whether n's world answers as the world of a failed check did.
+    /// False with an exception pending when computing its atoms raised one.
+    bool fails(Node* n) const {
+        if (inconsistent_) return false;
+        const Decision* d = &root_;
+        for (;;) {
+            if (d->fails) return true;
+            if (!d->asks) return false;
+            const Read& q = d->question;
+            ListPtr list = internal::list_at(n, q.fluent);
+            if (!list) return false;
+            const std::size_t arity = list->arity();
+            Value query[internal::kMaxFluentArity];
+            bool bound[internal::kMaxFluentArity] = {};
+            for (std::size_t a = 0, v = 0; a < arity; ++a)
+                if (q.bound[a] != 0) {
+                    bound[a] = true;
+                    query[a] = q.values[v++];
+                }
+            const Read answer = internal::read_of(*list, q.fluent, arity, query, bound);
+            d = d->follow(answer);
+            if (d == nullptr) return false;
+        }
+    }
+
+    /// Remembers that a check whose world answered `reads` failed.
+    void add(const std::vector<Read>& reads) {
+        if (inconsistent_ || kept_ > kMaxKeptValues) return;
+        Decision* d = &root_;
+        for (const Read& r : reads) {
+            if (d->fails) return;  // known already
+            if (!d->asks) {
+                d->asks = true;
+                d->question.fluent = r.fluent;
+                d->question.bound = r.bound;
+                d->question.values = keep(r.values);
+            } else if (!d->question.same_question(r)) {
+                inconsistent_ = true;  // two runs on equal answers asked apart: not deterministic
+                return;
+            }
+            Decision* next = d->follow(r);
+            if (next == nullptr) {
+                Decision::Edge edge{answer_hash(r), Read{}, std::make_unique<Decision>()};
+                edge.answer.count = r.count;
+                edge.answer.answer = keep(r.answer);
+                next = edge.next.get();
+                d->edges.push_back(std::move(edge));
+            }
+            d = next;
+        }
+        if (d->asks) {
+            inconsistent_ = true;  // another run on the same answers went on asking
+            return;
+        }
+        d->fails = true;
+    }
+
+private:
+    /// A copy of values that keeps their atoms alive as long as the memo.
+    std::vector<Value> keep(const std::vector<Value>& values) {
+        std::vector<Value> kept;
+        kept.reserve(values.size());
+        for (const Value& v : values) {
+            Value k;
+            k.kind = v.kind;
+            k.word = v.word;
+            k.text = v.text;
+            if (k.kind == Value::Kind::Atom) {
+                PL_register_atom(static_cast<atom_t>(k.word));
+                registered_.push_back(static_cast<atom_t>(k.word));
+            }
+            kept.push_back(std::move(k));
+        }
+        kept_ += kept.size() + 1;
+        return kept;
+    }
+
+    Decision root_;
+    std::vector<atom_t> registered_;
+    std::size_t kept_ = 0;
+    bool inconsistent_ = false;
+};
+
+struct Memos {
+    std::mutex mutex;
+    std::unordered_map<std::int64_t, std::unique_ptr<CheckMemo>> open;
+    std::int64_t next = 1;
+};
+
+Memos& memos() {
+    static Memos m;
+    return m;
+}
+
+CheckMemo* memo(term_t handle) {
+    int64_t id = 0;
+    if (!PL_get_int64(handle, &id)) return nullptr;
+    std::lock_guard<std::mutex> lock(memos().mutex);
+    const auto found = memos().open.find(id);
+    return found == memos().open.end() ? nullptr : found->second.get();
+}
+
+/// The recording a thread keeps while a check runs, and how many checks
+/// began inside the recorded one (they are part of it, not recorded
+/// apart).
+struct ThreadRecording {
+    CheckRecording recording;
+    CheckMemo* memo = nullptr;
+    int nested = 0;
+};
+
+ThreadRecording& thread_recording() {
+    thread_local ThreadRecording t;
+    return t;
+}
+
+/// golem_native_memo_begin(-Memo): a new, empty memo of failed checks.
+foreign_t pl_memo_begin(term_t handle) {
+    std::int64_t id = 0;
+    {
+        std::lock_guard<std::mutex> lock(memos().mutex);
+        id = memos().next++;
+        memos().open.emplace(id, std::make_unique<CheckMemo>());
+    }
+    return PL_unify_int64(handle, id);
+}
+
+/// golem_native_memo_end(+Memo): forgets the memo.
+foreign_t pl_memo_end(term_t handle) {
+    int64_t id = 0;
+    if (!PL_get_int64(handle, &id)) return FALSE;
+    std::unique_ptr<CheckMemo> gone;
+    std::lock_guard<std::mutex> lock(memos().mutex);
+    const auto found = memos().open.find(id);
+    if (found != memos().open.end()) {
+        gone = std::move(found->second);
+        memos().open.erase(found);
+    }
+    return TRUE;
+}
+
+/// golem_native_memo_fails(+Memo, +Node): semidet; Node's world answers
+/// as the world of a check remembered failed did.
+foreign_t pl_memo_fails(term_t handle, term_t node) {
+    const CheckMemo* m = memo(handle);
+    Node* n = nullptr;
+    if (m == nullptr) return internal::raise("no such memo of checks");
+    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
+    return m->fails(n);
+}
+
+/// golem_native_memo_record(+Memo, +Node): what the check about to run
+/// from Node reads of its world is recorded, until memo_recorded/2.
+foreign_t pl_memo_record(term_t handle, term_t node) {
+    CheckMemo* m = memo(handle);
+    Node* n = nullptr;
+    if (m == nullptr) return internal::raise("no such memo of checks");
+    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
+    ThreadRecording& t = thread_recording();
+    if (internal::check_recording() != nullptr) {
+        ++t.nested;
+        return TRUE;
+    }
+    t.recording = CheckRecording{};
+    t.recording.root = n;
+    t.memo = m;
+    internal::check_recording() = &t.recording;
+    return TRUE;
+}
+
+/// golem_native_memo_recorded(+Memo, ?Outcome): the check recorded since
+/// memo_record/2 ended; when Outcome is fails and it read nothing but its
+/// world, the memo remembers it.  Any other Outcome (unbound after an
+/// exception) forgets it.
+foreign_t pl_memo_recorded(term_t handle, term_t outcome) {
+    (void)handle;
+    ThreadRecording& t = thread_recording();
+    if (t.nested > 0) {
+        --t.nested;
+        return TRUE;
+    }
+    if (internal::check_recording() != &t.recording) return TRUE;
+    internal::check_recording() = nullptr;
+    char* text = nullptr;
+    if (!t.recording.tainted && PL_get_atom_chars(outcome, &text) && std::string(text) == "fails")
+        t.memo->add(t.recording.reads);
+    t.recording = CheckRecording{};
+    t.memo = nullptr;
+    return TRUE;
+}
+
+}  // namespace
+
+void register_predicates_of_check_memo() {
+    PL_register_foreign_in_module("golem_native", "golem_native_memo_begin", 1,
+                                  reinterpret_cast<pl_function_t>(pl_memo_begin), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_memo_end", 1,
+                                  reinterpret_cast<pl_function_t>(pl_memo_end), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_memo_fails", 2,
+                                  reinterpret_cast<pl_function_t>(pl_memo_fails), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_memo_record", 2,
+                                  reinterpret_cast<pl_function_t>(pl_memo_record), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_memo_recorded", 2,
+                                  reinterpret_cast<pl_function_t>(pl_memo_recorded), 0);
+}
+
+}  // namespace golem::native

@@ -1,0 +1,47 @@
+/*  golem_check_memo: failed checks remembered by what they read.
+
+    Section 4.2's Recover tests world after world: does the rest of the
+    program terminate off-line from here?  Such a check is a
+    deterministic Prolog run whose only input from its world is the
+    answers to the fluent questions it asks there (what it asks of the
+    situations it reaches from the world follows from those).  A world
+    that answers the same questions, in the order they come, as the world
+    of a failed check did, fails the check too, and is told so by store
+    lookups alone (cpp/src/native/check_memo.cpp).  A check that reads
+    more than its world (a history, a search of its own) or raises an
+    exception is not remembered.  Only the native store's situations can
+    be watched: elsewhere every check runs.
+*/
+:- module(golem_check_memo,
+          [ with_check_memo/2,        % -Memo, :Goal
+            remembered_check/3        % +Memo, +S, :Check
+          ]).
+
+:- meta_predicate
+    with_check_memo(-, 0),
+    remembered_check(+, +, 0).
+
+%!  with_check_memo(-Memo, :Goal) is semidet.
+%
+%   Goal runs with a fresh Memo, gone afterwards however Goal ends.
+with_check_memo(Memo, Goal) :-
+    setup_call_cleanup(
+        golem_native:golem_native_memo_begin(Memo),
+        Goal,
+        golem_native:golem_native_memo_end(Memo)).
+
+%!  remembered_check(+Memo, +S, :Check) is semidet.
+%
+%   Check (a semidet goal about S, the same for every S of one Memo)
+%   succeeds: run and remembered if it fails, unless S's world answers as
+%   a remembered failure's did.
+remembered_check(Memo, S, Check) :-
+    (   S = '$golem_sit'(Node)
+    ->  \+ golem_native:golem_native_memo_fails(Memo, Node),
+        setup_call_cleanup(
+            golem_native:golem_native_memo_record(Memo, Node),
+            (   call(Check) -> Outcome = holds ; Outcome = fails ),
+            golem_native:golem_native_memo_recorded(Memo, Outcome)),
+        Outcome == holds
+    ;   call(Check)
+    ).

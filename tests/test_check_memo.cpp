@@ -1,0 +1,91 @@
+// The memo of failed checks (cpp/src/native/check_memo.cpp) against
+// running the check, on seeded random worlds of several domains written
+// in different styles (tests/support/check_memo_differential.pl): the
+// same answer for every world, and many worlds answered without running
+// the check, so that the comparison exercises the memo.  That fast
+// recovery still returns the listing's plans is
+// tests/test_recovery_differential.cpp's business.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <string>
+
+#include "golem/golem.hpp"
+#include "support/prolog_test.hpp"
+
+namespace {
+
+struct MemoReport {
+    std::string text;  ///< ok(Worlds, Answered, Failed) or mismatch(...)
+    long worlds = 0, answered = 0, failed = 0;
+};
+
+MemoReport compare(const golem::Domain& domain, const std::string& program, int first, int count, int max_length) {
+    const std::string goal = "memo_differential(" + domain.module() + ", \"" + program + "\", " +
+                             std::to_string(first) + ", " + std::to_string(count) + ", " +
+                             std::to_string(max_length) + ", R)";
+    const auto found = golem_test::solutions(domain, "R", goal);
+    REQUIRE(found.size() == 1);
+    MemoReport r;
+    r.text = found[0];
+    std::sscanf(r.text.c_str(), "ok(%ld,%ld,%ld)", &r.worlds, &r.answered, &r.failed);
+    return r;
+}
+
+golem::Domain load(const std::string& relative) { return golem::Domain::load(golem_test::source_path(relative)); }
+
+}  // namespace
+
+TEST_CASE("a remembered failed check answers as running it does, on random worlds of the blocks world",
+          "[recovery][check_memo]") {
+    const auto r = compare(golem_test::blocks(), "tower : ?(goal)", 1, 400, 6);
+    INFO(r.text);
+    CHECK(r.worlds == 400);
+    CHECK(r.failed > 100);
+    CHECK(r.answered > 50);
+    // the rest of the paper's program after its second step, from worlds
+    // the first two moves may not have reached
+    const auto rest = compare(golem_test::blocks(), "move(m2, e1) : pi(b2, ?(o(b2)) : move(b2, m2)) : ?(goal)", 1, 400, 6);
+    INFO(rest.text);
+    CHECK(rest.worlds == 400);
+    CHECK(rest.answered > 50);
+}
+
+TEST_CASE("a remembered failed check answers as running it does on domains of other styles",
+          "[recovery][check_memo]") {
+    const auto computed = load("tests/domains/spellings/computed_letters.pl");
+    const auto letters = compare(computed, "tower : ?(goal)", 1, 200, 6);
+    INFO(letters.text);
+    CHECK(letters.worlds == 200);
+    CHECK(letters.answered > 20);
+
+    const auto coffee = load("examples/04_your_domain/coffee.pl");
+    const auto served = compare(coffee, coffee.default_program()->to_string(), 1, 200, 5);
+    INFO(served.text);
+    CHECK(served.worlds == 200);
+    CHECK(served.answered > 20);
+
+    const auto toy = golem_test::toy();
+    const auto down = compare(toy, "put_two(x1, x2) : put(x3) : ?(all_down)", 1, 200, 4);
+    INFO(down.text);
+    CHECK(down.worlds == 200);
+    CHECK(down.answered > 20);
+
+    // Knowledge in Action style, not/1 in the axioms: terminates where
+    // exactly one lamp is on
+    const auto lamps = load("tests/domains/book/lamps.pl");
+    const auto lit = compare(lamps, "pi(n, ?(on(n)) : down(n)) : ?(dark)", 1, 200, 4);
+    INFO(lit.text);
+    CHECK(lit.worlds == 200);
+    CHECK(lit.failed > 20);
+    CHECK(lit.answered > 20);
+
+    // A domain whose axioms take situations apart reads the history: its
+    // checks are never remembered (and recovery takes the listing's search)
+    const auto styles = load("tests/domains/book/styles.pl");
+    const auto styled = compare(styles, styles.default_program()->to_string(), 1, 200, 4);
+    INFO(styled.text);
+    CHECK(styled.worlds == 200);
+    CHECK(styled.failed > 20);
+    CHECK(styled.answered == 0);
+}
