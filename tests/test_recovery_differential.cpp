@@ -158,19 +158,15 @@ TEST_CASE("fast recovery and the complete lookahead equal the listing on situati
 // letters computed from the blocks' names, or its blocks in a list.
 // Which blocks are interchangeable must come from what the static
 // predicates answer, so the fast search still finds the listing's plans.
-TEST_CASE("fast recovery equals the listing on a blocks world whose letters are computed from the names",
+TEST_CASE("fast recovery equals the listing on blocks worlds whose letters are computed or whose blocks are listed",
           "[recovery][differential][symmetry]") {
-    const auto computed = golem::Domain::load(golem_test::source_path("tests/domains/spellings/computed_letters.pl"));
-    std::map<std::size_t, std::size_t> lengths;
-    same_runs(golem::Program::parse(computed, "tower : ?(goal)"), 1, 100, 0.45, 3, lengths);
-    CHECK(lengths[1] > 0);
-    CHECK(lengths[2] > 0);
-}
-TEST_CASE("fast recovery equals the listing on a blocks world whose blocks are in a list",
-          "[recovery][differential][symmetry]") {
-    const auto listed = golem::Domain::load(golem_test::source_path("tests/domains/spellings/listed_blocks.pl"));
-    std::map<std::size_t, std::size_t> lengths;
-    same_runs(golem::Program::parse(listed, "tower : ?(goal)"), 1, 100, 0.45, 3, lengths);
-    CHECK(lengths[1] > 0);
-    CHECK(lengths[2] > 0);
+    for (const char* spelling : {"computed_letters", "listed_blocks"}) {
+        INFO(spelling);
+        const auto domain =
+            golem::Domain::load(golem_test::source_path(std::string("tests/domains/spellings/") + spelling + ".pl"));
+        std::map<std::size_t, std::size_t> lengths;
+        same_runs(golem::Program::parse(domain, "tower : ?(goal)"), 1, 100, 0.45, 3, lengths);
+        CHECK(lengths[1] > 0);
+        CHECK(lengths[2] > 0);
+    }
 }
