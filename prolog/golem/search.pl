@@ -112,20 +112,20 @@ expand([S-Path|Rest], Prog, Limits, Search, Ctx, Next0, Next, Found) :-
     Search = search(Table, _, _),
     (   \+ new_world(Table, S)
     ->  expand(Rest, Prog, Limits, Search, Ctx, Next0, Next, Found)
-    ;   successors(S, Search, Ctx, Actions),
-        try_actions(Actions, S, Path, Prog, Limits, Search, Ctx, Next0, Next1, Found0),
+    ;   successors(S, Search, Ctx, Known, Actions),
+        try_actions(Actions, Known, S, Path, Prog, Limits, Search, Ctx, Next0, Next1, Found0),
         (   Found0 == continue
         ->  expand(Rest, Prog, Limits, Search, Ctx, Next1, Next, Found)
         ;   Next = Next1, Found = Found0
         )
     ).
 
-%   Actions are possible(A) (known to be possible in S) or candidate(A)
-%   (checked here, when its turn comes: a search that ends early never
-%   checks the rest).
-try_actions([], _, _, _, _, _, _, Next, Next, continue).
-try_actions([Tagged|As], S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found) :-
-    (   possible_action(Tagged, S, Ctx, A)
+%   Actions are known possible in S (Known = possible) or candidates
+%   (Known = candidate: each is checked here, when its turn comes, so that
+%   a search that ends early never checks the rest).
+try_actions([], _, _, _, _, _, _, _, Next, Next, continue).
+try_actions([A|As], Known, S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found) :-
+    (   possible_action(Known, A, S, Ctx)
     ->  successor(A, S, S2, Ctx),
         (   over_budget(Limits, Search, Over)
         ->  Found = Over, Next = Next0
@@ -133,13 +133,13 @@ try_actions([Tagged|As], S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found)
             remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
         ->  reverse([A|Path], Plan),
             Found = plan(Plan, true), Next = Next0
-        ;   try_actions(As, S, Path, Prog, Limits, Search, Ctx, [S2-[A|Path]|Next0], Next, Found)
+        ;   try_actions(As, Known, S, Path, Prog, Limits, Search, Ctx, [S2-[A|Path]|Next0], Next, Found)
         )
-    ;   try_actions(As, S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found)
+    ;   try_actions(As, Known, S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found)
     ).
 
-possible_action(possible(A), _, _, A).
-possible_action(candidate(A), S, Ctx, A) :-
+possible_action(possible, _, _, _).
+possible_action(candidate, A, S, Ctx) :-
     once(possible(A, S, Ctx)).
 
 %   Counts the situation about to be tested against the budgets.
@@ -155,22 +155,20 @@ over_budget(limits(Nodes, Seconds, Start), search(Table, _, _), Over) :-
 %   The primitive actions to try in S, in declaration order.  Without
 %   interchangeable objects: those possible in S, each once for each way
 %   it is possible (as the listing meets them).  With them (ground
-%   actions only): candidates, whose preconditions try_actions/10 checks,
+%   actions only): candidates, whose preconditions try_actions/11 checks,
 %   without those that name an interchangeable object where an earlier
 %   action names another one of its group: swapping the two leaves the
 %   world as it is, so the earlier action leads to the same world up to
 %   the swap, and it is met first.  (Trying a ground action once per way
 %   its precondition holds only repeats a world already tested.)
-successors(S, search(Table, Symmetric, _), Ctx, Actions) :-
+successors(S, search(Table, Symmetric, _), Ctx, Known, Actions) :-
     (   Symmetric == true
-    ->  candidate_actions(Table, S, Candidates),
-        maplist(tagged(candidate), Candidates, Actions)
-    ;   ctx_domain(Ctx, D),
-        findall(possible(A), ( D:primitive_action(A), possible(A, S, Ctx) ), Actions)
+    ->  Known = candidate,
+        candidate_actions(Table, S, Actions)
+    ;   Known = possible,
+        ctx_domain(Ctx, D),
+        findall(A, ( D:primitive_action(A), possible(A, S, Ctx) ), Actions)
     ).
-
-tagged(Tag, X, Tagged) :-
-    Tagged =.. [Tag, X].
 
 % ---------------------------------------------------------------------------
 % Undo plans (footnote 8)
