@@ -58,17 +58,33 @@ golem_strict_warnings(golem)
 # library predicates are autoloaded on first use, as when the sources are
 # compiled (a state that resolved them while saving would turn autoloading
 # off, and domains that call member/2 unimported would fail).
-file(GLOB_RECURSE golem_prolog_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/prolog/*.pl)
-set(golem_prolog_state ${PROJECT_BINARY_DIR}/share/golem/golem.prc)
-add_custom_command(OUTPUT ${golem_prolog_state}
-  COMMAND ${SWIPL_EXECUTABLE} -q --no-packs -f none
-          -g "use_module('${PROJECT_SOURCE_DIR}/prolog/golem/embedding.pl'), qsave_program('${golem_prolog_state}', [stand_alone(false), foreign(no_save), autoload(false), goal(true), toplevel(halt)])"
-          -t halt
-  DEPENDS ${golem_prolog_sources}
-  COMMENT "Saving golem's Prolog sources as a compiled state"
-  VERBATIM)
-add_custom_target(golem_prolog_state ALL DEPENDS ${golem_prolog_state})
-add_dependencies(golem golem_prolog_state)
+#
+# Not under ThreadSanitizer: restored from a state, SWI-Prolog's collector
+# thread frees atoms the state brought while other threads look atoms up,
+# and with libswipl not instrumented TSan reports that as races between
+# two libswipl frames; ignoring libswipl's calls would hide its locks too,
+# and report golem's nodes freed through Prolog's atom collector instead.
+# A thread-sanitized golem compiles its sources, as before the state.
+if(GOLEM_SANITIZE STREQUAL "thread")
+  set(GOLEM_PROLOG_STATE OFF)
+else()
+  set(GOLEM_PROLOG_STATE ON)
+endif()
+set(GOLEM_PROLOG_STATE ${GOLEM_PROLOG_STATE} PARENT_SCOPE)
+if(GOLEM_PROLOG_STATE)
+  file(GLOB_RECURSE golem_prolog_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/prolog/*.pl)
+  set(golem_prolog_state ${PROJECT_BINARY_DIR}/share/golem/golem.prc)
+  add_custom_command(OUTPUT ${golem_prolog_state}
+    COMMAND ${SWIPL_EXECUTABLE} -q --no-packs -f none
+            -g "use_module('${PROJECT_SOURCE_DIR}/prolog/golem/embedding.pl'), qsave_program('${golem_prolog_state}', [stand_alone(false), foreign(no_save), autoload(false), goal(true), toplevel(halt)])"
+            -t halt
+    DEPENDS ${golem_prolog_sources}
+    COMMENT "Saving golem's Prolog sources as a compiled state"
+    VERBATIM)
+  add_custom_target(golem_prolog_state ALL DEPENDS ${golem_prolog_state})
+  add_dependencies(golem golem_prolog_state)
+  install(FILES ${golem_prolog_state} DESTINATION ${CMAKE_INSTALL_DATADIR}/golem)
+endif()
 
 # Internal: the library's private helpers (calling the embedding, the
 # options' JSON form) for the CLI, the tests and golem-bench, which are
@@ -95,4 +111,3 @@ install(TARGETS golem EXPORT golemTargets
 install(DIRECTORY include/golem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS golem-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/prolog/ DESTINATION ${CMAKE_INSTALL_DATADIR}/golem/prolog)
-install(FILES ${golem_prolog_state} DESTINATION ${CMAKE_INSTALL_DATADIR}/golem)

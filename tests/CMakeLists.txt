@@ -69,7 +69,8 @@ catch_discover_tests(golem_tests)
 # Prolog sources.
 add_test(NAME installed_cli_finds_its_prolog_sources
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_cli.cmake)
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_cli -DSTATE=${GOLEM_PROLOG_STATE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_cli.cmake)
 
 # An application outside the tree, built against an installed golem with
 # find_package(golem CONFIG), reproduces the Section 5.2 trace.

@@ -1,7 +1,7 @@
 # Installs golem into a fresh prefix, moves it elsewhere, and runs the
 # Section 5.2 trace with the installed binary: the Prolog sources must be
 # found beside it, not in the build or source tree.
-#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P installed_cli.cmake
+#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DSTATE=ON|OFF -P installed_cli.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/staging
                 RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -26,7 +26,14 @@ endif()
 
 # golem starts from the compiled state installed beside the sources
 # (share/golem/golem.prc) while no source is newer than it: a source
-# broken, but dated before the state, is never compiled ...
+# broken, but dated before the state, is never compiled ...  (A
+# thread-sanitized build has no state: cpp/CMakeLists.txt says why.)
+if(NOT STATE)
+  if(EXISTS ${WORK_DIR}/moved/share/golem/golem.prc)
+    message(FATAL_ERROR "a build without the compiled state installed one")
+  endif()
+  return()
+endif()
 set(source ${WORK_DIR}/moved/share/golem/prolog/golem/explanation.pl)
 if(NOT EXISTS ${WORK_DIR}/moved/share/golem/golem.prc)
   message(FATAL_ERROR "the compiled state was not installed")

@@ -17,7 +17,9 @@
     fluent there) only when its turn to be expanded comes: most worlds a
     search meets are on its last level, and testing them reads only the
     few fluents the program asks about.  A world met again on the last
-    level is tested again and fails again, as it did the first time.
+    level is tested again and fails again, as it did the first time:
+    golem_check_memo answers that, and any world that reads as a failed
+    one did, without running the check again.
     Worlds that differ only by permuting interchangeable
     objects (golem_symmetry) are the same world here, by the same
     argument.  Worlds are identified by the native store

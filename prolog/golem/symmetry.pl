@@ -100,7 +100,7 @@ theory_classes(Module, Classes, Internal) :-
         maplist(extension(Module), Extended, Extensions)
     ->  append(Extensions, Answers),
         named_atoms(Module, Theory, Named0),
-        append(PredicateNames, Named0, Named1),     % fluent/1's on(_, _) names a fluent, not an object
+        append(PredicateNames, Named0, Named1),     % defined_fluent(goal): goal is no object
         sort(Named1, Named),
         answer_classes(Answers, Named, Classes)
     ;   Classes = []
