@@ -28,10 +28,14 @@ add_library(golem ${golem_library_type}
   src/trace.cpp
   src/verifier.cpp)
 add_library(golem::golem ALIAS golem)
-if(GOLEM_SANITIZE STREQUAL "address")
+if(GOLEM_SANITIZE STREQUAL "address" OR GOLEM_SANITIZE STREQUAL "thread")
   # The sanitizer runtime looks for its default options in the executable:
   # every executable of the build that links golem gets them.
   target_sources(golem INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/sanitizer_options.cpp>)
+endif()
+if(GOLEM_SANITIZE STREQUAL "thread")
+  target_compile_definitions(golem INTERFACE
+    $<BUILD_INTERFACE:GOLEM_TSAN_SUPPRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/src/libswipl.tsan">)
 endif()
 target_include_directories(golem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -25,7 +25,10 @@ if(NOT rc EQUAL 0)
 endif()
 file(COPY ${SOURCE_DIR}/domains/blocks/blocks.pl ${SOURCE_DIR}/domains/blocks/paper-5.2.exo
      DESTINATION ${WORK_DIR}/data)
+# (an installed golem brings no sanitizer defaults: the application's
+# runtime gets them here, those for libswipl from cpp/src/libswipl.tsan)
 execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=GOLEM_PROLOG_DIR ASAN_OPTIONS=detect_leaks=0
+                        TSAN_OPTIONS=suppressions=${SOURCE_DIR}/cpp/src/libswipl.tsan
                         ${WORK_DIR}/app-build/paper_trace_app blocks.pl paper-5.2.exo
                 WORKING_DIRECTORY ${WORK_DIR}/data
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

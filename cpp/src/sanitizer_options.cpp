@@ -1,7 +1,13 @@
 // Built into every executable of the build that links golem, only with
-// -DGOLEM_SANITIZE=address: the defaults golem needs under AddressSanitizer,
-// so that tests, the CLI and the examples need no environment variables.
+// -DGOLEM_SANITIZE=address or thread: the defaults golem needs under the
+// sanitizers, so that tests, the CLI and the examples need no environment
+// variables.
 extern "C" {
+
+#ifdef GOLEM_TSAN_SUPPRESSIONS
+// Races inside libswipl, which is not instrumented (the file says which).
+const char* __tsan_default_options() { return "suppressions=" GOLEM_TSAN_SUPPRESSIONS; }
+#endif
 
 // Threads that attach a Prolog engine need use_sigaltstack=0.
 const char* __asan_default_options() { return "use_sigaltstack=0:detect_leaks=1"; }
