@@ -93,13 +93,13 @@ theory_classes(Module, Classes, Internal) :-
     exclude(mentioned_by(Module, Theory), Static, Internal),
     subtract(Static, Internal, Visible),
     append(Visible, Declared, Extended),
+    append(Static, Declared, Answering),
     (   \+ reads_names(Module, Theory),
-        findall(Name, member(Name/_, Predicates), PredicateNames),
-        append(Static, Declared, Answering),
         forall(member(D, Declared), calls_only(Module, Answering, D)),
         maplist(extension(Module), Extended, Extensions)
     ->  append(Extensions, Answers),
         named_atoms(Module, Theory, Named0),
+        findall(Name, member(Name/_, Predicates), PredicateNames),
         append(PredicateNames, Named0, Named1),     % defined_fluent(goal): goal is no object
         sort(Named1, Named),
         answer_classes(Answers, Named, Classes)
