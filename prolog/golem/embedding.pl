@@ -186,6 +186,7 @@ golem_initial_situation(Ctx, S0) :-
 %       witness (what the next step may reuse; see golem_lookahead).
 %   Witness0 is what the previous step or monitor left (none at first).
 golem_step(Prog, S, Witness0, Ctx, Step) :-
+    trim_grown_stacks,
     (   bounded_final(Prog, S, Ctx)
     ->  Step = _{result: final, message: "the program terminated"}
     ;   online_step(Prog, S, Witness0, Prog1, S1, Witness, Ctx)
@@ -197,6 +198,20 @@ golem_step(Prog, S, Witness0, Ctx, Step) :-
     ;   ctx_mode(Ctx, Mode),
         stuck_message(Mode, Prog, S, Ctx, Message),
         Step = _{result: stuck, message: Message}
+    ).
+
+%   A monitor call's searches leave the stacks as large as they grew,
+%   and SWI-Prolog 9.0.4 started from golem's compiled state copied them
+%   whole at the next nested query: 1.1 s and 256 MiB more peak memory
+%   after a depth-5 recovery (docs/performance.md).  Between queries
+%   they are trimmed cheaply; only when they grew past what steps need,
+%   since trimming at every step cost the Section 5.2 trace 70%.
+trim_grown_stacks :-
+    statistics(global, Global),
+    statistics(trail, Trail),
+    (   Global + Trail > 16 * 1024 * 1024
+    ->  trim_stacks
+    ;   true
     ).
 
 stuck_message(cautious, Prog, S, Ctx, Message) :-

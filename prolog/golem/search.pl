@@ -97,7 +97,11 @@ levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
     ->  Result = none
     ;   Search = search(Table, _, _),
         search_depth(Table, Level),
-        expand(Frontier, Prog, Limits, Search, Ctx, [], Next, Found),
+        (   Level < Bound
+        ->  Keep = next_level
+        ;   Keep = last_level
+        ),
+        expand(Frontier, Prog, Limits, Search, Ctx, Keep, [], Next, Found),
         (   Found \== continue
         ->  Result = Found
         ;   reverse(Next, Level1Frontier),
@@ -108,16 +112,19 @@ levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
 
 %   Expands a level's worlds in order, each world once (a world met
 %   before has had, or will have, its continuations met from its first
-%   path); Found is continue, or the result.
-expand([], _, _, _, _, Next, Next, continue).
-expand([S-Path|Rest], Prog, Limits, Search, Ctx, Next0, Next, Found) :-
+%   path); Found is continue, or the result.  Keep says whether the
+%   worlds tested make the next level (next_level) or the search ends
+%   with this one (last_level): then they are not kept, since a search
+%   of depth k meets most of its worlds on its last level.
+expand([], _, _, _, _, _, Next, Next, continue).
+expand([S-Path|Rest], Prog, Limits, Search, Ctx, Keep, Next0, Next, Found) :-
     Search = search(Table, _, _),
     (   \+ new_world(Table, S)
-    ->  expand(Rest, Prog, Limits, Search, Ctx, Next0, Next, Found)
+    ->  expand(Rest, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found)
     ;   successors(S, Search, Ctx, Known, Actions),
-        try_actions(Actions, Known, S, Path, Prog, Limits, Search, Ctx, Next0, Next1, Found0),
+        try_actions(Actions, Known, S, Path, Prog, Limits, Search, Ctx, Keep, Next0, Next1, Found0),
         (   Found0 == continue
-        ->  expand(Rest, Prog, Limits, Search, Ctx, Next1, Next, Found)
+        ->  expand(Rest, Prog, Limits, Search, Ctx, Keep, Next1, Next, Found)
         ;   Next = Next1, Found = Found0
         )
     ).
@@ -125,8 +132,8 @@ expand([S-Path|Rest], Prog, Limits, Search, Ctx, Next0, Next, Found) :-
 %   Actions are known possible in S (Known = possible) or candidates
 %   (Known = candidate: each is checked here, when its turn comes, so that
 %   a search that ends early never checks the rest).
-try_actions([], _, _, _, _, _, _, _, Next, Next, continue).
-try_actions([A|As], Known, S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found) :-
+try_actions([], _, _, _, _, _, _, _, _, Next, Next, continue).
+try_actions([A|As], Known, S, Path, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found) :-
     (   possible_action(Known, A, S, Ctx)
     ->  successor(A, S, S2, Ctx),
         (   over_budget(Limits, Search, Over)
@@ -135,10 +142,14 @@ try_actions([A|As], Known, S, Path, Prog, Limits, Search, Ctx, Next0, Next, Foun
             remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
         ->  reverse([A|Path], Plan),
             Found = plan(Plan, true), Next = Next0
-        ;   try_actions(As, Known, S, Path, Prog, Limits, Search, Ctx, [S2-[A|Path]|Next0], Next, Found)
+        ;   kept(Keep, S2-[A|Path], Next0, Next1),
+            try_actions(As, Known, S, Path, Prog, Limits, Search, Ctx, Keep, Next1, Next, Found)
         )
-    ;   try_actions(As, Known, S, Path, Prog, Limits, Search, Ctx, Next0, Next, Found)
+    ;   try_actions(As, Known, S, Path, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found)
     ).
+
+kept(next_level, World, Next, [World|Next]).
+kept(last_level, _, Next, Next).
 
 possible_action(possible, _, _, _).
 possible_action(candidate, A, S, Ctx) :-
@@ -157,7 +168,7 @@ over_budget(limits(Nodes, Seconds, Start), search(Table, _, _), Over) :-
 %   The primitive actions to try in S, in declaration order.  Without
 %   interchangeable objects: those possible in S, each once for each way
 %   it is possible (as the listing meets them).  With them (ground
-%   actions only): candidates, whose preconditions try_actions/11 checks,
+%   actions only): candidates, whose preconditions try_actions/12 checks,
 %   without those that name an interchangeable object where an earlier
 %   action names another one of its group: swapping the two leaves the
 %   world as it is, so the earlier action leads to the same world up to
