@@ -44,6 +44,31 @@ TEST_CASE("fast and reference recovery give the paper's two plans", "[recovery]"
     }
 }
 
+// The differential tests cannot see a fast search that fails and leaves
+// the question to the listing's (recover/5 falls back to it), since the
+// plans are the same: this asks the fast search itself.
+TEST_CASE("fast recovery answers the paper's disturbances with its own search", "[recovery]") {
+    const auto blocks = golem_test::blocks();
+    const std::string before_second = "do(move(i2,o3),do(move(f,n),do(move(n,m1),s0)))";
+    const std::string second = "search_plan((nil : move(m2,e1) : pi(b2,?(o(b2)) : move(b2,m2) : "
+                               "pi(b3,?(r(b3)) : move(b3,b2)))) : ?(goal), S1, exo(S, S1), Result, Ctx)";
+    CHECK_TERMS(blocks,
+                golem_test::solutions(blocks, "Result",
+                                      "(S = " + before_second + ", S1 = do(move(r2,o2),do(move(i1,o1),S)), golem_search:" +
+                                          second + ")"),
+                {"plan([moveToTable(r2)],true)"});
+    const std::string before_third =
+        "do(move(m2,e1),do(moveToTable(r2),do(move(r2,o2),do(move(i1,o1)," + before_second + "))))";
+    const std::string third =
+        "search_plan((nil : move(o2,m2) : pi(b3,?(r(b3)) : move(b3,o2))) : ?(goal), S1, exo(S, S1), Result, Ctx)";
+    CHECK_TERMS(blocks,
+                golem_test::solutions(blocks, "Result",
+                                      "(S = " + before_third +
+                                          ", S1 = do(move(r2,r1),do(move(r1,a1),do(move(a1,o2),S))), golem_search:" +
+                                          third + ")"),
+                {"plan([moveToTable(r2),moveToTable(r1),moveToTable(a1)],true)"});
+}
+
 TEST_CASE("a node budget stops the recovery search with a message naming it", "[recovery][budget]") {
     const auto blocks = golem_test::blocks();
     golem::MonitorOptions options;

@@ -78,7 +78,7 @@ breadth_first_plan(Prog, S1, Result, Ctx) :-
     with_search_table(recovery, Classes, Search,
                       (   search_actions(Classes, D, Search, Symmetric),
                           with_check_memo(Memo,
-                                          levels(1, Bound, [S1-[]], Prog, limits(Nodes, Seconds, Start),
+                                          levels(1, Bound, [root(S1)], Prog, limits(Nodes, Seconds, Start),
                                                  search(Search, Symmetric, Memo), Ctx, Result))
                       )).
 
@@ -110,45 +110,67 @@ levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
         )
     ).
 
-%   Expands a level's worlds in order, each world once (a world met
+%   A level is a list of entries, in the order their worlds were met:
+%   root(S), or e(A, x(S, Entry)) for the world action A leads to from
+%   the world S of an expanded Entry.  An entry does not hold its own
+%   situation: a search of depth k meets most of its worlds on its last
+%   two levels, and their situations (native nodes, with the fluents
+%   their tests computed) would be most of its memory.  An entry's
+%   situation is made again when its turn to be expanded comes.
+
+%   Expands a level's entries in order, each world once (a world met
 %   before has had, or will have, its continuations met from its first
 %   path); Found is continue, or the result.  Keep says whether the
 %   worlds tested make the next level (next_level) or the search ends
-%   with this one (last_level): then they are not kept, since a search
-%   of depth k meets most of its worlds on its last level.
+%   with this one (last_level): then they are not kept.
 expand([], _, _, _, _, _, Next, Next, continue).
-expand([S-Path|Rest], Prog, Limits, Search, Ctx, Keep, Next0, Next, Found) :-
+expand([Entry|Rest], Prog, Limits, Search, Ctx, Keep, Next0, Next, Found) :-
     Search = search(Table, _, _),
+    entry_situation(Entry, S, Ctx),
     (   \+ new_world(Table, S)
     ->  expand(Rest, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found)
     ;   successors(S, Search, Ctx, Known, Actions),
-        try_actions(Actions, Known, S, Path, Prog, Limits, Search, Ctx, Keep, Next0, Next1, Found0),
+        try_actions(Actions, Known, x(S, Entry), Prog, Limits, Search, Ctx, Keep, Next0, Next1, Found0),
         (   Found0 == continue
         ->  expand(Rest, Prog, Limits, Search, Ctx, Keep, Next1, Next, Found)
         ;   Next = Next1, Found = Found0
         )
     ).
 
-%   Actions are known possible in S (Known = possible) or candidates
-%   (Known = candidate: each is checked here, when its turn comes, so that
-%   a search that ends early never checks the rest).
-try_actions([], _, _, _, _, _, _, _, _, Next, Next, continue).
-try_actions([A|As], Known, S, Path, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found) :-
+entry_situation(root(S), S, _).
+entry_situation(e(A, x(Parent, _)), S, Ctx) :-
+    successor(A, Parent, S, Ctx).
+
+%   The actions from the root to Entry, first first.
+entry_plan(Entry, Plan) :-
+    entry_plan(Entry, [], Plan).
+
+entry_plan(root(_), Plan, Plan).
+entry_plan(e(A, x(_, Parent)), Plan0, Plan) :-
+    entry_plan(Parent, [A|Plan0], Plan).
+
+%   Actions are known possible in the world S of the expanded entry
+%   x(S, Entry) (Known = possible) or candidates (Known = candidate: each
+%   is checked here, when its turn comes, so that a search that ends
+%   early never checks the rest).
+try_actions([], _, _, _, _, _, _, _, Next, Next, continue).
+try_actions([A|As], Known, Expanded, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found) :-
+    Expanded = x(S, _),
     (   possible_action(Known, A, S, Ctx)
     ->  successor(A, S, S2, Ctx),
         (   over_budget(Limits, Search, Over)
         ->  Found = Over, Next = Next0
         ;   Search = search(_, _, Memo),
             remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
-        ->  reverse([A|Path], Plan),
+        ->  entry_plan(e(A, Expanded), Plan),
             Found = plan(Plan, true), Next = Next0
-        ;   kept(Keep, S2-[A|Path], Next0, Next1),
-            try_actions(As, Known, S, Path, Prog, Limits, Search, Ctx, Keep, Next1, Next, Found)
+        ;   kept(Keep, e(A, Expanded), Next0, Next1),
+            try_actions(As, Known, Expanded, Prog, Limits, Search, Ctx, Keep, Next1, Next, Found)
         )
-    ;   try_actions(As, Known, S, Path, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found)
+    ;   try_actions(As, Known, Expanded, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found)
     ).
 
-kept(next_level, World, Next, [World|Next]).
+kept(next_level, Entry, Next, [Entry|Next]).
 kept(last_level, _, Next, Next).
 
 possible_action(possible, _, _, _).
@@ -168,7 +190,7 @@ over_budget(limits(Nodes, Seconds, Start), search(Table, _, _), Over) :-
 %   The primitive actions to try in S, in declaration order.  Without
 %   interchangeable objects: those possible in S, each once for each way
 %   it is possible (as the listing meets them).  With them (ground
-%   actions only): candidates, whose preconditions try_actions/12 checks,
+%   actions only): candidates, whose preconditions try_actions/11 checks,
 %   without those that name an interchangeable object where an earlier
 %   action names another one of its group: swapping the two leaves the
 %   world as it is, so the earlier action leads to the same world up to
