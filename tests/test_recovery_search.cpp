@@ -49,23 +49,23 @@ TEST_CASE("fast and reference recovery give the paper's two plans", "[recovery]"
 // plans are the same: this asks the fast search itself.
 TEST_CASE("fast recovery answers the paper's disturbances with its own search", "[recovery]") {
     const auto blocks = golem_test::blocks();
+    // The fast search itself, for Prog after the disturbance that led from S to S1.
+    const auto fast_plan = [&](const std::string& prog, const std::string& s, const std::string& s1) {
+        return golem_test::solutions(blocks, "Result",
+                                     "(S = " + s + ", S1 = " + s1 + ", golem_search:search_plan(" + prog +
+                                         ", S1, exo(S, S1), Result, Ctx))");
+    };
     const std::string before_second = "do(move(i2,o3),do(move(f,n),do(move(n,m1),s0)))";
-    const std::string second = "search_plan((nil : move(m2,e1) : pi(b2,?(o(b2)) : move(b2,m2) : "
-                               "pi(b3,?(r(b3)) : move(b3,b2)))) : ?(goal), S1, exo(S, S1), Result, Ctx)";
     CHECK_TERMS(blocks,
-                golem_test::solutions(blocks, "Result",
-                                      "(S = " + before_second + ", S1 = do(move(r2,o2),do(move(i1,o1),S)), golem_search:" +
-                                          second + ")"),
+                fast_plan("(nil : move(m2,e1) : pi(b2,?(o(b2)) : move(b2,m2) : pi(b3,?(r(b3)) : move(b3,b2)))) : "
+                          "?(goal)",
+                          before_second, "do(move(r2,o2),do(move(i1,o1),S))"),
                 {"plan([moveToTable(r2)],true)"});
     const std::string before_third =
         "do(move(m2,e1),do(moveToTable(r2),do(move(r2,o2),do(move(i1,o1)," + before_second + "))))";
-    const std::string third =
-        "search_plan((nil : move(o2,m2) : pi(b3,?(r(b3)) : move(b3,o2))) : ?(goal), S1, exo(S, S1), Result, Ctx)";
     CHECK_TERMS(blocks,
-                golem_test::solutions(blocks, "Result",
-                                      "(S = " + before_third +
-                                          ", S1 = do(move(r2,r1),do(move(r1,a1),do(move(a1,o2),S))), golem_search:" +
-                                          third + ")"),
+                fast_plan("(nil : move(o2,m2) : pi(b3,?(r(b3)) : move(b3,o2))) : ?(goal)", before_third,
+                          "do(move(r2,r1),do(move(r1,a1),do(move(a1,o2),S)))"),
                 {"plan([moveToTable(r2),moveToTable(r1),moveToTable(a1)],true)"});
 }
 
