@@ -78,9 +78,11 @@ set(GOLEM_PROLOG_STATE ${GOLEM_PROLOG_STATE} PARENT_SCOPE)
 if(GOLEM_PROLOG_STATE)
   file(GLOB_RECURSE golem_prolog_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/prolog/*.pl)
   set(golem_prolog_state ${PROJECT_BINARY_DIR}/share/golem/golem.prc)
+  # statistics(errors, 0): a source that printed an error fails the build
+  # instead of saving a state without the clauses it lost.
   add_custom_command(OUTPUT ${golem_prolog_state}
     COMMAND ${SWIPL_EXECUTABLE} -q --no-packs -f none
-            -g "use_module('${PROJECT_SOURCE_DIR}/prolog/golem/embedding.pl'), qsave_program('${golem_prolog_state}', [stand_alone(false), foreign(no_save), autoload(false), goal(true), toplevel(halt)])"
+            -g "use_module('${PROJECT_SOURCE_DIR}/prolog/golem/embedding.pl'), statistics(errors, 0), qsave_program('${golem_prolog_state}', [stand_alone(false), foreign(no_save), autoload(false), goal(true), toplevel(halt)])"
             -t halt
     DEPENDS ${golem_prolog_sources}
     COMMENT "Saving golem's Prolog sources as a compiled state"

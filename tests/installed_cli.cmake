@@ -47,11 +47,15 @@ if(NOT rc EQUAL 0 OR err MATCHES "explanation.pl")
   message(FATAL_ERROR "golem did not start from its compiled state (${rc}): ${err}")
 endif()
 # ... and once it is newer (edited after the build), the sources are
-# compiled, so the edit is what runs: here, a syntax error naming the file.
+# compiled, so the edit is what runs: here, a syntax error naming the file,
+# which stops golem (exit 2) rather than running without the lost clause.
 file(TOUCH ${source})
 execute_process(COMMAND ${WORK_DIR}/moved/bin/golem check blocks.pl
                 WORKING_DIRECTORY ${WORK_DIR}/data
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT err MATCHES "explanation.pl")
   message(FATAL_ERROR "golem started from a compiled state older than an edited source (${rc}): ${err}")
+endif()
+if(NOT rc EQUAL 2 OR NOT err MATCHES "golem's Prolog sources under .* did not compile")
+  message(FATAL_ERROR "a syntax error in golem's own sources did not stop golem (${rc}): ${err}")
 endif()

@@ -101,12 +101,32 @@ struct ThreadEngine {
     }
 };
 
+/// How many error messages SWI-Prolog has printed so far.
+long printed_errors() {
+    detail::Frame frame;
+    detail::Args a(2);
+    detail::put_atom(a[0], "errors");
+    static predicate_t statistics = detail::predicate("system", "statistics", 2);
+    detail::call_det(statistics, a.base(), "counting SWI-Prolog's error messages");
+    long count = 0;
+    if (!PL_get_long(a[1], &count)) throw PrologError("statistics(errors, N) gave no integer");
+    return count;
+}
+
+/// Compiles golem's Prolog sources.  SWI-Prolog prints a syntax error in
+/// one of them and loads the rest without the clause; golem would then
+/// run with part of its semantics missing, so that is an error here.
 void load_semantics(const fs::path& dir) {
+    const long errors_before = printed_errors();
     detail::Frame frame;
     detail::Args a(1);
-    detail::put_atom(a[0], (dir / "golem" / "embedding.pl").string());
+    const fs::path embedding = dir / "golem" / "embedding.pl";
+    detail::put_atom(a[0], embedding.string());
     static predicate_t use_module = detail::predicate("user", "use_module", 1);
     detail::call_det(use_module, a.base(), "loading golem's Prolog sources");
+    if (printed_errors() != errors_before)
+        throw Error("golem's Prolog sources under " + dir.string() +
+                    " did not compile (the errors are printed above)");
 }
 
 }  // namespace
