@@ -78,7 +78,7 @@ breadth_first_plan(Prog, S1, Result, Ctx) :-
     with_search_table(recovery, Classes, Search,
                       (   search_actions(Classes, D, Search, Symmetric),
                           with_check_memo(Memo,
-                                          levels(1, Bound, [root(S1)], Prog, limits(Nodes, Seconds, Start),
+                                          levels(1, Bound, S1, Prog, limits(Nodes, Seconds, Start),
                                                  search(Search, Symmetric, Memo), Ctx, Result))
                       )).
 
@@ -90,88 +90,97 @@ search_actions(Classes, D, Search, Symmetric) :-
     ;   table_actions(Search, D, Symmetric)
     ).
 
-levels(Level, Bound, Frontier, Prog, Limits, Search, Ctx, Result) :-
+%   Level 1 expands the root S1; each later level the entries the one
+%   before kept (golem_search_table keeps them: an expanded world and an
+%   action each, so that a search of depth k, which meets most of its
+%   worlds on its last two levels, does not hold their situations).  An
+%   entry's situation is made again, from its expanded world's, when its
+%   turn to be expanded comes.
+levels(Level, Bound, S1, Prog, Limits, Search, Ctx, Result) :-
+    Search = search(Table, _, _),
     (   Level > Bound
     ->  Result = none
-    ;   Frontier == []
-    ->  Result = none
+    ;   Level =:= 1
+    ->  search_depth(Table, 1),
+        keep_for(1, Bound, Keep),
+        expand_world(S1, -1, 0, Prog, Limits, Search, Ctx, Keep, Found),
+        next_level(Found, 1, Bound, S1, Prog, Limits, Search, Ctx, Result)
+    ;   start_level(Table, Count),
+        (   Count =:= 0
+        ->  Result = none
+        ;   search_depth(Table, Level),
+            keep_for(Level, Bound, Keep),
+            expand_entries(0, Count, Prog, Limits, Search, Ctx, Keep, Found),
+            next_level(Found, Level, Bound, S1, Prog, Limits, Search, Ctx, Result)
+        )
+    ).
+
+next_level(continue, Level, Bound, S1, Prog, Limits, Search, Ctx, Result) :-
+    !,
+    Level1 is Level + 1,
+    levels(Level1, Bound, S1, Prog, Limits, Search, Ctx, Result).
+next_level(Found, _, _, _, _, _, _, _, Found).
+
+%   Whether the worlds a level tests make the next level (next_level) or
+%   the search ends with this one (last_level): then they are not kept.
+keep_for(Level, Bound, Keep) :-
+    (   Level < Bound
+    ->  Keep = next_level
+    ;   Keep = last_level
+    ).
+
+%   Expands the current level's entries I.. in order, each world once (a
+%   world met before has had, or will have, its continuations met from
+%   its first path); Found is continue, or the result.
+expand_entries(I, Count, Prog, Limits, Search, Ctx, Keep, Found) :-
+    (   I >= Count
+    ->  Found = continue
     ;   Search = search(Table, _, _),
-        search_depth(Table, Level),
-        (   Level < Bound
-        ->  Keep = next_level
-        ;   Keep = last_level
-        ),
-        expand(Frontier, Prog, Limits, Search, Ctx, Keep, [], Next, Found),
-        (   Found \== continue
-        ->  Result = Found
-        ;   reverse(Next, Level1Frontier),
-            Level1 is Level + 1,
-            levels(Level1, Bound, Level1Frontier, Prog, Limits, Search, Ctx, Result)
-        )
-    ).
-
-%   A level is a list of entries, in the order their worlds were met:
-%   root(S), or e(A, x(S, Entry)) for the world action A leads to from
-%   the world S of an expanded Entry.  An entry does not hold its own
-%   situation: a search of depth k meets most of its worlds on its last
-%   two levels, and their situations (native nodes, with the fluents
-%   their tests computed) would be most of its memory.  An entry's
-%   situation is made again when its turn to be expanded comes.
-
-%   Expands a level's entries in order, each world once (a world met
-%   before has had, or will have, its continuations met from its first
-%   path); Found is continue, or the result.  Keep says whether the
-%   worlds tested make the next level (next_level) or the search ends
-%   with this one (last_level): then they are not kept.
-expand([], _, _, _, _, _, Next, Next, continue).
-expand([Entry|Rest], Prog, Limits, Search, Ctx, Keep, Next0, Next, Found) :-
-    Search = search(Table, _, _),
-    entry_situation(Entry, S, Ctx),
-    (   \+ new_world(Table, S)
-    ->  expand(Rest, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found)
-    ;   successors(S, Search, Ctx, Known, Actions),
-        try_actions(Actions, Known, x(S, Entry), Prog, Limits, Search, Ctx, Keep, Next0, Next1, Found0),
+        level_entry(Table, I, Parent, ActionNumber, step(A, ParentS)),
+        successor(A, ParentS, S, Ctx),
+        expand_world(S, Parent, ActionNumber, Prog, Limits, Search, Ctx, Keep, Found0),
         (   Found0 == continue
-        ->  expand(Rest, Prog, Limits, Search, Ctx, Keep, Next1, Next, Found)
-        ;   Next = Next1, Found = Found0
+        ->  I1 is I + 1,
+            expand_entries(I1, Count, Prog, Limits, Search, Ctx, Keep, Found)
+        ;   Found = Found0
         )
     ).
 
-entry_situation(root(S), S, _).
-entry_situation(e(A, x(Parent, _)), S, Ctx) :-
-    successor(A, Parent, S, Ctx).
+%   Expands the world of S, reached from expanded world Parent by the
+%   action numbered ActionNumber, unless it was met before.
+expand_world(S, Parent, ActionNumber, Prog, Limits, Search, Ctx, Keep, Found) :-
+    Search = search(Table, _, _),
+    (   \+ new_world(Table, S)
+    ->  Found = continue
+    ;   expanded_world(Table, S, Parent, ActionNumber, Expanded),
+        successors(S, Search, Ctx, Known, Actions),
+        try_actions(Actions, Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+    ).
 
-%   The actions from the root to Entry, first first.
-entry_plan(Entry, Plan) :-
-    entry_plan(Entry, [], Plan).
-
-entry_plan(root(_), Plan, Plan).
-entry_plan(e(A, x(_, Parent)), Plan0, Plan) :-
-    entry_plan(Parent, [A|Plan0], Plan).
-
-%   Actions are known possible in the world S of the expanded entry
-%   x(S, Entry) (Known = possible) or candidates (Known = candidate: each
-%   is checked here, when its turn comes, so that a search that ends
-%   early never checks the rest).
-try_actions([], _, _, _, _, _, _, _, Next, Next, continue).
-try_actions([A|As], Known, Expanded, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found) :-
-    Expanded = x(S, _),
+%   Actions are known possible in S, expanded world Expanded (Known =
+%   possible) or candidates (Known = candidate: each is checked here,
+%   when its turn comes, so that a search that ends early never checks
+%   the rest).
+try_actions([], _, _, _, _, _, _, _, _, continue).
+try_actions([A|As], Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found) :-
+    Search = search(Table, _, Memo),
     (   possible_action(Known, A, S, Ctx)
     ->  successor(A, S, S2, Ctx),
         (   over_budget(Limits, Search, Over)
-        ->  Found = Over, Next = Next0
-        ;   Search = search(_, _, Memo),
-            remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
-        ->  entry_plan(e(A, Expanded), Plan),
-            Found = plan(Plan, true), Next = Next0
-        ;   kept(Keep, e(A, Expanded), Next0, Next1),
-            try_actions(As, Known, Expanded, Prog, Limits, Search, Ctx, Keep, Next1, Next, Found)
+        ->  Found = Over
+        ;   remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
+        ->  expanded_plan(Table, Expanded, Before),
+            append(Before, [A], Plan),
+            Found = plan(Plan, true)
+        ;   kept(Keep, Table, Expanded, A),
+            try_actions(As, Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
         )
-    ;   try_actions(As, Known, Expanded, Prog, Limits, Search, Ctx, Keep, Next0, Next, Found)
+    ;   try_actions(As, Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
     ).
 
-kept(next_level, Entry, Next, [Entry|Next]).
-kept(last_level, _, Next, Next).
+kept(next_level, Table, Expanded, A) :-
+    keep_entry(Table, Expanded, A).
+kept(last_level, _, _, _).
 
 possible_action(possible, _, _, _).
 possible_action(candidate, A, S, Ctx) :-
@@ -190,7 +199,7 @@ over_budget(limits(Nodes, Seconds, Start), search(Table, _, _), Over) :-
 %   The primitive actions to try in S, in declaration order.  Without
 %   interchangeable objects: those possible in S, each once for each way
 %   it is possible (as the listing meets them).  With them (ground
-%   actions only): candidates, whose preconditions try_actions/11 checks,
+%   actions only): candidates, whose preconditions try_actions/10 checks,
 %   without those that name an interchangeable object where an earlier
 %   action names another one of its group: swapping the two leaves the
 %   world as it is, so the earlier action leads to the same world up to

@@ -7,7 +7,11 @@
     interchangeable objects, or a configuration (a key for the program
     and the world).  This module is their one way into that table, and
     their one budget counter: a search ticks once for each thing it
-    examines, and stops when the ticks pass its node budget.
+    examines, and stops when the ticks pass its node budget.  Fast
+    recovery also keeps its levels there (expanded_world/5 and after):
+    the worlds it expanded, each with how it was reached, and the
+    entries of a level, pairs of an expanded world and an action, a few
+    bytes each instead of terms on Prolog's stacks.
 */
 :- module(golem_search_table,
           [ with_search_table/4,      % +Kind, +Classes, -Table, :Goal
@@ -16,7 +20,12 @@
             new_configuration/3,      % +Table, +Key, +NativeS
             within_node_budget/2,     % +Table, +Nodes
             table_actions/3,          % +Table, +Domain, -Symmetric
-            candidate_actions/3       % +Table, +NativeS, -Actions
+            candidate_actions/3,      % +Table, +NativeS, -Actions
+            expanded_world/5,         % +Table, +NativeS, +Parent, +ActionNumber, -Expanded
+            keep_entry/3,             % +Table, +Expanded, +Action
+            start_level/2,            % +Table, -Count
+            level_entry/5,            % +Table, +I, -Expanded, -ActionNumber, -Step
+            expanded_plan/3           % +Table, +Expanded, -Actions
           ]).
 
 :- meta_predicate with_search_table(+, +, -, 0).
@@ -85,3 +94,40 @@ table_actions(Table, Domain, Symmetric) :-
 %   action dominates in the world of NativeS.
 candidate_actions(Table, '$golem_sit'(Node), Actions) :-
     golem_native:golem_native_search_candidates(Table, Node, Actions).
+
+%!  expanded_world(+Table, +NativeS, +Parent, +ActionNumber, -Expanded) is det.
+%
+%   Notes NativeS as a world the search expanded, reached from expanded
+%   world Parent (-1: NativeS is the root) by the action that
+%   level_entry/5 numbered ActionNumber (0 for the root).  Expanded is
+%   its number.
+expanded_world(Table, '$golem_sit'(Node), Parent, ActionNumber, Expanded) :-
+    golem_native:golem_native_search_expanded(Table, Node, Parent, ActionNumber, Expanded).
+
+%!  keep_entry(+Table, +Expanded, +Action) is det.
+%
+%   The world Action leads to from expanded world Expanded is an entry of
+%   the next level, after those kept before it.
+keep_entry(Table, Expanded, Action) :-
+    golem_native:golem_native_search_keep(Table, Expanded, Action).
+
+%!  start_level(+Table, -Count) is det.
+%
+%   The entries kept since the last call make the current level; Count
+%   is how many there are.
+start_level(Table, Count) :-
+    golem_native:golem_native_search_level(Table, Count).
+
+%!  level_entry(+Table, +I, -Expanded, -ActionNumber, -Step) is det.
+%
+%   Entry I (from 0) of the current level: from expanded world Expanded,
+%   Step = step(Action, NativeS) (Action done in the situation NativeS),
+%   ActionNumber the action's number.
+level_entry(Table, I, Expanded, ActionNumber, step(Action, '$golem_sit'(Node))) :-
+    golem_native:golem_native_search_entry(Table, I, Expanded, Node, ActionNumber, Action).
+
+%!  expanded_plan(+Table, +Expanded, -Actions) is det.
+%
+%   The actions from the root to expanded world Expanded, first first.
+expanded_plan(Table, Expanded, Actions) :-
+    golem_native:golem_native_search_plan(Table, Expanded, Actions).

@@ -151,6 +151,8 @@ public:
     ~SearchTable() {
         for (auto& c : classes_)
             for (atom_t a : c) PL_unregister_atom(a);
+        for (const Expanded& e : expanded_) internal::release(e.node);
+        for (record_t r : level_actions_) PL_erase(r);
     }
     SearchTable(const SearchTable&) = delete;
     SearchTable& operator=(const SearchTable&) = delete;
@@ -287,7 +289,91 @@ public:
         return true;
     }
 
+    // The levels of fast recovery's breadth-first search are kept here
+    // rather than on Prolog's stacks, where the entries of a level of a
+    // deep search were most of its memory.  A world expanded keeps its
+    // situation and how it was reached; an entry of the next level is an
+    // expanded world and an action (a number for the action's term).
+
+    /// Notes the situation n as expanded, reached from expanded world
+    /// `parent` (-1: n is the root) by action number `action`; its number.
+    std::int64_t add_expanded(Node* n, std::int64_t parent, std::uint32_t action) {
+        internal::retain(n);
+        expanded_.push_back({n, parent, action});
+        return static_cast<std::int64_t>(expanded_.size()) - 1;
+    }
+    /// Adds (expanded world, action) to the next level; false with an
+    /// exception pending when the action cannot be recorded.
+    bool add_entry(std::int64_t expanded, term_t action) {
+        std::uint32_t number = 0;
+        if (expanded < 0 || static_cast<std::size_t>(expanded) >= expanded_.size() ||
+            !action_number(action, &number))
+            return internal::raise("not an expanded world and an action of this search");
+        next_level_.push_back({static_cast<std::uint32_t>(expanded), number});
+        return true;
+    }
+    /// The next level becomes the current one; how many entries it has.
+    std::size_t start_level() {
+        level_.swap(next_level_);
+        next_level_.clear();
+        next_level_.shrink_to_fit();
+        return level_.size();
+    }
+    /// Entry i of the current level: its expanded world's number and
+    /// situation, the action's number and term.
+    bool entry(std::size_t i, term_t expanded, term_t parent_node, term_t action_number, term_t action) const {
+        if (i >= level_.size()) return internal::raise("no such entry of the level");
+        const Entry& e = level_[i];
+        term_t recorded = PL_new_term_ref();
+        return PL_unify_int64(expanded, e.expanded) && internal::unify_node(parent_node, expanded_[e.expanded].node) &&
+               PL_unify_int64(action_number, e.action) && recorded_action(e.action, recorded) &&
+               PL_unify(action, recorded);
+    }
+    /// The actions from the root to expanded world x, first first.
+    bool plan(std::int64_t x, term_t out) const {
+        if (x < -1 || x >= static_cast<std::int64_t>(expanded_.size())) return internal::raise("no such expanded world");
+        term_t list = PL_new_term_ref();
+        term_t action = PL_new_term_ref();
+        PL_put_nil(list);
+        for (; x >= 0 && expanded_[x].parent >= 0; x = expanded_[x].parent)
+            if (!recorded_action(expanded_[x].action, action) || !PL_cons_list(list, action, list)) return false;
+        return PL_unify(out, list);
+    }
+
 private:
+    struct Expanded {
+        Node* node;  // retained
+        std::int64_t parent;
+        std::uint32_t action;
+    };
+    struct Entry {
+        std::uint32_t expanded;
+        std::uint32_t action;
+    };
+
+    /// The action's number: equal terms get one number.
+    bool action_number(term_t action, std::uint32_t* number) {
+        size_t len = 0;
+        char* external = PL_record_external(action, &len);
+        if (external == nullptr) return false;
+        std::string key(external, len);
+        PL_erase_external(external);
+        const auto found = action_numbers_.find(key);
+        if (found != action_numbers_.end()) {
+            *number = found->second;
+            return true;
+        }
+        record_t record = PL_record(action);
+        if (record == nullptr) return false;
+        *number = static_cast<std::uint32_t>(level_actions_.size());
+        level_actions_.push_back(record);
+        action_numbers_.emplace(std::move(key), *number);
+        return true;
+    }
+    bool recorded_action(std::uint32_t number, term_t action) const {
+        return number < level_actions_.size() && PL_recorded(level_actions_[number], action);
+    }
+
     /// Whether swapping one of the action's members with another of its
     /// group gives an earlier action.
     bool dominated(const ActionTable::Action& a, std::size_t rank,
@@ -442,6 +528,10 @@ private:
     std::chrono::steady_clock::time_point began_;
     std::chrono::steady_clock::time_point reported_;
     std::size_t depth_ = 0;
+    std::vector<Expanded> expanded_;
+    std::vector<Entry> level_, next_level_;
+    std::vector<record_t> level_actions_;                            // by action number
+    std::unordered_map<std::string, std::uint32_t> action_numbers_;  // an action's external record -> its number
 
     void report_progress() {
         const auto now = std::chrono::steady_clock::now();
@@ -587,6 +677,61 @@ foreign_t pl_search_candidates(term_t search, term_t node, term_t actions) {
     return search_and_node(search, node, &t, &n) && t->candidates(n, actions);
 }
 
+/// golem_native_search_expanded(+Search, +Node, +Parent, +ActionNumber,
+/// -Expanded): notes Node's situation as expanded, reached from expanded
+/// world Parent (-1: the root) by the action numbered ActionNumber.
+foreign_t pl_search_expanded(term_t search, term_t node, term_t parent, term_t action_number, term_t expanded) {
+    internal::taint_check();
+    SearchTable* t = nullptr;
+    Node* n = nullptr;
+    int64_t from = 0;
+    int64_t number = 0;
+    if (!search_and_node(search, node, &t, &n)) return FALSE;
+    if (!PL_get_int64(parent, &from) || !PL_get_int64(action_number, &number) || number < 0)
+        return internal::raise("an expanded world's parent and action are numbers");
+    return PL_unify_int64(expanded, t->add_expanded(n, from, static_cast<std::uint32_t>(number)));
+}
+
+/// golem_native_search_keep(+Search, +Expanded, +Action): the world Action
+/// leads to from expanded world Expanded is an entry of the next level.
+foreign_t pl_search_keep(term_t search, term_t expanded, term_t action) {
+    internal::taint_check();
+    SearchTable* t = table(search);
+    int64_t x = 0;
+    if (t == nullptr || !PL_get_int64(expanded, &x)) return internal::raise("no such search or expanded world");
+    return t->add_entry(x, action);
+}
+
+/// golem_native_search_level(+Search, -Count): the next level becomes the
+/// current one; Count is how many entries it has.
+foreign_t pl_search_level(term_t search, term_t count) {
+    internal::taint_check();
+    SearchTable* t = table(search);
+    if (t == nullptr) return internal::raise("no such search");
+    return PL_unify_int64(count, static_cast<int64_t>(t->start_level()));
+}
+
+/// golem_native_search_entry(+Search, +I, -Expanded, -ParentNode,
+/// -ActionNumber, -Action): entry I (from 0) of the current level.
+foreign_t pl_search_entry(term_t search, term_t index, term_t expanded, term_t parent_node, term_t action_number,
+                          term_t action) {
+    internal::taint_check();
+    SearchTable* t = table(search);
+    int64_t i = 0;
+    if (t == nullptr || !PL_get_int64(index, &i) || i < 0) return internal::raise("no such search or entry");
+    return t->entry(static_cast<std::size_t>(i), expanded, parent_node, action_number, action);
+}
+
+/// golem_native_search_plan(+Search, +Expanded, -Actions): the actions
+/// from the root to expanded world Expanded, first first.
+foreign_t pl_search_plan(term_t search, term_t expanded, term_t actions) {
+    internal::taint_check();
+    SearchTable* t = table(search);
+    int64_t x = 0;
+    if (t == nullptr || !PL_get_int64(expanded, &x)) return internal::raise("no such search or expanded world");
+    return t->plan(x, actions);
+}
+
 /// golem_native_search_tick(+Search, -Count): counts one thing examined
 /// (the node budget of either search: golem_search_table); Count is how
 /// many so far.
@@ -640,6 +785,11 @@ void register_predicates_of_search() {
         {"golem_native_search_cached_actions", 2, reinterpret_cast<pl_function_t>(pl_search_cached_actions)},
         {"golem_native_search_actions", 3, reinterpret_cast<pl_function_t>(pl_search_actions)},
         {"golem_native_search_candidates", 3, reinterpret_cast<pl_function_t>(pl_search_candidates)},
+        {"golem_native_search_expanded", 5, reinterpret_cast<pl_function_t>(pl_search_expanded)},
+        {"golem_native_search_keep", 3, reinterpret_cast<pl_function_t>(pl_search_keep)},
+        {"golem_native_search_level", 2, reinterpret_cast<pl_function_t>(pl_search_level)},
+        {"golem_native_search_entry", 6, reinterpret_cast<pl_function_t>(pl_search_entry)},
+        {"golem_native_search_plan", 3, reinterpret_cast<pl_function_t>(pl_search_plan)},
         {"golem_native_search_tick", 2, reinterpret_cast<pl_function_t>(pl_search_tick)},
         {"golem_native_search_end", 1, reinterpret_cast<pl_function_t>(pl_search_end)},
     };

@@ -164,6 +164,8 @@ inline void taint_check() {
 
 /// A node from a term holding its blob; false when it is not one.
 bool get_node(term_t t, Node** n);
+/// Unifies t with n's blob.
+bool unify_node(term_t t, Node* n);
 /// Fluent f's atoms at n, computed if need be (null: failure or a
 /// pending Prolog exception).
 ListPtr list_at(Node* n, std::size_t f);
