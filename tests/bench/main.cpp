@@ -36,7 +36,9 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -118,10 +120,28 @@ void queries(const golem::Domain& blocks, bool smoke) {
 
 extern "C" char** environ;
 
-/// Wall-clock seconds of running `argv` to its end, its output discarded;
-/// `compile_sources` sets GOLEM_PROLOG_DIR, so that golem compiles its
-/// Prolog sources instead of restoring its compiled state.
-double process_seconds(std::vector<std::string> argv, bool compile_sources) {
+struct ProcessRun {
+    double seconds = 0;  ///< wall clock
+    long peak_kib = 0;   ///< the process's peak resident memory (when watched)
+};
+
+/// The process's peak resident memory so far (VmHWM), 0 once it is gone.
+long peak_resident_kib(pid_t pid) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmHWM:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
+    return 0;
+}
+
+/// Runs `argv` to its end, its output discarded; `compile_sources` sets
+/// GOLEM_PROLOG_DIR, so that golem compiles its Prolog sources instead of
+/// restoring its compiled state.  `ok_status` is the exit status expected.
+/// With `watch_memory`, the peak is read every 10 ms while it runs (its
+/// rusage would not do: a spawned child's ru_maxrss starts at its
+/// parent's size, and this process grows past golem's).
+ProcessRun run_process(std::vector<std::string> argv, bool compile_sources, int ok_status = 0,
+                       bool watch_memory = false) {
     std::vector<std::string> env;
     for (char** e = environ; *e != nullptr; ++e)
         if (std::strncmp(*e, "GOLEM_PROLOG_DIR=", 17) != 0) env.emplace_back(*e);
@@ -137,13 +157,25 @@ double process_seconds(std::vector<std::string> argv, bool compile_sources) {
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     pid_t pid = 0;
     int status = 0;
-    const double s = seconds([&] {
+    ProcessRun run;
+    run.seconds = seconds([&] {
         check(posix_spawn(&pid, args[0], &actions, nullptr, args.data(), envp.data()) == 0, "starting a process");
-        waitpid(pid, &status, 0);
+        if (!watch_memory) {
+            waitpid(pid, &status, 0);
+            return;
+        }
+        while (waitpid(pid, &status, WNOHANG) == 0) {
+            run.peak_kib = std::max(run.peak_kib, peak_resident_kib(pid));
+            usleep(10000);
+        }
     });
     posix_spawn_file_actions_destroy(&actions);
-    check(WIFEXITED(status) && WEXITSTATUS(status) == 0, "a whole-process run");
-    return s;
+    check(WIFEXITED(status) && WEXITSTATUS(status) == ok_status, "a whole-process run");
+    return run;
+}
+
+double process_seconds(std::vector<std::string> argv, bool compile_sources) {
+    return run_process(std::move(argv), compile_sources).seconds;
 }
 
 void whole_process(bool smoke) {
@@ -319,6 +351,26 @@ RecoveryTime time_recovery(const golem::Domain& d, std::size_t k, const char* ho
     return r;
 }
 
+/// Peak memory of the whole golem run whose recovery is the table's 30
+/// blocks, k = 5 row, with a plan and (--max-recovery 4) without one.
+void recovery_memory() {
+    blocks_with(30);  // writes /tmp/golem-bench-blocks-30.pl
+    const std::string exo = "/tmp/golem-bench-tower-5.exo";
+    std::ofstream(exo) << "move(a1,o2) : move(r1,a1) : move(r2,r1) : move(i1,r2) : move(i2,i1).\n";
+    const auto run = [&](const char* bound, int status) {
+        return run_process({GOLEM_CLI, "run", "/tmp/golem-bench-blocks-30.pl", "--program",
+                            "?(true) : move(o2,m2) : pi(b3, ?(r(b3)) : move(b3, o2))", "--exo", exo,
+                            "--max-recovery", bound, "--quiet"},
+                           false, status, true);
+    };
+    const ProcessRun found = run("5", 0);
+    const ProcessRun none = run("4", 1);  // unrecoverable: exit 1
+    std::cout << std::setprecision(1) << "   peak memory (VmHWM, read every 10 ms) of golem run with the 30-block, "
+              << "k = 5 recovery: " << found.peak_kib / 1024.0 << " MiB (" << found.seconds << " s); bounded at 4, "
+              << "no plan, the whole of depth 4 searched: " << none.peak_kib / 1024.0 << " MiB (" << none.seconds
+              << " s)\n";
+}
+
 void recoveries(bool smoke) {
     std::cout << "\n4. Recovery: a tower of k blocks put on o2, which the program needs clear\n"
               << "   (N blocks: the paper's 14 and clear distractors on the table; fast: median of 3 runs, or one\n"
@@ -366,6 +418,7 @@ void recoveries(bool smoke) {
             std::cout << "  " << fast.plan << std::endl;
         }
     }
+    if (!smoke) recovery_memory();
 }
 
 /// One off-line Do of `program` (seconds, timed inside Prolog).

@@ -296,8 +296,10 @@ public:
     // expanded world and an action (a number for the action's term).
 
     /// Notes the situation n as expanded, reached from expanded world
-    /// `parent` (-1: n is the root) by action number `action`; its number.
+    /// `parent` (-1: n is the root) by action number `action`; its number,
+    /// or -1 when `parent` is not an expanded world of this search.
     std::int64_t add_expanded(Node* n, std::int64_t parent, std::uint32_t action) {
+        if (parent < -1 || parent >= static_cast<std::int64_t>(expanded_.size())) return -1;
         internal::retain(n);
         expanded_.push_back({n, parent, action});
         return static_cast<std::int64_t>(expanded_.size()) - 1;
@@ -689,7 +691,9 @@ foreign_t pl_search_expanded(term_t search, term_t node, term_t parent, term_t a
     if (!search_and_node(search, node, &t, &n)) return FALSE;
     if (!PL_get_int64(parent, &from) || !PL_get_int64(action_number, &number) || number < 0)
         return internal::raise("an expanded world's parent and action are numbers");
-    return PL_unify_int64(expanded, t->add_expanded(n, from, static_cast<std::uint32_t>(number)));
+    const std::int64_t x = t->add_expanded(n, from, static_cast<std::uint32_t>(number));
+    if (x < 0) return internal::raise("no such expanded world");
+    return PL_unify_int64(expanded, x);
 }
 
 /// golem_native_search_keep(+Search, +Expanded, +Action): the world Action
