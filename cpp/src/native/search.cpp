@@ -696,14 +696,22 @@ foreign_t pl_search_expanded(term_t search, term_t node, term_t parent, term_t a
     return PL_unify_int64(expanded, x);
 }
 
+/// The search a handle names and an integer argument of one of its
+/// levels' predicates: false with an exception pending when either is
+/// not what it should be.
+bool search_and_number(term_t search, term_t number, SearchTable** t, int64_t* n) {
+    internal::taint_check();
+    *t = table(search);
+    if (*t == nullptr) return internal::raise("no such search");
+    return PL_get_int64(number, n) || internal::raise("a search level's worlds and entries are numbered");
+}
+
 /// golem_native_search_keep(+Search, +Expanded, +Action): the world Action
 /// leads to from expanded world Expanded is an entry of the next level.
 foreign_t pl_search_keep(term_t search, term_t expanded, term_t action) {
-    internal::taint_check();
-    SearchTable* t = table(search);
+    SearchTable* t = nullptr;
     int64_t x = 0;
-    if (t == nullptr || !PL_get_int64(expanded, &x)) return internal::raise("no such search or expanded world");
-    return t->add_entry(x, action);
+    return search_and_number(search, expanded, &t, &x) && t->add_entry(x, action);
 }
 
 /// golem_native_search_level(+Search, -Count): the next level becomes the
@@ -719,21 +727,19 @@ foreign_t pl_search_level(term_t search, term_t count) {
 /// -ActionNumber, -Action): entry I (from 0) of the current level.
 foreign_t pl_search_entry(term_t search, term_t index, term_t expanded, term_t parent_node, term_t action_number,
                           term_t action) {
-    internal::taint_check();
-    SearchTable* t = table(search);
+    SearchTable* t = nullptr;
     int64_t i = 0;
-    if (t == nullptr || !PL_get_int64(index, &i) || i < 0) return internal::raise("no such search or entry");
-    return t->entry(static_cast<std::size_t>(i), expanded, parent_node, action_number, action);
+    if (!search_and_number(search, index, &t, &i)) return FALSE;
+    return (i >= 0 || internal::raise("no such entry of the level")) &&
+           t->entry(static_cast<std::size_t>(i), expanded, parent_node, action_number, action);
 }
 
 /// golem_native_search_plan(+Search, +Expanded, -Actions): the actions
 /// from the root to expanded world Expanded, first first.
 foreign_t pl_search_plan(term_t search, term_t expanded, term_t actions) {
-    internal::taint_check();
-    SearchTable* t = table(search);
+    SearchTable* t = nullptr;
     int64_t x = 0;
-    if (t == nullptr || !PL_get_int64(expanded, &x)) return internal::raise("no such search or expanded world");
-    return t->plan(x, actions);
+    return search_and_number(search, expanded, &t, &x) && t->plan(x, actions);
 }
 
 /// golem_native_search_tick(+Search, -Count): counts one thing examined
