@@ -115,11 +115,13 @@ levels(Level, Bound, S1, Prog, Limits, Search, Ctx, Result) :-
         )
     ).
 
-next_level(continue, Level, Bound, S1, Prog, Limits, Search, Ctx, Result) :-
-    !,
-    Level1 is Level + 1,
-    levels(Level1, Bound, S1, Prog, Limits, Search, Ctx, Result).
-next_level(Found, _, _, _, _, _, _, _, Found).
+%   After a level that found nothing (continue), the next one.
+next_level(Found, Level, Bound, S1, Prog, Limits, Search, Ctx, Result) :-
+    (   Found == continue
+    ->  Level1 is Level + 1,
+        levels(Level1, Bound, S1, Prog, Limits, Search, Ctx, Result)
+    ;   Result = Found
+    ).
 
 %   Whether the worlds a level tests make the next level (next_level) or
 %   the search ends with this one (last_level): then they are not kept.
