@@ -120,8 +120,7 @@ void load_semantics(const fs::path& dir) {
     const long errors_before = printed_errors();
     detail::Frame frame;
     detail::Args a(1);
-    const fs::path embedding = dir / "golem" / "embedding.pl";
-    detail::put_atom(a[0], embedding.string());
+    detail::put_atom(a[0], (dir / "golem" / "embedding.pl").string());
     static predicate_t use_module = detail::predicate("user", "use_module", 1);
     detail::call_det(use_module, a.base(), "loading golem's Prolog sources");
     if (printed_errors() != errors_before)
