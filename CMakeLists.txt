@@ -57,6 +57,15 @@ elseif(NOT GOLEM_SANITIZE STREQUAL "")
 endif()
 
 # Our own code builds without warnings.
+# Gives every test added so far in the calling directory the timeout
+# GOLEM_TEST_TIMEOUT.
+function(golem_test_timeouts)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  if(tests)
+    set_tests_properties(${tests} PROPERTIES TIMEOUT ${GOLEM_TEST_TIMEOUT})
+  endif()
+endfunction()
+
 function(golem_strict_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
   if(GOLEM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -73,6 +82,14 @@ add_subdirectory(cpp)
 
 if(GOLEM_BUILD_TESTS)
   enable_testing()
+  # A test that hangs fails, naming itself, instead of holding a CI run
+  # until the run's own limit.  The longest tests take about 20 s, and
+  # about a minute under ThreadSanitizer.
+  if(GOLEM_SANITIZE)
+    set(GOLEM_TEST_TIMEOUT 600)
+  else()
+    set(GOLEM_TEST_TIMEOUT 300)
+  endif()
   add_subdirectory(tests)
 endif()
 if(GOLEM_FUZZ)

@@ -63,7 +63,7 @@ else()
 endif()
 golem_strict_warnings(golem_tests)
 add_dependencies(golem_tests golem-cli)
-catch_discover_tests(golem_tests)
+catch_discover_tests(golem_tests PROPERTIES TIMEOUT ${GOLEM_TEST_TIMEOUT})
 
 # The installed CLI, moved away from the build tree, still finds its
 # Prolog sources.
@@ -111,3 +111,4 @@ add_test(NAME report_in_a_browser
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py $<TARGET_FILE:golem-cli>
                  ${CMAKE_CURRENT_BINARY_DIR}/report.png)
 set_tests_properties(report_in_a_browser PROPERTIES SKIP_RETURN_CODE 77)
+golem_test_timeouts()

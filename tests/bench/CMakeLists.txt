@@ -10,3 +10,4 @@ add_dependencies(golem-bench golem-cli)
 golem_strict_warnings(golem-bench)
 # A run with tiny sizes keeps it working; its numbers mean nothing.
 add_test(NAME bench_runs COMMAND golem-bench --smoke)
+golem_test_timeouts()
