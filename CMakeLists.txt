@@ -85,11 +85,7 @@ if(GOLEM_BUILD_TESTS)
   # A test that hangs fails, naming itself, instead of holding a CI run
   # until the run's own limit.  The longest tests take about 20 s, and
   # about a minute under ThreadSanitizer.
-  if(GOLEM_SANITIZE)
-    set(GOLEM_TEST_TIMEOUT 600)
-  else()
-    set(GOLEM_TEST_TIMEOUT 300)
-  endif()
+  set(GOLEM_TEST_TIMEOUT 300)
   add_subdirectory(tests)
 endif()
 if(GOLEM_FUZZ)

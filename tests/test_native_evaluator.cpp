@@ -57,6 +57,32 @@ TEST_CASE("native and regression agree on 1000 random histories of the coffee do
     check_agreement(golem::Domain::load(golem_test::source_path("examples/04_your_domain/coffee.pl")), 1, 1000, 25);
 }
 
+namespace {
+
+// A situation asked a ground atom before its fluents' atoms are known, its
+// parent's being known, answers by running the axioms for that atom alone
+// (as a recovery search's tested worlds are asked): the same answers.
+void check_atoms_first(const golem::Domain& domain, int count, int max_length) {
+    const auto before = golem::native_store_statistics();
+    std::string report;
+    const bool agree = golem_test::evaluators_agree(domain, 1, count, max_length, report, "atoms_first");
+    const std::size_t probed = golem::native_store_statistics().probed_atoms - before.probed_atoms;
+    INFO(report << "; " << probed << " atoms answered by their axioms alone");
+    CHECK(agree);
+    CHECK(probed >= static_cast<std::size_t>(count));  // the path under test ran
+}
+
+}  // namespace
+
+TEST_CASE("a ground atom answered by its axioms alone is what regression answers, on four domains",
+          "[native][differential][probes]") {
+    check_atoms_first(golem_test::blocks(), 300, kBlocksLength);
+    check_atoms_first(golem_test::toy(), 300, 25);
+    check_atoms_first(golem::Domain::load(golem_test::source_path("examples/04_your_domain/coffee.pl")), 300, 25);
+    check_atoms_first(golem::Domain::load(golem_test::source_path("tests/domains/book/lamps.pl")), 300, 25);
+    check_atoms_first(golem::Domain::load(golem_test::source_path("tests/domains/book/styles.pl")), 300, 25);
+}
+
 TEST_CASE("the Section 5.2 trace is the same under both evaluators", "[native][paper]") {
     const auto blocks = golem_test::blocks();
     const auto program = golem::Program::parse(blocks, "tower : ?(goal)");

@@ -10,7 +10,7 @@ NativeStoreStatistics native_store_statistics(bool collect_garbage) {
     Runtime::instance();
     if (collect_garbage) detail::Call("golem_garbage_collect_atoms", {}, 0);
     const native::StoreStatistics s = native::statistics();
-    return {s.live_nodes, s.created_nodes, s.live_lists, s.computed_lists};
+    return {s.live_nodes, s.created_nodes, s.live_lists, s.computed_lists, s.probed_atoms};
 }
 
 }  // namespace golem

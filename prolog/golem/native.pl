@@ -9,7 +9,10 @@
     answered from the store.  A fluent query is then a lookup, whatever
     the length of the history.  The atoms are kept in the order the
     axioms give them, so enumeration (and so pi and recovery) chooses as
-    regression does.
+    regression does.  A situation asked a few ground atoms before any of
+    its fluents' atoms are known (as the worlds a recovery search tests
+    are) answers each by running the axioms for that atom alone, as
+    regression would from its parent's atoms (store.cpp, ground_holds).
 
     Every primitive fluent F of a domain gets, when the domain loads, the
     clause F(X1, ..., Xn, '$golem_sit'(N)) :- golem_native_holds(N, F(X1,

@@ -11,9 +11,13 @@
       - every ground atom over the domain's constants (up to a cap);
       - every ground atom of each defined fluent over the constants;
       - poss/2 for every ground action of the domain.
-    Reports the first difference found.
+    Reports the first difference found.  In order atoms_first, the
+    ground atoms come first, in random order, after every fluent of the
+    situation before the last action was computed natively: the native
+    store then answers each by running its axioms for that atom alone
+    (cpp/src/native/store.cpp, ground_holds), not from its fluent's atoms.
 */
-:- module(golem_differential, [differential_check/5]).
+:- module(golem_differential, [differential_check/5, differential_check/6]).
 
 :- use_module(library(random)).
 :- use_module(library(lists)).
@@ -23,36 +27,45 @@
 %
 %   Report is ok(Queries) or mismatch(Seed, History, What).
 differential_check(Domain, First, Count, MaxLength, Report) :-
+    differential_check(Domain, First, Count, MaxLength, lists_first, Report).
+
+%!  differential_check(+Domain, +FirstSeed, +Count, +MaxLength, +Order, -Report) is det.
+%
+%   As differential_check/5; Order is lists_first or atoms_first.
+differential_check(Domain, First, Count, MaxLength, Order, Report) :-
     golem_context:golem_context([domain(Domain), evaluator(regression)], R),
     golem_context:golem_context([domain(Domain), evaluator(native)], N),
     domain_actions(Domain, Actions),
     domain_constants(Domain, Actions, Constants),
     Last is First + Count - 1,
-    check_seeds(First, Last, MaxLength, Domain, Actions, Constants, R, N, 0, Report).
+    check_seeds(First, Last, MaxLength, Order, Domain, Actions, Constants, R, N, 0, Report).
 
-check_seeds(Seed, Last, _, _, _, _, _, _, Queries, ok(Queries)) :-
+check_seeds(Seed, Last, _, _, _, _, _, _, _, Queries, ok(Queries)) :-
     Seed > Last, !.
-check_seeds(Seed, Last, MaxLength, D, Actions, Constants, R, N, Q0, Report) :-
+check_seeds(Seed, Last, MaxLength, Order, D, Actions, Constants, R, N, Q0, Report) :-
     set_random(seed(Seed)),
     random_between(0, MaxLength, Length),
     golem_evaluator:initial_situation(SR0, R),
     golem_evaluator:initial_situation(SN0, N),
-    random_history(Length, D, Actions, R, SR0, SR, N, SN0, SN, [], History),
-    compare_situations(D, Actions, Constants, R, SR, N, SN, Q0, Q1, What),
+    random_history(Length, D, Actions, R, SR0, SR, N, SN0, SN0, SN, SNBefore, [], History),
+    compare_atoms_first(Order, D, Constants, R, SR, N, SN, SNBefore, Q0, Q1, What),
+    compare_situations(D, Actions, Constants, R, SR, N, SN, Q1, Q2, What),
     (   var(What)
     ->  Next is Seed + 1,
-        check_seeds(Next, Last, MaxLength, D, Actions, Constants, R, N, Q1, Report)
+        check_seeds(Next, Last, MaxLength, Order, D, Actions, Constants, R, N, Q2, Report)
     ;   Report = mismatch(Seed, History, What)
     ).
 
 %   A random history: possible actions (in the regression situation, and
 %   checked possible natively too), or now and then a sensed/2 flip.
-random_history(0, _, _, _, SR, SR, _, SN, SN, H0, H) :- !,
+%   SNBefore is the native situation before the last action (SN0's when
+%   there is none).
+random_history(0, _, _, _, SR, SR, _, SN, Before, SN, Before, H0, H) :- !,
     reverse(H0, H).
-random_history(K, D, Actions, R, SR0, SR, N, SN0, SN, H0, H) :-
+random_history(K, D, Actions, R, SR0, SR, N, SN0, Before0, SN, Before, H0, H) :-
     include(possible_in(R, SR0), Actions, Possible),
     (   Possible == []
-    ->  reverse(H0, H), SR = SR0, SN = SN0
+    ->  reverse(H0, H), SR = SR0, SN = SN0, Before = Before0
     ;   (   maybe(0.1), random_flip(D, R, SR0, Flip)
         ->  A = Flip
         ;   random_member(A, Possible)
@@ -60,8 +73,18 @@ random_history(K, D, Actions, R, SR0, SR, N, SN0, SN, H0, H) :-
         golem_evaluator:successor(A, SR0, SR1, R),
         golem_evaluator:successor(A, SN0, SN1, N),
         K1 is K - 1,
-        random_history(K1, D, Actions, R, SR1, SR, N, SN1, SN, [A|H0], H)
+        random_history(K1, D, Actions, R, SR1, SR, N, SN1, SN0, SN, Before, [A|H0], H)
     ).
+
+%   In order atoms_first: every fluent of SNBefore computed, then the
+%   ground atoms of the primitive fluents at SN, shuffled, compared.
+compare_atoms_first(lists_first, _, _, _, _, _, _, _, Q, Q, _).
+compare_atoms_first(atoms_first, D, Constants, R, SR, N, SN, SNBefore, Q0, Q, What) :-
+    findall(P, D:fluent(P), Fluents),
+    forall(member(P, Fluents), findall(P, golem_evaluator:fluent_holds(P, SNBefore, N), _)),
+    findall(A, ( member(P, Fluents), ground_atoms(P, Constants, As), member(A, As) ), Atoms),
+    random_permutation(Atoms, Shuffled),
+    foldl(compare_truth(R, SR, N, SN, What), Shuffled, Q0, Q).
 
 possible_in(Ctx, S, A) :-
     once(golem_evaluator:possible(A, S, Ctx)).

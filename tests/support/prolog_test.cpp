@@ -59,10 +59,12 @@ bool same_term(const golem::Domain& domain, const std::string& actual, const std
         .succeeded();
 }
 
-bool evaluators_agree(const golem::Domain& domain, int first_seed, int count, int max_length, std::string& report) {
+bool evaluators_agree(const golem::Domain& domain, int first_seed, int count, int max_length, std::string& report,
+                      const std::string& order) {
     load_helpers();
     const Call compared("test_differential",
-                        {In::atom(domain.module()), In::integer(first_seed), In::integer(count), In::integer(max_length)},
+                        {In::atom(domain.module()), In::integer(first_seed), In::integer(count), In::integer(max_length),
+                         In::atom(order)},
                         2, Determinism::Det, "golem_testing");
     report = golem::detail::text_of(compared.out(1));
     return golem::detail::atom_of(compared.out(0)) == "true";

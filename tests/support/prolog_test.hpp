@@ -43,7 +43,10 @@ bool same_terms(const golem::Domain& domain, const std::vector<std::string>& act
 /// Compares the native and the regression evaluators on `count` seeded
 /// random histories (tests/support/differential.pl); true when they
 /// agree, with `report` saying what was compared or the first difference.
-bool evaluators_agree(const golem::Domain& domain, int first_seed, int count, int max_length, std::string& report);
+/// `order` atoms_first asks each history's last situation its ground
+/// atoms first (differential.pl says why).
+bool evaluators_agree(const golem::Domain& domain, int first_seed, int count, int max_length, std::string& report,
+                      const std::string& order = "lists_first");
 
 /// The LoadError loading a file of the source tree throws (a test failure
 /// when it throws none).

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -82,9 +83,16 @@ public:
             if (d->fails) return true;
             if (!d->asks) return false;
             const Read& q = d->question;
+            const std::size_t arity = q.bound.size();
+            if (arity > 0 && q.values.size() == arity) {  // a ground atom: no need for all of its fluent's
+                const std::optional<bool> holds = internal::ground_holds(n, q.fluent, q.values.data());
+                if (!holds) return false;
+                d = d->follow(internal::ground_read(q.fluent, arity, q.values.data(), *holds));
+                if (d == nullptr) return false;
+                continue;
+            }
             ListPtr list = internal::list_at(n, q.fluent);
             if (!list) return false;
-            const std::size_t arity = list->arity();
             Value query[internal::kMaxFluentArity];
             bool bound[internal::kMaxFluentArity] = {};
             for (std::size_t a = 0, v = 0; a < arity; ++a)

@@ -35,6 +35,7 @@ struct Store {
     std::atomic<std::size_t> live_nodes{0};
     std::atomic<std::size_t> created_nodes{0};
     std::atomic<std::size_t> computed_lists{0};
+    std::atomic<std::size_t> probed_atoms{0};
 };
 
 Store& store() {
@@ -198,22 +199,27 @@ CheckRecording*& check_recording() {
     return recording;
 }
 
+Read ground_read(std::uint32_t fluent, std::size_t arity, const Value* query, bool holds) {
+    Read r;
+    r.fluent = fluent;
+    r.bound.assign(arity, 1);
+    r.values.assign(query, query + arity);
+    r.count = holds ? 1 : 0;
+    return r;
+}
+
 Read read_of(const AtomList& list, std::uint32_t fluent, std::size_t arity, const Value* query, const bool* bound) {
+    if (arity > 0 && std::all_of(bound, bound + arity, [](bool b) { return b; }))
+        return ground_read(fluent, arity, query, list.contains(query));
     Read r;
     r.fluent = fluent;
     if (arity == 0) {
         r.count = list.count();
         return r;
     }
-    bool all_bound = true;
     for (std::size_t a = 0; a < arity; ++a) {
         r.bound.push_back(bound[a] ? 1 : 0);
         if (bound[a]) r.values.push_back(query[a]);
-        all_bound = all_bound && bound[a];
-    }
-    if (all_bound) {
-        r.count = list.contains(query) ? 1 : 0;
-        return r;
     }
     for (std::size_t i = 0; i < list.count(); ++i) {
         const Value* t = list.tuple(i);
@@ -231,10 +237,10 @@ Read read_of(const AtomList& list, std::uint32_t fluent, std::size_t arity, cons
 /// the check's world; implied when n is a situation the check reached
 /// (its atoms follow from what was read of the world) or when the world's
 /// own atoms are being computed (from its parent); anything else taints.
-void note_read(CheckRecording* r, const Node* n, std::size_t f, std::size_t arity, const Value* query,
-               const bool* bound, const AtomList& list) {
+template <typename Answer>
+void note_read(CheckRecording* r, const Node* n, Answer answer) {
     if (n == r->root) {
-        r->reads.push_back(read_of(list, static_cast<std::uint32_t>(f), arity, query, bound));
+        r->reads.push_back(answer());
     } else if (r->reached.count(n) == 0 &&
                std::find(r->filling.begin(), r->filling.end(), r->root) == r->filling.end()) {
         r->tainted = true;
@@ -434,6 +440,73 @@ ListPtr list_at(Node* n, std::size_t f) {
     return lazy_list_at(n, f);
 }
 
+/// A node whose atoms are not known yet is asked its ground atoms one by
+/// one, each answered by running the fluent's axioms for that atom alone,
+/// up to this many times; then its fluents' atoms are computed.  A world
+/// the search only tests is asked a few atoms (the first tests and
+/// preconditions of the rest of the program), and answering those is
+/// cheaper than computing every atom of their fluents, a cost that grows
+/// with the number of objects.
+constexpr std::uint32_t kMaxProbes = 8;
+
+/// Runs fluent f's axioms at n for the one ground atom `query` (a nested
+/// Prolog query, as compute_list's); an exception is left pending.
+std::optional<bool> probe(Node* n, std::size_t f, const Value* query) {
+    CheckRecording* recording = check_recording();
+    if (recording != nullptr) recording->filling.push_back(n);
+    struct Filled {
+        CheckRecording* recording;
+        ~Filled() {
+            if (recording != nullptr) recording->filling.pop_back();
+        }
+    } filled{recording};
+    DomainStore* d = n->domain;
+    const std::size_t arity = PL_functor_arity(d->fluents[f]);
+    store().probed_atoms.fetch_add(1, std::memory_order_relaxed);
+    fid_t fid = PL_open_foreign_frame();
+    term_t args = PL_new_term_refs(arity + 1);
+    bool ok = true;
+    for (std::size_t a = 0; a < arity && ok; ++a)
+        ok = query[a].kind == Value::Kind::Atom
+                 ? PL_put_atom(args + a, static_cast<atom_t>(query[a].word))
+                 : PL_put_int64(args + a, static_cast<int64_t>(query[a].word));
+    std::optional<bool> holds;
+    if (ok && put_axiom_situation(args + arity, n)) {
+        qid_t q = PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, d->axioms[f], args);
+        if (q != 0) {
+            const bool found = PL_next_solution(q);
+            if (found || PL_exception(q) == 0) holds = found;
+            PL_cut_query(q);
+        }
+    }
+    PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
+    return holds;
+}
+
+/// Whether n may be asked ground atom `query` by its axioms: its parent's
+/// atoms are all known (so the axioms' questions are lookups, with no
+/// recursion up a history), the atom's arguments are atoms or numbers,
+/// and n has not been probed kMaxProbes times yet.  While a check is
+/// recorded, only its world is: a situation the check reached asks the
+/// world other questions when probed than when its atoms are computed,
+/// and a check must ask the same questions whatever the store knows.
+bool may_probe(Node* n, std::size_t arity, const Value* query) {
+    if (n->parent == nullptr || !complete(n->parent)) return false;
+    if (const CheckRecording* r = check_recording(); r != nullptr && n != r->root) return false;
+    for (std::size_t a = 0; a < arity; ++a)
+        if (query[a].kind == Value::Kind::Compound) return false;
+    return n->probes.fetch_add(1, std::memory_order_relaxed) < kMaxProbes;
+}
+
+std::optional<bool> ground_holds(Node* n, std::size_t f, const Value* query) {
+    if (ListPtr known = std::atomic_load(&n->lists[f])) return known->contains(query);
+    const std::size_t arity = PL_functor_arity(n->domain->fluents[f]);
+    if (may_probe(n, arity, query)) return probe(n, f, query);
+    ListPtr list = list_at(n, f);
+    if (!list) return std::nullopt;
+    return list->contains(query);
+}
+
 // ---------------------------------------------------------------------------
 // Foreign predicates
 
@@ -473,6 +546,7 @@ foreign_t pl_root(term_t module, term_t root) {
                     continue;
                 fresh->index.emplace(PL_new_functor(n, static_cast<size_t>(a)), fresh->fluents.size());
                 fresh->fluents.push_back(PL_new_functor(n, static_cast<size_t>(a)));
+                fresh->axioms.push_back(PL_pred(PL_new_functor(n, static_cast<size_t>(a) + 1), PL_new_module(m)));
             }
         }
         PL_close_foreign_frame(fid);
@@ -531,12 +605,14 @@ foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
     if (found == n->domain->index.end())
         return raise(std::string("not a primitive fluent: ") + PL_atom_chars(PL_functor_name(functor)));
     const std::size_t arity = PL_functor_arity(functor);
-    ListPtr list = list_at(n, found->second);
-    if (!list) return FALSE;  // exception pending, or the axioms failed
+    const auto fluent = static_cast<std::uint32_t>(found->second);
     CheckRecording* recording = start == 0 ? check_recording() : nullptr;
 
     if (arity == 0) {
-        if (recording != nullptr) note_read(recording, n, found->second, 0, nullptr, nullptr, *list);
+        ListPtr list = list_at(n, fluent);
+        if (!list) return FALSE;  // exception pending, or the axioms failed
+        if (recording != nullptr)
+            note_read(recording, n, [&] { return read_of(*list, fluent, 0, nullptr, nullptr); });
         if (start >= list->count()) return FALSE;
         if (start + 1 == list->count()) return TRUE;
         PL_retry(static_cast<intptr_t>(start + 1));
@@ -553,8 +629,15 @@ foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
         bound[a] = to_value(arg, &query[a]);
         all_bound = all_bound && bound[a];
     }
-    if (recording != nullptr) note_read(recording, n, found->second, arity, query, bound, *list);
-    if (all_bound) return start == 0 && list->contains(query);
+    if (all_bound) {
+        const std::optional<bool> holds = ground_holds(n, fluent, query);
+        if (!holds) return FALSE;  // exception pending
+        if (recording != nullptr) note_read(recording, n, [&] { return ground_read(fluent, arity, query, *holds); });
+        return *holds;
+    }
+    ListPtr list = list_at(n, fluent);
+    if (!list) return FALSE;  // exception pending, or the axioms failed
+    if (recording != nullptr) note_read(recording, n, [&] { return read_of(*list, fluent, arity, query, bound); });
 
     const std::size_t count = list->count();
     for (std::size_t i = start; i < count; ++i) {
@@ -660,6 +743,7 @@ StoreStatistics statistics() {
     s.live_nodes = store().live_nodes.load();
     s.created_nodes = store().created_nodes.load();
     s.computed_lists = store().computed_lists.load();
+    s.probed_atoms = store().probed_atoms.load();
     std::lock_guard<std::mutex> lock(store().mutex);
     for (const auto& entry : store().lists)
         if (!entry.second.expired()) ++s.live_lists;

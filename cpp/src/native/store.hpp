@@ -2,8 +2,9 @@
 // (do(Action, Parent)); the true atoms of each primitive fluent at a node
 // are computed once, on first use, by running the domain's own
 // successor-state axioms for do(Action, Parent) against the parent's
-// atoms held here, and kept in the order those axioms produce them.
-// Equal atom lists are shared.  Prolog sees a node as the term
+// atoms held here, and kept in the order those axioms produce them (a
+// few ground atoms asked first are answered by the axioms for each atom
+// alone: ground_holds in store.cpp).  Equal atom lists are shared.  Prolog sees a node as the term
 // '$golem_sit'(Blob); the foreign predicates below are its interface
 // (module golem_native, used by prolog/golem/native.pl).
 #pragma once
@@ -40,6 +41,7 @@ struct StoreStatistics {
     std::size_t created_nodes = 0;    ///< nodes ever made
     std::size_t live_lists = 0;       ///< distinct atom lists alive (shared)
     std::size_t computed_lists = 0;   ///< lists computed by running axioms
+    std::size_t probed_atoms = 0;     ///< ground atoms answered by running their axioms alone
 };
 StoreStatistics statistics();
 

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -103,11 +104,13 @@ struct Node {
     std::size_t depth = 0;
     std::atomic<long> refs{0};       // the blob, children, and the root's domain
     std::unique_ptr<ListPtr[]> lists;  // per fluent, computed on first use
+    std::atomic<std::uint32_t> probes{0};  // ground atoms answered by their axioms alone (ground_holds)
 };
 
 struct DomainStore {
     atom_t module = 0;
     std::vector<functor_t> fluents;  // F/N without the situation
+    std::vector<predicate_t> axioms;  // F/N+1, the fluent with its situation, in the domain's module
     std::unordered_map<functor_t, std::size_t> index;
     Node* root = nullptr;
 };
@@ -137,6 +140,9 @@ struct Read {
 /// The question `pattern` (arity arguments, bound[a] when bound) asks of
 /// fluent `fluent` with atoms `list`, answered.
 Read read_of(const AtomList& list, std::uint32_t fluent, std::size_t arity, const Value* query, const bool* bound);
+/// The question whether the ground atom `query` of fluent `fluent`
+/// holds, answered.
+Read ground_read(std::uint32_t fluent, std::size_t arity, const Value* query, bool holds);
 
 /// While a check runs (a deterministic Prolog run from one situation,
 /// such as "does the rest of the program terminate from here?"), what it
@@ -169,6 +175,9 @@ bool unify_node(term_t t, Node* n);
 /// Fluent f's atoms at n, computed if need be (null: failure or a
 /// pending Prolog exception).
 ListPtr list_at(Node* n, std::size_t f);
+/// Whether the ground atom `query` (arity arguments) of fluent f holds at
+/// n, computing what is needed (empty: a pending Prolog exception).
+std::optional<bool> ground_holds(Node* n, std::size_t f, const Value* query);
 /// Adds a reference to n / drops one.
 void retain(Node* n);
 void release(Node* n);
