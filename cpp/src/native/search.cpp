@@ -195,6 +195,7 @@ public:
     /// classes, if there is one.
     bool use_cached_actions(atom_t domain) {
         actions_ = action_tables().find(domain, classes_);
+        undominated_.clear();
         return actions_ != nullptr;
     }
 
@@ -223,6 +224,7 @@ public:
         }
         action_tables().add(domain, classes_, table);
         actions_ = std::move(table);
+        undominated_.clear();
         return true;
     }
 
@@ -231,6 +233,23 @@ public:
     bool candidates(Node* n, term_t out) {
         std::vector<std::vector<atom_t>> found;
         if (!groups(n, &found)) return false;
+        const std::vector<std::uint32_t>& ranks = undominated(found);
+        term_t list = PL_new_term_ref();
+        term_t action = PL_new_term_ref();
+        PL_put_nil(list);
+        const auto& actions = actions_->actions;
+        for (auto r = ranks.rbegin(); r != ranks.rend(); ++r)
+            if (!PL_recorded(actions[*r].record, action) || !PL_cons_list(list, action, list)) return false;
+        return PL_unify(out, list);
+    }
+
+    /// The ranks of the actions no earlier action dominates when the
+    /// world's members fall in groups `found`, ascending.  Which actions
+    /// those are depends on the groups alone, and the worlds of a search
+    /// share a few groupings: each is worked out once.
+    const std::vector<std::uint32_t>& undominated(const std::vector<std::vector<atom_t>>& found) {
+        const auto known = undominated_.find(found);
+        if (known != undominated_.end()) return known->second;
         // member code -> the codes of its group
         std::unordered_map<std::uint64_t, const std::vector<std::uint64_t>*> group_of;
         std::vector<std::vector<std::uint64_t>> codes(found.size());
@@ -241,15 +260,12 @@ public:
             }
             for (std::uint64_t c : codes[g]) group_of.emplace(c, &codes[g]);
         }
-        term_t list = PL_new_term_ref();
-        term_t action = PL_new_term_ref();
-        PL_put_nil(list);
+        std::vector<std::uint32_t> ranks;
         const auto& actions = actions_->actions;
-        for (std::size_t i = actions.size(); i-- > 0;) {
-            if (!group_of.empty() && dominated(actions[i], i, group_of)) continue;
-            if (!PL_recorded(actions[i].record, action) || !PL_cons_list(list, action, list)) return false;
-        }
-        return PL_unify(out, list);
+        for (std::size_t i = 0; i < actions.size(); ++i)
+            if (group_of.empty() || !dominated(actions[i], i, group_of)) ranks.push_back(static_cast<std::uint32_t>(i));
+        if (undominated_.size() >= kMaxGroupings) undominated_.clear();
+        return undominated_.emplace(found, std::move(ranks)).first->second;
     }
 
     /// The class members that are interchangeable in n's world itself:
@@ -526,6 +542,9 @@ private:
     std::unordered_set<std::string> keyed_;  // key, '\0', world number
     std::size_t ticks_ = 0;
     std::shared_ptr<const ActionTable> actions_;
+    /// undominated() by grouping, for actions_; at most kMaxGroupings kept.
+    static constexpr std::size_t kMaxGroupings = 4096;
+    std::map<std::vector<std::vector<atom_t>>, std::vector<std::uint32_t>> undominated_;
     SearchProgress::Search kind_;
     std::chrono::steady_clock::time_point began_;
     std::chrono::steady_clock::time_point reported_;
