@@ -419,14 +419,24 @@ private:
 
     /// Whether swapping members a and b of class c maps the (sorted,
     /// unique) facts onto themselves.
+    /// The swap is its own inverse and leaves the facts naming neither
+    /// member as they are, so it maps the facts onto themselves when it
+    /// maps each fact naming a or b to one of the facts.
     static bool swap_invariant(const std::vector<Fact>& facts, std::uint32_t c, std::uint32_t a, std::uint32_t b) {
         const std::uint64_t x = (std::uint64_t{c} << 32) | a, y = (std::uint64_t{c} << 32) | b;
-        std::vector<Fact> swapped = facts;
-        for (Fact& f : swapped)
-            for (Code& code : f.args)
-                if (code.kind == Code::Member) code.payload = code.payload == x ? y : code.payload == y ? x : code.payload;
-        std::sort(swapped.begin(), swapped.end());
-        return swapped == facts;
+        const auto named = [x, y](const Code& code) {
+            return code.kind == Code::Member && (code.payload == x || code.payload == y);
+        };
+        Fact swapped;
+        for (const Fact& f : facts) {
+            if (std::none_of(f.args.begin(), f.args.end(), named)) continue;
+            swapped.fluent = f.fluent;
+            swapped.args = f.args;
+            for (Code& code : swapped.args)
+                if (named(code)) code.payload = code.payload == x ? y : x;
+            if (!std::binary_search(facts.begin(), facts.end(), swapped)) return false;
+        }
+        return true;
     }
 
     /// Each member's signature: the facts it is in, itself and other
