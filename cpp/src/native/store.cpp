@@ -328,17 +328,28 @@ bool put_axiom_situation(term_t t, Node* n) {
            PL_cons_functor(t, PL_new_functor(PL_new_atom("do"), 2), action, wrapped);
 }
 
+/// While n's atoms are being computed, from its parent's: the check being
+/// recorded, if any, is told (what it reads of the parent then follows
+/// from what it reads of n).
+class Filling {
+public:
+    explicit Filling(const Node* n) : recording_(check_recording()) {
+        if (recording_ != nullptr) recording_->filling.push_back(n);
+    }
+    ~Filling() {
+        if (recording_ != nullptr) recording_->filling.pop_back();
+    }
+    Filling(const Filling&) = delete;
+    Filling& operator=(const Filling&) = delete;
+
+private:
+    CheckRecording* recording_;
+};
+
 /// Runs the axioms of fluent f at n (nested Prolog query); exceptions
 /// are left pending for the caller.  Null on failure.
 ListPtr compute_list(Node* n, std::size_t f) {
-    CheckRecording* recording = check_recording();
-    if (recording != nullptr) recording->filling.push_back(n);
-    struct Filled {
-        CheckRecording* recording;
-        ~Filled() {
-            if (recording != nullptr) recording->filling.pop_back();
-        }
-    } filled{recording};
+    const Filling filling(n);
     DomainStore* d = n->domain;
     const functor_t functor = d->fluents[f];
     const std::size_t arity = PL_functor_arity(functor);
@@ -452,14 +463,7 @@ constexpr std::uint32_t kMaxProbes = 8;
 /// Runs fluent f's axioms at n for the one ground atom `query` (a nested
 /// Prolog query, as compute_list's); an exception is left pending.
 std::optional<bool> probe(Node* n, std::size_t f, const Value* query) {
-    CheckRecording* recording = check_recording();
-    if (recording != nullptr) recording->filling.push_back(n);
-    struct Filled {
-        CheckRecording* recording;
-        ~Filled() {
-            if (recording != nullptr) recording->filling.pop_back();
-        }
-    } filled{recording};
+    const Filling filling(n);
     DomainStore* d = n->domain;
     const std::size_t arity = PL_functor_arity(d->fluents[f]);
     store().probed_atoms.fetch_add(1, std::memory_order_relaxed);
