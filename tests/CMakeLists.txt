@@ -56,10 +56,13 @@ target_compile_definitions(golem_tests PRIVATE
 # The long runs (test_long_runs.cpp): 50,000 steps, and 20,000 under the
 # sanitizers, which run them 5 to 10 times slower (still past the 18,000
 # actions at which printing a situation used to crash).
+# The replay test (test_replay.cpp) records and replays 20 seeded runs,
+# and 5 under the sanitizers, where each CLI run starts in a second or so:
+# what they check there is memory and threads, not more seeds.
 if(GOLEM_SANITIZE)
-  target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=20000)
+  target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=20000 GOLEM_TEST_REPLAY_SEEDS=5)
 else()
-  target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=50000)
+  target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=50000 GOLEM_TEST_REPLAY_SEEDS=20)
 endif()
 golem_strict_warnings(golem_tests)
 add_dependencies(golem_tests golem-cli)

@@ -74,7 +74,7 @@ void check_atoms_first(const golem::Domain& domain, int count, int max_length) {
 
 }  // namespace
 
-TEST_CASE("a ground atom answered by its axioms alone is what regression answers, on four domains",
+TEST_CASE("a ground atom answered by its axioms alone is what regression answers, on five domains",
           "[native][differential][probes]") {
     check_atoms_first(golem_test::blocks(), 300, kBlocksLength);
     check_atoms_first(golem_test::toy(), 300, 25);

@@ -17,7 +17,7 @@ std::string work_file(const std::string& name) { return std::string(GOLEM_TEST_W
 }  // namespace
 
 TEST_CASE("seeded adversary runs replay identically", "[replay]") {
-    for (int seed = 1; seed <= 20; ++seed) {
+    for (int seed = 1; seed <= GOLEM_TEST_REPLAY_SEEDS; ++seed) {
         INFO("seed " << seed);
         const std::string trace = work_file("replay-" + std::to_string(seed) + ".jsonl");
         const auto recorded = golem_test::run_command(std::string(GOLEM_CLI) + " run " + kBlocks + " --adversary " +
