@@ -418,10 +418,9 @@ private:
     }
 
     /// Whether swapping members a and b of class c maps the (sorted,
-    /// unique) facts onto themselves.
-    /// The swap is its own inverse and leaves the facts naming neither
-    /// member as they are, so it maps the facts onto themselves when it
-    /// maps each fact naming a or b to one of the facts.
+    /// unique) facts onto themselves.  The swap is its own inverse and
+    /// leaves the facts naming neither member as they are, so it does
+    /// when it maps each fact naming a or b to one of the facts.
     static bool swap_invariant(const std::vector<Fact>& facts, std::uint32_t c, std::uint32_t a, std::uint32_t b) {
         const std::uint64_t x = (std::uint64_t{c} << 32) | a, y = (std::uint64_t{c} << 32) | b;
         const auto named = [x, y](const Code& code) {
