@@ -56,7 +56,6 @@ elseif(NOT GOLEM_SANITIZE STREQUAL "")
   message(FATAL_ERROR "GOLEM_SANITIZE must be empty, address or thread, not '${GOLEM_SANITIZE}'")
 endif()
 
-# Our own code builds without warnings.
 # Gives every test added so far in the calling directory the timeout
 # GOLEM_TEST_TIMEOUT.
 function(golem_test_timeouts)
@@ -66,6 +65,7 @@ function(golem_test_timeouts)
   endif()
 endfunction()
 
+# Our own code builds without warnings.
 function(golem_strict_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
   if(GOLEM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -17,21 +17,16 @@
     store then answers each by running its axioms for that atom alone
     (cpp/src/native/store.cpp, ground_holds), not from its fluent's atoms.
 */
-:- module(golem_differential, [differential_check/5, differential_check/6]).
+:- module(golem_differential, [differential_check/6]).
 
 :- use_module(library(random)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 
-%!  differential_check(+Domain, +FirstSeed, +Count, +MaxLength, -Report) is det.
-%
-%   Report is ok(Queries) or mismatch(Seed, History, What).
-differential_check(Domain, First, Count, MaxLength, Report) :-
-    differential_check(Domain, First, Count, MaxLength, lists_first, Report).
-
 %!  differential_check(+Domain, +FirstSeed, +Count, +MaxLength, +Order, -Report) is det.
 %
-%   As differential_check/5; Order is lists_first or atoms_first.
+%   Order is lists_first or atoms_first; Report is ok(Queries) or
+%   mismatch(Seed, History, What).
 differential_check(Domain, First, Count, MaxLength, Order, Report) :-
     golem_context:golem_context([domain(Domain), evaluator(regression)], R),
     golem_context:golem_context([domain(Domain), evaluator(native)], N),

@@ -4,7 +4,7 @@
     final/3, holds/3, offline/4, ...) and may mention the variable Ctx,
     which is bound to a context for the domain under test.
 */
-:- module(golem_testing, [test_solutions/5, test_variant/3, test_differential/6, test_differential/7, test_stack_limit/2]).
+:- module(golem_testing, [test_solutions/5, test_variant/3, test_differential/7, test_stack_limit/2]).
 
 :- use_module(differential).
 :- use_module(check_memo_differential).
@@ -41,16 +41,11 @@ test_variant(Domain, ActualText, ExpectedText) :-
     term_string(Expected, ExpectedText, [module(Domain)]),
     Actual =@= Expected.
 
-%!  test_differential(+Domain, +FirstSeed, +Count, +MaxLength, -Ok, -Report) is det.
-%
-%   Runs golem_differential:differential_check/5; Ok is true or false and
-%   Report says what was compared, or the first difference.
-test_differential(Domain, First, Count, MaxLength, Ok, Report) :-
-    test_differential(Domain, First, Count, MaxLength, lists_first, Ok, Report).
-
 %!  test_differential(+Domain, +FirstSeed, +Count, +MaxLength, +Order, -Ok, -Report) is det.
 %
-%   As test_differential/6, in Order (differential_check/6).
+%   Runs golem_differential:differential_check/6 in Order (lists_first
+%   or atoms_first); Ok is true or false and Report says what was
+%   compared, or the first difference.
 test_differential(Domain, First, Count, MaxLength, Order, Ok, Report) :-
     differential_check(Domain, First, Count, MaxLength, Order, Result),
     (   Result = ok(Queries)
