@@ -65,6 +65,15 @@ else()
   target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=50000 GOLEM_TEST_REPLAY_SEEDS=20)
 endif()
 golem_strict_warnings(golem_tests)
+# The test files took two thirds of a build (117 s of 177 here): Catch2's
+# single header and golem's API are now parsed once, not per file, and the
+# tests' own code is not optimized (the library they drive is); 59 s.
+# main.cpp compiles Catch2's implementation, which the precompiled header
+# would hide.
+target_precompile_headers(golem_tests PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> "support/prolog_test.hpp" <golem/golem.hpp>
+  <sstream> <fstream> <string> <memory> <vector> <map>)
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+target_compile_options(golem_tests PRIVATE -O0)
 add_dependencies(golem_tests golem-cli)
 catch_discover_tests(golem_tests PROPERTIES TIMEOUT ${GOLEM_TEST_TIMEOUT})
 
