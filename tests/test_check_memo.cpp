@@ -16,8 +16,8 @@
 namespace {
 
 struct MemoReport {
-    std::string text;  ///< ok(Worlds, Answered, Failed) or mismatch(...)
-    long worlds = 0, answered = 0, failed = 0;
+    std::string text;  ///< ok(Worlds, Answered, Failed, Unmade) or mismatch(...)
+    long worlds = 0, answered = 0, failed = 0, unmade = 0;
 };
 
 MemoReport compare(const golem::Domain& domain, const std::string& program, int first, int count, int max_length) {
@@ -28,7 +28,7 @@ MemoReport compare(const golem::Domain& domain, const std::string& program, int 
     REQUIRE(found.size() == 1);
     MemoReport r;
     r.text = found[0];
-    std::sscanf(r.text.c_str(), "ok(%ld,%ld,%ld)", &r.worlds, &r.answered, &r.failed);
+    std::sscanf(r.text.c_str(), "ok(%ld,%ld,%ld,%ld)", &r.worlds, &r.answered, &r.failed, &r.unmade);
     return r;
 }
 
@@ -43,12 +43,14 @@ TEST_CASE("a remembered failed check answers as running it does, on random world
     CHECK(r.worlds == 400);
     CHECK(r.failed > 100);
     CHECK(r.answered > 50);
+    CHECK(r.unmade > 50);
     // the rest of the paper's program after its second step, from worlds
     // the first two moves may not have reached
     const auto rest = compare(golem_test::blocks(), "move(m2, e1) : pi(b2, ?(o(b2)) : move(b2, m2)) : ?(goal)", 1, 400, 6);
     INFO(rest.text);
     CHECK(rest.worlds == 400);
     CHECK(rest.answered > 50);
+    CHECK(rest.unmade > 50);
 }
 
 TEST_CASE("a remembered failed check answers as running it does on domains of other styles",
@@ -58,18 +60,21 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     INFO(letters.text);
     CHECK(letters.worlds == 200);
     CHECK(letters.answered > 20);
+    CHECK(letters.unmade > 20);
 
     const auto coffee = load("examples/04_your_domain/coffee.pl");
     const auto served = compare(coffee, coffee.default_program()->to_string(), 1, 200, 5);
     INFO(served.text);
     CHECK(served.worlds == 200);
     CHECK(served.answered > 20);
+    CHECK(served.unmade > 20);
 
     const auto toy = golem_test::toy();
     const auto down = compare(toy, "put_two(x1, x2) : put(x3) : ?(all_down)", 1, 200, 4);
     INFO(down.text);
     CHECK(down.worlds == 200);
     CHECK(down.answered > 20);
+    CHECK(down.unmade > 20);
 
     // Knowledge in Action style, not/1 in the axioms: terminates where
     // exactly one lamp is on
@@ -79,6 +84,7 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(lit.worlds == 200);
     CHECK(lit.failed > 20);
     CHECK(lit.answered > 20);
+    CHECK(lit.unmade > 20);
 
     // A domain whose axioms take situations apart reads the history: its
     // checks are never remembered (and recovery takes the listing's search)
@@ -88,4 +94,5 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(styled.worlds == 200);
     CHECK(styled.failed > 20);
     CHECK(styled.answered == 0);
+    CHECK(styled.unmade == 0);
 }

@@ -9,8 +9,7 @@ namespace golem {
 NativeStoreStatistics native_store_statistics(bool collect_garbage) {
     Runtime::instance();
     if (collect_garbage) detail::Call("golem_garbage_collect_atoms", {}, 0);
-    const native::StoreStatistics s = native::statistics();
-    return {s.live_nodes, s.created_nodes, s.live_lists, s.computed_lists, s.probed_atoms};
+    return native::statistics();
 }
 
 }  // namespace golem

@@ -7,14 +7,16 @@
     situations it reaches from the world follows from those).  A world
     that answers the same questions, in the order they come, as the world
     of a failed check did, fails the check too, and is told so by store
-    lookups alone (cpp/src/native/check_memo.cpp).  A check that reads
+    lookups alone (cpp/src/native/check_memo.cpp), even before the
+    situation is made.  A check that reads
     more than its world (a history, a search of its own) or raises an
     exception is not remembered.  Only the native store's situations can
     be watched: elsewhere every check runs.
 */
 :- module(golem_check_memo,
           [ with_check_memo/2,        % -Memo, :Goal
-            remembered_check/3        % +Memo, +S, :Check
+            remembered_check/3,       % +Memo, +S, :Check
+            remembered_failure_after/3 % +Memo, +S, +A
           ]).
 
 :- meta_predicate
@@ -45,3 +47,13 @@ remembered_check(Memo, S, Check) :-
         Outcome == holds
     ;   call(Check)
     ).
+
+%!  remembered_failure_after(+Memo, +S, +A) is semidet.
+%
+%   The world of do(A, S) answers as a remembered failure's did, told by
+%   asking S's atoms, without making do(A, S) (where that cannot be told
+%   so, this fails, and remembered_check/3 on the made situation tells).
+%   A search's worlds are mostly failed this way: making a situation
+%   costs more than the few questions the memo asks.
+remembered_failure_after(Memo, '$golem_sit'(Node), A) :-
+    golem_native:golem_native_memo_fails_after(Memo, Node, A).

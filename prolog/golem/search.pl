@@ -167,10 +167,13 @@ try_actions([], _, _, _, _, _, _, _, _, continue).
 try_actions([A|As], Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found) :-
     Search = search(Table, _, Memo),
     (   possible_action(Known, A, S, Ctx)
-    ->  successor(A, S, S2, Ctx),
-        (   over_budget(Limits, Search, Over)
+    ->  (   over_budget(Limits, Search, Over)
         ->  Found = Over
-        ;   remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
+        ;   remembered_failure_after(Memo, S, A)
+        ->  kept(Keep, Table, Expanded, A),
+            try_actions(As, Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+        ;   successor(A, S, S2, Ctx),
+            remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
         ->  expanded_plan(Table, Expanded, Before),
             append(Before, [A], Plan),
             Found = plan(Plan, true)

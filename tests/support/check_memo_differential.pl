@@ -5,9 +5,14 @@
     the world each one ends in whether the program terminates off-line
     from there, once by running the check and once through one memo of
     failed checks shared by all the worlds (as a recovery search shares
-    one), in either order.  Reports the first world where the two
-    answers differ, or how many worlds the memo answered without running
-    the check.
+    one), in either order; and, once the world before the last action
+    has all its atoms computed, through the memo asked before the last
+    situation is made (remembered_failure_after/3), which may only say
+    that a check fails where running it fails and the memo asked of the
+    made situation says so too.  Reports the first world
+    where the answers differ, or how many worlds the memo answered
+    without running the check, and how many before the situation was
+    made.
 */
 :- module(golem_check_memo_differential, [memo_differential/6]).
 
@@ -17,40 +22,56 @@
 
 %!  memo_differential(+Domain, +ProgText, +FirstSeed, +Count, +MaxLength, -Report) is det.
 %
-%   Report is ok(Worlds, Answered, Failed): Worlds checked, Answered by
-%   the memo alone, Failed checks among them; or mismatch(Seed, History,
-%   Run, Remembered).
+%   Report is ok(Worlds, Answered, Failed, Unmade): Worlds checked,
+%   Answered by the memo alone, Failed checks among them, Unmade of them
+%   answered before their situation was made; or mismatch(Seed, History,
+%   Run, Remembered) (Remembered is unmade_fails when the memo asked
+%   before the situation was made said it fails).
 memo_differential(Domain, ProgText, First, Count, MaxLength, Report) :-
     golem_context:golem_context([domain(Domain), evaluator(native)], Ctx),
     golem_programs:read_program_text(ProgText, Domain, robot, Prog),
     findall(A, ( Domain:primitive_action(A), ground(A) ), Actions),
     Last is First + Count - 1,
     golem_check_memo:with_check_memo(Memo,
-        golem_check_memo_differential:seeds(First, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(0, 0, 0), Report)).
+        golem_check_memo_differential:seeds(First, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(0, 0, 0, 0), Report)).
 
-seeds(Seed, Last, _, _, _, _, _, counts(W, A, F), ok(W, A, F)) :-
+seeds(Seed, Last, _, _, _, _, _, counts(W, A, F, U), ok(W, A, F, U)) :-
     Seed > Last, !.
-seeds(Seed, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(W0, A0, F0), Report) :-
+seeds(Seed, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(W0, A0, F0, U0), Report) :-
     set_random(seed(Seed)),
     random_between(0, MaxLength, Length),
     golem_evaluator:initial_situation(S0, Ctx),
-    history(Length, Actions, Ctx, S0, S, [], History),
+    history(Length, Actions, Ctx, S0, S, S0, Before, [], History),
     S = '$golem_sit'(Node),
     (   golem_native:golem_native_memo_fails(Memo, Node) -> Answered = 1 ; Answered = 0 ),
+    unmade(History, Memo, Before, Ctx, Unmade),
     (   Seed mod 2 =:= 0
     ->  run(Prog, S, Ctx, Run),
         remembered(Memo, Prog, S, Ctx, Remembered)
     ;   remembered(Memo, Prog, S, Ctx, Remembered),
         run(Prog, S, Ctx, Run)
     ),
-    (   Run == Remembered
+    (   Run == Remembered,
+        ( Unmade =:= 0 ; Run == false, Answered =:= 1 )
     ->  W is W0 + 1,
         A is A0 + Answered,
         ( Run == false -> F is F0 + 1 ; F = F0 ),
+        U is U0 + Unmade,
         Next is Seed + 1,
-        seeds(Next, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(W, A, F), Report)
+        seeds(Next, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(W, A, F, U), Report)
+    ;   Run == Remembered
+    ->  Report = mismatch(Seed, History, Run, unmade_fails)
     ;   Report = mismatch(Seed, History, Run, Remembered)
     ).
+
+%   Unmade is 1 when the memo, asked of the last action after every atom
+%   of the world before it was computed, says the check fails.
+unmade([], _, _, _, 0).
+unmade([A|As], Memo, Before, Ctx, Unmade) :-
+    last([A|As], Last),
+    golem_context:ctx_domain(Ctx, D),
+    forall(D:fluent(P), findall(P, golem_evaluator:fluent_holds(P, Before, Ctx), _)),
+    (   golem_check_memo:remembered_failure_after(Memo, Before, Last) -> Unmade = 1 ; Unmade = 0 ).
 
 run(Prog, S, Ctx, Outcome) :-
     (   golem_lookahead:terminates(Prog, S, Ctx) -> Outcome = true ; Outcome = false ).
@@ -61,16 +82,17 @@ remembered(Memo, Prog, S, Ctx, Outcome) :-
     ;   Outcome = false
     ).
 
-history(0, _, _, S, S, H0, H) :- !,
+%   Before is the situation before S's last action (S0 for none).
+history(0, _, _, S, S, Before, Before, H0, H) :- !,
     reverse(H0, H).
-history(K, Actions, Ctx, S0, S, H0, H) :-
+history(K, Actions, Ctx, S0, S, Before0, Before, H0, H) :-
     include(possible_in(Ctx, S0), Actions, Possible),
     (   Possible == []
-    ->  reverse(H0, H), S = S0
+    ->  reverse(H0, H), S = S0, Before = Before0
     ;   random_member(A, Possible),
         golem_evaluator:successor(A, S0, S1, Ctx),
         K1 is K - 1,
-        history(K1, Actions, Ctx, S1, S, [A|H0], H)
+        history(K1, Actions, Ctx, S1, S, S0, Before, [A|H0], H)
     ).
 
 possible_in(Ctx, S, A) :-

@@ -74,9 +74,11 @@ public:
         for (atom_t a : registered_) PL_unregister_atom(a);
     }
 
-    /// Whether n's world answers as the world of a failed check did.
-    /// False with an exception pending when computing its atoms raised one.
-    bool fails(Node* n) const {
+    /// Whether the world answers as the world of a failed check did; World
+    /// answers ground questions (ground) and gives a fluent's atoms (list).
+    /// False with an exception pending when answering raised one.
+    template <typename World>
+    bool fails(World& world) const {
         if (inconsistent_) return false;
         const Decision* d = &root_;
         for (;;) {
@@ -85,13 +87,13 @@ public:
             const Read& q = d->question;
             const std::size_t arity = q.bound.size();
             if (arity > 0 && q.values.size() == arity) {  // a ground atom: no need for all of its fluent's
-                const std::optional<bool> holds = internal::ground_holds(n, q.fluent, q.values.data());
+                const std::optional<bool> holds = world.ground(q.fluent, q.values.data());
                 if (!holds) return false;
                 d = d->follow(internal::ground_read(q.fluent, arity, q.values.data(), *holds));
                 if (d == nullptr) return false;
                 continue;
             }
-            ListPtr list = internal::list_at(n, q.fluent);
+            ListPtr list = world.list(q.fluent);
             if (!list) return false;
             Value query[internal::kMaxFluentArity];
             bool bound[internal::kMaxFluentArity] = {};
@@ -164,6 +166,43 @@ private:
     bool inconsistent_ = false;
 };
 
+/// A made situation, asked as the store answers.
+struct MadeWorld {
+    Node* node;
+    std::optional<bool> ground(std::uint32_t f, const Value* query) const {
+        return internal::ground_holds(node, f, query);
+    }
+    ListPtr list(std::uint32_t f) const { return internal::list_at(node, f); }
+};
+
+/// do(action, parent), not made: asked its ground atoms by their axioms
+/// alone, as the made situation would be at first (ground_holds_after),
+/// and otherwise its fluents' atoms computed as the made one's would be;
+/// what it cannot answer so (its parent's atoms not all known), it does
+/// not.
+struct UnmadeWorld {
+    Node* parent;
+    term_t action;
+    std::uint32_t probes = 0;
+    std::unordered_map<std::uint32_t, ListPtr> lists;
+    std::optional<bool> ground(std::uint32_t f, const Value* query) {
+        if (const auto known = lists.find(f); known != lists.end()) return known->second->contains(query);
+        if (const std::optional<bool> holds = internal::ground_holds_after(parent, action, f, query, &probes))
+            return holds;
+        if (PL_exception(0) != 0) return std::nullopt;
+        // past the probes a made situation answers by its fluent's atoms
+        ListPtr atoms = list(f);
+        if (!atoms) return std::nullopt;
+        return atoms->contains(query);
+    }
+    ListPtr list(std::uint32_t f) {
+        if (const auto known = lists.find(f); known != lists.end()) return known->second;
+        ListPtr computed = internal::list_after(parent, action, f);
+        if (computed) lists.emplace(f, computed);
+        return computed;
+    }
+};
+
 struct Memos {
     std::mutex mutex;
     std::unordered_map<std::int64_t, std::unique_ptr<CheckMemo>> open;
@@ -229,7 +268,23 @@ foreign_t pl_memo_fails(term_t handle, term_t node) {
     Node* n = nullptr;
     if (m == nullptr) return internal::raise("no such memo of checks");
     if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
-    return m->fails(n);
+    MadeWorld world{n};
+    return m->fails(world);
+}
+
+/// golem_native_memo_fails_after(+Memo, +Node, +Action): semidet; the
+/// world of do(Action, Node), a situation not made, answers as the world
+/// of a check remembered failed did, told by its parent's atoms (false
+/// also when that cannot be told without making it).
+foreign_t pl_memo_fails_after(term_t handle, term_t node, term_t action) {
+    const CheckMemo* m = memo(handle);
+    Node* n = nullptr;
+    if (m == nullptr) return internal::raise("no such memo of checks");
+    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
+    UnmadeWorld world{n, action, 0, {}};
+    if (!m->fails(world)) return FALSE;
+    internal::note_unmade_failure();
+    return TRUE;
 }
 
 /// golem_native_memo_record(+Memo, +Node): what the check about to run
@@ -281,6 +336,8 @@ void register_predicates_of_check_memo() {
                                   reinterpret_cast<pl_function_t>(pl_memo_end), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_memo_fails", 2,
                                   reinterpret_cast<pl_function_t>(pl_memo_fails), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_memo_fails_after", 3,
+                                  reinterpret_cast<pl_function_t>(pl_memo_fails_after), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_memo_record", 2,
                                   reinterpret_cast<pl_function_t>(pl_memo_record), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_memo_recorded", 2,

@@ -36,6 +36,7 @@ struct Store {
     std::atomic<std::size_t> created_nodes{0};
     std::atomic<std::size_t> computed_lists{0};
     std::atomic<std::size_t> probed_atoms{0};
+    std::atomic<std::size_t> unmade_failures{0};
 };
 
 Store& store() {
@@ -317,6 +318,15 @@ ListPtr intern(std::unique_ptr<AtomList> fresh) {
     return shared;
 }
 
+functor_t situation_functor() {
+    static const functor_t f = PL_new_functor(PL_new_atom("$golem_sit"), 1);
+    return f;
+}
+functor_t do_functor() {
+    static const functor_t f = PL_new_functor(PL_new_atom("do"), 2);
+    return f;
+}
+
 /// The situation term the axioms are run on: s0, or do(A, Parent).
 bool put_axiom_situation(term_t t, Node* n) {
     if (n->parent == nullptr) return PL_put_atom_chars(t, "s0");
@@ -324,8 +334,7 @@ bool put_axiom_situation(term_t t, Node* n) {
     term_t parent = PL_new_term_ref();
     term_t wrapped = PL_new_term_ref();
     return PL_recorded(n->action, action) && unify_node(parent, n->parent) &&
-           PL_cons_functor(wrapped, PL_new_functor(PL_new_atom("$golem_sit"), 1), parent) &&
-           PL_cons_functor(t, PL_new_functor(PL_new_atom("do"), 2), action, wrapped);
+           PL_cons_functor(wrapped, situation_functor(), parent) && PL_cons_functor(t, do_functor(), action, wrapped);
 }
 
 /// While n's atoms are being computed, from its parent's: the check being
@@ -346,18 +355,17 @@ private:
     CheckRecording* recording_;
 };
 
-/// Runs the axioms of fluent f at n (nested Prolog query); exceptions
-/// are left pending for the caller.  Null on failure.
-ListPtr compute_list(Node* n, std::size_t f) {
-    const Filling filling(n);
-    DomainStore* d = n->domain;
+/// Runs the axioms of fluent f of domain d at the situation term
+/// `situation` (s0 or do(A, '$golem_sit'(Parent))), a nested Prolog
+/// query; exceptions are left pending for the caller.  Null on failure.
+ListPtr compute_list_for(DomainStore* d, std::size_t f, term_t situation) {
     const functor_t functor = d->fluents[f];
     const std::size_t arity = PL_functor_arity(functor);
     fid_t fid = PL_open_foreign_frame();
     term_t args = PL_new_term_refs(4);
     ListPtr result;
     static predicate_t solutions = PL_predicate("fluent_solutions", 4, "golem_native");
-    if (PL_put_atom(args, d->module) && PL_put_functor(args + 1, functor) && put_axiom_situation(args + 2, n)) {
+    if (PL_put_atom(args, d->module) && PL_put_functor(args + 1, functor) && PL_put_term(args + 2, situation)) {
         qid_t q = PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, solutions, args);
         const int ok = q != 0 && PL_next_solution(q);
         if (q != 0) PL_cut_query(q);
@@ -413,6 +421,17 @@ ListPtr compute_list(Node* n, std::size_t f) {
     return result;
 }
 
+/// Runs the axioms of fluent f at n.
+ListPtr compute_list(Node* n, std::size_t f) {
+    const Filling filling(n);
+    fid_t fid = PL_open_foreign_frame();
+    term_t situation = PL_new_term_ref();
+    ListPtr result;
+    if (put_axiom_situation(situation, n)) result = compute_list_for(n->domain, f, situation);
+    PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
+    return result;
+}
+
 /// Fluent f's atoms at n, computing them (and, recursively, what the
 /// axioms ask of the parent) if need be.
 ListPtr lazy_list_at(Node* n, std::size_t f) {
@@ -460,31 +479,44 @@ ListPtr list_at(Node* n, std::size_t f) {
 /// with the number of objects.
 constexpr std::uint32_t kMaxProbes = 8;
 
-/// Runs fluent f's axioms at n for the one ground atom `query` (a nested
-/// Prolog query, as compute_list's); an exception is left pending.
-std::optional<bool> probe(Node* n, std::size_t f, const Value* query) {
-    const Filling filling(n);
-    DomainStore* d = n->domain;
+/// Runs fluent f's axioms of domain d for the one ground atom `query` at
+/// the situation term `situation` (a nested Prolog query, as
+/// compute_list's); an exception is left pending.
+std::optional<bool> run_axioms_for(DomainStore* d, std::size_t f, const Value* query, term_t situation) {
     const std::size_t arity = PL_functor_arity(d->fluents[f]);
     store().probed_atoms.fetch_add(1, std::memory_order_relaxed);
-    fid_t fid = PL_open_foreign_frame();
     term_t args = PL_new_term_refs(arity + 1);
-    bool ok = true;
+    bool ok = PL_put_term(args + arity, situation);
     for (std::size_t a = 0; a < arity && ok; ++a)
         ok = query[a].kind == Value::Kind::Atom
                  ? PL_put_atom(args + a, static_cast<atom_t>(query[a].word))
                  : PL_put_int64(args + a, static_cast<int64_t>(query[a].word));
     std::optional<bool> holds;
-    if (ok && put_axiom_situation(args + arity, n)) {
-        qid_t q = PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, d->axioms[f], args);
-        if (q != 0) {
-            const bool found = PL_next_solution(q);
-            if (found || PL_exception(q) == 0) holds = found;
-            PL_cut_query(q);
-        }
+    if (!ok) return holds;
+    qid_t q = PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, d->axioms[f], args);
+    if (q != 0) {
+        const bool found = PL_next_solution(q);
+        if (found || PL_exception(q) == 0) holds = found;
+        PL_cut_query(q);
     }
+    return holds;
+}
+
+/// Runs fluent f's axioms at n for the one ground atom `query`.
+std::optional<bool> probe(Node* n, std::size_t f, const Value* query) {
+    const Filling filling(n);
+    fid_t fid = PL_open_foreign_frame();
+    term_t situation = PL_new_term_ref();
+    std::optional<bool> holds;
+    if (put_axiom_situation(situation, n)) holds = run_axioms_for(n->domain, f, query, situation);
     PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
     return holds;
+}
+
+bool probe_able(std::size_t arity, const Value* query) {
+    for (std::size_t a = 0; a < arity; ++a)
+        if (query[a].kind == Value::Kind::Compound) return false;
+    return true;
 }
 
 /// Whether n may be asked ground atom `query` by its axioms: its parent's
@@ -497,8 +529,7 @@ std::optional<bool> probe(Node* n, std::size_t f, const Value* query) {
 bool may_probe(Node* n, std::size_t arity, const Value* query) {
     if (n->parent == nullptr || !complete(n->parent)) return false;
     if (const CheckRecording* r = check_recording(); r != nullptr && n != r->root) return false;
-    for (std::size_t a = 0; a < arity; ++a)
-        if (query[a].kind == Value::Kind::Compound) return false;
+    if (!probe_able(arity, query)) return false;
     return n->probes.fetch_add(1, std::memory_order_relaxed) < kMaxProbes;
 }
 
@@ -509,6 +540,40 @@ std::optional<bool> ground_holds(Node* n, std::size_t f, const Value* query) {
     ListPtr list = list_at(n, f);
     if (!list) return std::nullopt;
     return list->contains(query);
+}
+
+/// do(action, '$golem_sit'(parent)), for a situation not made.
+bool put_unmade_situation(term_t t, Node* parent, term_t action) {
+    term_t node = PL_new_term_ref();
+    term_t wrapped = PL_new_term_ref();
+    return unify_node(node, parent) && PL_cons_functor(wrapped, situation_functor(), node) &&
+           PL_cons_functor(t, do_functor(), action, wrapped);
+}
+
+void note_unmade_failure() { store().unmade_failures.fetch_add(1, std::memory_order_relaxed); }
+
+std::optional<bool> ground_holds_after(Node* parent, term_t action, std::size_t f, const Value* query,
+                                      std::uint32_t* probes) {
+    const std::size_t arity = PL_functor_arity(parent->domain->fluents[f]);
+    if (check_recording() != nullptr || !complete(parent) || !probe_able(arity, query) || *probes >= kMaxProbes)
+        return std::nullopt;
+    ++*probes;
+    fid_t fid = PL_open_foreign_frame();
+    term_t situation = PL_new_term_ref();
+    std::optional<bool> holds;
+    if (put_unmade_situation(situation, parent, action)) holds = run_axioms_for(parent->domain, f, query, situation);
+    PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
+    return holds;
+}
+
+ListPtr list_after(Node* parent, term_t action, std::size_t f) {
+    if (check_recording() != nullptr || !complete(parent)) return nullptr;
+    fid_t fid = PL_open_foreign_frame();
+    term_t situation = PL_new_term_ref();
+    ListPtr result;
+    if (put_unmade_situation(situation, parent, action)) result = compute_list_for(parent->domain, f, situation);
+    PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
+    return result;
 }
 
 // ---------------------------------------------------------------------------
@@ -741,13 +806,14 @@ void register_predicates() {
     register_predicates_of_check_memo();
 }
 
-StoreStatistics statistics() {
+NativeStoreStatistics statistics() {
     reclaim();
-    StoreStatistics s;
+    NativeStoreStatistics s;
     s.live_nodes = store().live_nodes.load();
     s.created_nodes = store().created_nodes.load();
     s.computed_lists = store().computed_lists.load();
     s.probed_atoms = store().probed_atoms.load();
+    s.unmade_failures = store().unmade_failures.load();
     std::lock_guard<std::mutex> lock(store().mutex);
     for (const auto& entry : store().lists)
         if (!entry.second.expired()) ++s.live_lists;

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <functional>
 
+#include "golem/diagnostics.hpp"
 #include "golem/observer.hpp"
 
 namespace golem::native {
@@ -35,14 +36,7 @@ private:
 /// sources are loaded.
 void register_predicates();
 
-/// Counts for tests and benchmarks.
-struct StoreStatistics {
-    std::size_t live_nodes = 0;       ///< nodes not yet reclaimed
-    std::size_t created_nodes = 0;    ///< nodes ever made
-    std::size_t live_lists = 0;       ///< distinct atom lists alive (shared)
-    std::size_t computed_lists = 0;   ///< lists computed by running axioms
-    std::size_t probed_atoms = 0;     ///< ground atoms answered by running their axioms alone
-};
-StoreStatistics statistics();
+/// The store's counts (golem/diagnostics.hpp says what each is).
+NativeStoreStatistics statistics();
 
 }  // namespace golem::native

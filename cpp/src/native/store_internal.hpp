@@ -178,6 +178,22 @@ ListPtr list_at(Node* n, std::size_t f);
 /// Whether the ground atom `query` (arity arguments) of fluent f holds at
 /// n, computing what is needed (empty: a pending Prolog exception).
 std::optional<bool> ground_holds(Node* n, std::size_t f, const Value* query);
+/// Whether the ground atom `query` of fluent f holds at do(action,
+/// parent), a situation not made: answered by the fluent's axioms for
+/// that atom alone, as ground_holds would answer it for the made
+/// situation, within the same number of such answers (*probes counts
+/// them).  Empty when it cannot be answered so (the parent's atoms not
+/// all known, a compound argument, a check being recorded, the count
+/// reached) or with a pending Prolog exception.
+std::optional<bool> ground_holds_after(Node* parent, term_t action, std::size_t f, const Value* query,
+                                      std::uint32_t* probes);
+/// Fluent f's atoms at do(action, parent), a situation not made (null
+/// when the parent's atoms are not all known, a check is being recorded,
+/// or with a pending Prolog exception).
+ListPtr list_after(Node* parent, term_t action, std::size_t f);
+/// Counts a world the memo of failed checks failed without its situation
+/// being made (NativeStoreStatistics::unmade_failures).
+void note_unmade_failure();
 /// Adds a reference to n / drops one.
 void retain(Node* n);
 void release(Node* n);
