@@ -163,9 +163,10 @@ public:
     /// noted.  Each distinct world is kept once, however many keys it is
     /// met with: a keyed entry holds the key and the world's number.
     bool visit(Node* n, const std::string& key, bool* is_new) {
-        std::vector<Fact> facts;
-        if (!world(n, &facts)) return false;
-        canonicalize(&facts);
+        const Seen* seen = seen_world(n);
+        if (seen == nullptr) return false;
+        std::vector<Fact> facts = seen->facts;
+        canonicalize(seen->signatures, &facts);
         const std::uint32_t id = world_number(facts);
         if (key.empty()) {
             *is_new = !met_unkeyed_[id];
@@ -274,9 +275,10 @@ public:
     /// be replaced by the same action naming an earlier member of its
     /// group: it leads to the same world up to that swap.
     bool groups(Node* n, std::vector<std::vector<atom_t>>* out) {
-        std::vector<Fact> facts;
-        if (!world(n, &facts)) return false;
-        std::map<std::uint64_t, std::vector<Fact>> signatures = member_signatures(facts);
+        const Seen* seen = seen_world(n);
+        if (seen == nullptr) return false;
+        const std::vector<Fact>& facts = seen->facts;
+        const std::map<std::uint64_t, std::vector<Fact>>& signatures = seen->signatures;
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
             // members with equal signatures, in class order
             std::vector<std::vector<std::uint32_t>> by_signature;
@@ -494,10 +496,30 @@ private:
         return true;
     }
 
+    /// A world's facts and its members' signatures (member_signatures).
+    struct Seen {
+        std::uint64_t node = 0;  // the node's id
+        std::vector<Fact> facts;
+        std::map<std::uint64_t, std::vector<Fact>> signatures;
+    };
+
+    /// n's facts and signatures.  A search asks for the same world's
+    /// twice in a row (visit/3 to tell whether it is new, then
+    /// candidates/2 to expand it): the last one is kept.  Null with an
+    /// exception pending when the world cannot be computed.
+    const Seen* seen_world(Node* n) {
+        if (seen_.node == n->id && n->id != 0) return &seen_;
+        seen_.node = 0;
+        seen_.facts.clear();
+        if (!world(n, &seen_.facts)) return nullptr;
+        seen_.signatures = member_signatures(seen_.facts);
+        seen_.node = n->id;
+        return &seen_;
+    }
+
     /// Renames class members by their signatures in this world.
-    void canonicalize(std::vector<Fact>* facts) {
+    void canonicalize(const std::map<std::uint64_t, std::vector<Fact>>& signatures, std::vector<Fact>* facts) {
         if (classes_.empty()) return;
-        const std::map<std::uint64_t, std::vector<Fact>> signatures = member_signatures(*facts);
         // new index of each member within its class
         std::unordered_map<std::uint64_t, std::uint64_t> renamed;
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
@@ -521,6 +543,7 @@ private:
         std::sort(facts->begin(), facts->end());
     }
 
+    Seen seen_;
     std::vector<std::vector<atom_t>> classes_;
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::unordered_map<std::string, std::uint64_t> compounds_;
