@@ -16,8 +16,8 @@
 namespace {
 
 struct MemoReport {
-    std::string text;  ///< ok(Worlds, Answered, Failed, Unmade) or mismatch(...)
-    long worlds = 0, answered = 0, failed = 0, unmade = 0;
+    std::string text;  ///< ok(Worlds, Answered, Failed, Unmade, Possible) or a mismatch
+    long worlds = 0, answered = 0, failed = 0, unmade = 0, possible = 0;
 };
 
 MemoReport compare(const golem::Domain& domain, const std::string& program, int first, int count, int max_length) {
@@ -28,7 +28,8 @@ MemoReport compare(const golem::Domain& domain, const std::string& program, int 
     REQUIRE(found.size() == 1);
     MemoReport r;
     r.text = found[0];
-    std::sscanf(r.text.c_str(), "ok(%ld,%ld,%ld,%ld)", &r.worlds, &r.answered, &r.failed, &r.unmade);
+    std::sscanf(r.text.c_str(), "ok(%ld,%ld,%ld,%ld,%ld)", &r.worlds, &r.answered, &r.failed, &r.unmade,
+                &r.possible);
     return r;
 }
 
@@ -44,6 +45,7 @@ TEST_CASE("a remembered failed check answers as running it does, on random world
     CHECK(r.failed > 100);
     CHECK(r.answered > 50);
     CHECK(r.unmade > 50);
+    CHECK(r.possible > 100);
     // the rest of the paper's program after its second step, from worlds
     // the first two moves may not have reached
     const auto rest = compare(golem_test::blocks(), "move(m2, e1) : pi(b2, ?(o(b2)) : move(b2, m2)) : ?(goal)", 1, 400, 6);
@@ -51,6 +53,7 @@ TEST_CASE("a remembered failed check answers as running it does, on random world
     CHECK(rest.worlds == 400);
     CHECK(rest.answered > 50);
     CHECK(rest.unmade > 50);
+    CHECK(rest.possible > 100);
 }
 
 TEST_CASE("a remembered failed check answers as running it does on domains of other styles",
@@ -61,6 +64,7 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(letters.worlds == 200);
     CHECK(letters.answered > 20);
     CHECK(letters.unmade > 20);
+    CHECK(letters.possible > 100);
 
     const auto coffee = load("examples/04_your_domain/coffee.pl");
     const auto served = compare(coffee, coffee.default_program()->to_string(), 1, 200, 5);
@@ -68,6 +72,7 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(served.worlds == 200);
     CHECK(served.answered > 20);
     CHECK(served.unmade > 20);
+    CHECK(served.possible > 100);
 
     const auto toy = golem_test::toy();
     const auto down = compare(toy, "put_two(x1, x2) : put(x3) : ?(all_down)", 1, 200, 4);
@@ -75,6 +80,7 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(down.worlds == 200);
     CHECK(down.answered > 20);
     CHECK(down.unmade > 20);
+    CHECK(down.possible > 100);
 
     // Knowledge in Action style, not/1 in the axioms: terminates where
     // exactly one lamp is on
@@ -85,6 +91,7 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(lit.failed > 20);
     CHECK(lit.answered > 20);
     CHECK(lit.unmade > 20);
+    CHECK(lit.possible > 100);
 
     // A domain whose axioms take situations apart reads the history: its
     // checks are never remembered (and recovery takes the listing's search)
@@ -95,4 +102,5 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(styled.failed > 20);
     CHECK(styled.answered == 0);
     CHECK(styled.unmade == 0);
+    CHECK(styled.possible == 0);
 }

@@ -10,27 +10,36 @@
 
 TEST_CASE("situations only a search reached are reclaimed", "[native][memory]") {
     const auto blocks = golem_test::blocks();
-    const auto before = golem::native_store_statistics(true);
-    std::size_t history = 0;
-    {
-        golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"));
-        monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
-        REQUIRE(monitor.run().status == golem::Status::Completed);
-        history = monitor.situation().actions().size();
-        const auto during = golem::native_store_statistics(true);
-        const std::size_t made = during.created_nodes - before.created_nodes;
-        INFO("made " << made << ", alive " << during.live_nodes - before.live_nodes);
-        // the lookahead and recovery searched many situations ...
-        CHECK(made > 20 * history);
-        // ... and only the history (and a few the last steps refer to) is alive
-        CHECK(during.live_nodes - before.live_nodes <= 4 * history);
+    // The listing's recovery makes a situation for every sequence it
+    // tries; fast recovery makes few (it fails most worlds before making
+    // their situations) but keeps the worlds it expanded until it ends.
+    for (const golem::Recovery recovery : {golem::Recovery::Reference, golem::Recovery::Fast}) {
+        DYNAMIC_SECTION("recovery " << golem::to_string(recovery)) {
+            const auto before = golem::native_store_statistics(true);
+            std::size_t history = 0;
+            {
+                golem::MonitorOptions options;
+                options.recovery = recovery;
+                golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
+                monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
+                REQUIRE(monitor.run().status == golem::Status::Completed);
+                history = monitor.situation().actions().size();
+                const auto during = golem::native_store_statistics(true);
+                const std::size_t made = during.created_nodes - before.created_nodes;
+                INFO("made " << made << ", alive " << during.live_nodes - before.live_nodes);
+                // the lookahead and recovery searched situations ...
+                CHECK(made > (recovery == golem::Recovery::Reference ? 20 : 2) * history);
+                // ... and only the history (and a few the last steps refer to) is alive
+                CHECK(during.live_nodes - before.live_nodes <= 4 * history);
+            }
+            // The Prolog engine may still refer to the last few situations it
+            // handled (until later work replaces them), and so to their
+            // histories: no more.
+            const auto after = golem::native_store_statistics(true);
+            INFO("alive after the monitor is gone: " << after.live_nodes << " (before: " << before.live_nodes << ")");
+            CHECK(after.live_nodes <= before.live_nodes + history + 8);
+        }
     }
-    // The Prolog engine may still refer to the last few situations it
-    // handled (until later work replaces them), and so to their histories:
-    // no more.
-    const auto after = golem::native_store_statistics(true);
-    INFO("alive after the monitor is gone: " << after.live_nodes << " (before: " << before.live_nodes << ")");
-    CHECK(after.live_nodes <= before.live_nodes + history + 8);
 }
 
 TEST_CASE("equal fluent atom lists are shared between situations", "[native][memory]") {

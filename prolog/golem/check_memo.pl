@@ -16,12 +16,14 @@
 :- module(golem_check_memo,
           [ with_check_memo/2,        % -Memo, :Goal
             remembered_check/3,       % +Memo, +S, :Check
-            remembered_failure_after/3 % +Memo, +S, +A
+            remembered_failure_after/3, % +Memo, +S, +A
+            remembered_possible/4     % +Memo, +Rank, +S, :Possible
           ]).
 
 :- meta_predicate
     with_check_memo(-, 0),
-    remembered_check(+, +, 0).
+    remembered_check(+, +, 0),
+    remembered_possible(+, +, +, 0).
 
 %!  with_check_memo(-Memo, :Goal) is semidet.
 %
@@ -46,6 +48,22 @@ remembered_check(Memo, S, Check) :-
             golem_native:golem_native_memo_recorded(Memo, Outcome)),
         Outcome == holds
     ;   call(Check)
+    ).
+
+%!  remembered_possible(+Memo, +Rank, +S, :Possible) is semidet.
+%
+%   Possible (whether the search's action of rank Rank is possible in S,
+%   a semidet goal) succeeds; run, and its outcome remembered either way
+%   by what it read of S's world, so that the search table's sweep
+%   (golem_search_table:sweep/9) answers it for worlds that read alike.
+remembered_possible(Memo, Rank, S, Possible) :-
+    (   S = '$golem_sit'(Node)
+    ->  setup_call_cleanup(
+            golem_native:golem_native_memo_record_possible(Memo, Node, Rank),
+            (   once(Possible) -> Outcome = holds ; Outcome = fails ),
+            golem_native:golem_native_memo_recorded(Memo, Outcome)),
+        Outcome == holds
+    ;   once(Possible)
     ).
 
 %!  remembered_failure_after(+Memo, +S, +A) is semidet.

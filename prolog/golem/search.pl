@@ -155,8 +155,45 @@ expand_world(S, Parent, ActionNumber, Prog, Limits, Search, Ctx, Keep, Found) :-
     (   \+ new_world(Table, S)
     ->  Found = continue
     ;   expanded_world(Table, S, Parent, ActionNumber, Expanded),
-        successors(S, Search, Ctx, Known, Actions),
-        try_actions(Actions, Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+        (   Search = search(_, true, _)
+        ->  sweep_actions(0, unknown, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+        ;   successors(S, Search, Ctx, Known, Actions),
+            try_actions(Actions, Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+        )
+    ).
+
+%   try_actions/10 over the candidate actions (Symmetric = true), with
+%   the actions the memo answers for gone through in C++ (the search
+%   table's sweep: those it knows impossible passed, those whose worlds
+%   it fails counted, kept and passed, in the same order): only the
+%   others come back here.  From is the index of the next candidate;
+%   FromPossible is true when it is known possible.
+sweep_actions(From, FromPossible, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found) :-
+    Search = search(Table, _, Memo),
+    Limits = limits(Nodes, Seconds, Start),
+    sweep(Table, Memo, S, Expanded, Keep, limits(Nodes, Seconds, Start), From, FromPossible, Stop),
+    swept(Stop, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found).
+
+swept(done, _, _, _, _, _, _, _, continue).
+swept(nodes, _, _, _, limits(Nodes, _, _), _, _, _, budget(nodes, Nodes)).
+swept(seconds, _, _, _, limits(_, Seconds, _), _, _, _, budget(seconds, Seconds)).
+swept(possible(I, Rank, A), Expanded, S, Prog, Limits, Search, Ctx, Keep, Found) :-
+    Search = search(_, _, Memo),
+    (   remembered_possible(Memo, Rank, S, possible(A, S, Ctx))
+    ->  sweep_actions(I, true, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+    ;   I1 is I + 1,
+        sweep_actions(I1, unknown, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+    ).
+swept(check(I, A), Expanded, S, Prog, Limits, Search, Ctx, Keep, Found) :-
+    Search = search(Table, _, Memo),
+    successor(A, S, S2, Ctx),
+    (   remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
+    ->  expanded_plan(Table, Expanded, Before),
+        append(Before, [A], Plan),
+        Found = plan(Plan, true)
+    ;   kept(Keep, Table, Expanded, A),
+        I1 is I + 1,
+        sweep_actions(I1, unknown, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
     ).
 
 %   Actions are known possible in S, expanded world Expanded (Known =

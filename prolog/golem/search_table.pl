@@ -21,6 +21,7 @@
             within_node_budget/2,     % +Table, +Nodes
             table_actions/3,          % +Table, +Domain, -Symmetric
             candidate_actions/3,      % +Table, +NativeS, -Actions
+            sweep/9,                  % +Table, +Memo, +NativeS, +Expanded, +Keep, +Limits, +From, +FromPossible, -Stop
             expanded_world/5,         % +Table, +NativeS, +Parent, +ActionNumber, -Expanded
             keep_entry/3,             % +Table, +Expanded, +Action
             start_level/2,            % +Table, -Count
@@ -94,6 +95,22 @@ table_actions(Table, Domain, Symmetric) :-
 %   action dominates in the world of NativeS.
 candidate_actions(Table, '$golem_sit'(Node), Actions) :-
     golem_native:golem_native_search_candidates(Table, Node, Actions).
+
+%!  sweep(+Table, +Memo, +NativeS, +Expanded, +Keep, +Limits, +From, +FromPossible, -Stop) is det.
+%
+%   Goes through the candidate actions of NativeS (expanded world
+%   Expanded) from index From as golem_search's try_actions/10 would,
+%   for as long as the memo of checks Memo answers: an action it knows
+%   impossible is passed; a possible one counted against Limits
+%   (limits(Nodes, Seconds, Start)), and when Memo fails the world it
+%   leads to, kept for the next level (Keep = next_level) and passed.
+%   Stop is done, nodes or seconds (a budget reached), possible(I, Rank,
+%   Action) (Memo does not know whether candidate I, of rank Rank, is
+%   possible: go on from I, with FromPossible = true if it is) or
+%   check(I, Action) (candidate I is possible and counted: its world must
+%   be tested).  FromPossible is true or unknown.
+sweep(Table, Memo, '$golem_sit'(Node), Expanded, Keep, Limits, From, FromPossible, Stop) :-
+    golem_native:golem_native_search_sweep(Table, Memo, Node, Expanded, Keep, Limits, From, FromPossible, Stop).
 
 %!  expanded_world(+Table, +NativeS, +Parent, +ActionNumber, -Expanded) is det.
 %

@@ -12,7 +12,10 @@
     made situation says so too.  Reports the first world
     where the answers differ, or how many worlds the memo answered
     without running the check, and how many before the situation was
-    made.
+    made.  And whether some of the domain's ground actions are possible
+    there, once by running the precondition and once as the memo
+    remembers it from other worlds (remembered_possible/4, as the search
+    table's sweep asks it), which must agree where the memo knows.
 */
 :- module(golem_check_memo_differential, [memo_differential/6]).
 
@@ -22,22 +25,24 @@
 
 %!  memo_differential(+Domain, +ProgText, +FirstSeed, +Count, +MaxLength, -Report) is det.
 %
-%   Report is ok(Worlds, Answered, Failed, Unmade): Worlds checked,
-%   Answered by the memo alone, Failed checks among them, Unmade of them
-%   answered before their situation was made; or mismatch(Seed, History,
-%   Run, Remembered) (Remembered is unmade_fails when the memo asked
-%   before the situation was made said it fails).
+%   Report is ok(Worlds, Answered, Failed, Unmade, Possible): Worlds
+%   checked, Answered by the memo alone, Failed checks among them, Unmade
+%   of them answered before their situation was made, Possible
+%   preconditions the memo answered; or mismatch(Seed, History, Run,
+%   Remembered) (Remembered is unmade_fails when the memo asked before
+%   the situation was made said it fails), or possible_mismatch(Seed,
+%   History, Action, Run, Remembered).
 memo_differential(Domain, ProgText, First, Count, MaxLength, Report) :-
     golem_context:golem_context([domain(Domain), evaluator(native)], Ctx),
     golem_programs:read_program_text(ProgText, Domain, robot, Prog),
     findall(A, ( Domain:primitive_action(A), ground(A) ), Actions),
     Last is First + Count - 1,
     golem_check_memo:with_check_memo(Memo,
-        golem_check_memo_differential:seeds(First, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(0, 0, 0, 0), Report)).
+        golem_check_memo_differential:seeds(First, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(0, 0, 0, 0, 0), Report)).
 
-seeds(Seed, Last, _, _, _, _, _, counts(W, A, F, U), ok(W, A, F, U)) :-
+seeds(Seed, Last, _, _, _, _, _, counts(W, A, F, U, P), ok(W, A, F, U, P)) :-
     Seed > Last, !.
-seeds(Seed, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(W0, A0, F0, U0), Report) :-
+seeds(Seed, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(W0, A0, F0, U0, P0), Report) :-
     set_random(seed(Seed)),
     random_between(0, MaxLength, Length),
     golem_evaluator:initial_situation(S0, Ctx),
@@ -53,16 +58,42 @@ seeds(Seed, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(W0, A0, F0, U0), R
     ),
     (   Run == Remembered,
         ( Unmade =:= 0 ; Run == false, Answered =:= 1 )
-    ->  W is W0 + 1,
-        A is A0 + Answered,
-        ( Run == false -> F is F0 + 1 ; F = F0 ),
-        U is U0 + Unmade,
-        Next is Seed + 1,
-        seeds(Next, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(W, A, F, U), Report)
+    ->  preconditions(Actions, Memo, S, Ctx, P0, P, Mismatch),
+        (   nonvar(Mismatch)
+        ->  Mismatch = possible(Action, Ran, Known),
+            Report = possible_mismatch(Seed, History, Action, Ran, Known)
+        ;   W is W0 + 1,
+            A is A0 + Answered,
+            ( Run == false -> F is F0 + 1 ; F = F0 ),
+            U is U0 + Unmade,
+            Next is Seed + 1,
+            seeds(Next, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(W, A, F, U, P), Report)
+        )
     ;   Run == Remembered
     ->  Report = mismatch(Seed, History, Run, unmade_fails)
     ;   Report = mismatch(Seed, History, Run, Remembered)
     ).
+
+%   For five of Actions at random (each keyed by its place in Actions, as
+%   the search keys an action by its rank), whether it is possible in S:
+%   as the memo knows it from earlier worlds, if it does, and by running
+%   the precondition (remembered, for later worlds).  Counts the answers
+%   known; Mismatch is possible(A, Ran, Known) at the first difference.
+preconditions(Actions, Memo, S, Ctx, P0, P, Mismatch) :-
+    length(Actions, N),
+    findall(I, ( between(1, 5, _), random_between(1, N, I) ), Picked),
+    S = '$golem_sit'(Node),
+    foldl(precondition(Actions, Memo, S, Node, Ctx, Mismatch), Picked, P0, P).
+
+precondition(Actions, Memo, S, Node, Ctx, Mismatch, I, P0, P) :-
+    nth1(I, Actions, A),
+    (   once(golem_evaluator:possible(A, S, Ctx)) -> Ran = true ; Ran = false ),
+    (   golem_native:golem_native_memo_possible(Memo, I, Node, Known)
+    ->  P is P0 + 1,
+        ( Known == Ran -> true ; var(Mismatch) -> Mismatch = possible(A, Ran, Known) ; true )
+    ;   P = P0
+    ),
+    (   golem_check_memo:remembered_possible(Memo, I, S, golem_evaluator:possible(A, S, Ctx)) -> true ; true ).
 
 %   Unmade is 1 when the memo, asked of the last action after every atom
 %   of the world before it was computed, says the check fails.

@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "native/check_memo.hpp"
 #include "native/store_internal.hpp"
 
 namespace golem::native {
@@ -44,10 +45,10 @@ std::size_t answer_hash(const Read& r) {
     return h;
 }
 
-/// One node of the decision tree.
+/// One node of a decision tree.
 struct Decision {
-    bool fails = false;  // a leaf: a check that got here failed
-    bool asks = false;   // an inner node: question is what checks ask next here
+    std::optional<bool> outcome;  // a leaf: how the runs that got here ended
+    bool asks = false;            // an inner node: question is what runs ask next here
     Read question;
     struct Edge {
         std::size_t hash;
@@ -62,39 +63,52 @@ struct Decision {
             if (e.hash == h && e.answer.same_answer(answer)) return e.next.get();
         return nullptr;
     }
+    /// follow() for the answer to a ground question (ground_read's),
+    /// without making it.
+    Decision* follow_ground(bool holds) const {
+        const std::size_t count = holds ? 1 : 0;
+        for (const Edge& e : edges)
+            if (e.answer.count == count && e.answer.answer.empty()) return e.next.get();
+        return nullptr;
+    }
 };
 
-/// The failed checks of one search (one remaining program, one context).
-class CheckMemo {
+/// The outcomes of one deterministic Prolog run (a check, a
+/// precondition) from many worlds, by the questions it asked of each and
+/// their answers: each inner node a question, each edge an answer, each
+/// leaf an outcome.
+class DecisionTree {
 public:
-    CheckMemo() = default;
-    CheckMemo(const CheckMemo&) = delete;
-    CheckMemo& operator=(const CheckMemo&) = delete;
-    ~CheckMemo() {
+    DecisionTree() = default;
+    DecisionTree(const DecisionTree&) = delete;
+    DecisionTree& operator=(const DecisionTree&) = delete;
+    DecisionTree(DecisionTree&&) = default;
+    ~DecisionTree() {
         for (atom_t a : registered_) PL_unregister_atom(a);
     }
 
-    /// Whether the world answers as the world of a failed check did; World
-    /// answers ground questions (ground) and gives a fluent's atoms (list).
-    /// False with an exception pending when answering raised one.
+    /// The outcome of a run from the world, when it answers as the world
+    /// of a remembered run did; World answers ground questions (ground)
+    /// and gives a fluent's atoms (list).  Empty when it does not, or with
+    /// an exception pending when answering raised one.
     template <typename World>
-    bool fails(World& world) const {
-        if (inconsistent_) return false;
+    std::optional<bool> outcome(World& world) const {
+        if (inconsistent_) return std::nullopt;
         const Decision* d = &root_;
         for (;;) {
-            if (d->fails) return true;
-            if (!d->asks) return false;
+            if (d->outcome) return d->outcome;
+            if (!d->asks) return std::nullopt;
             const Read& q = d->question;
             const std::size_t arity = q.bound.size();
             if (arity > 0 && q.values.size() == arity) {  // a ground atom: no need for all of its fluent's
                 const std::optional<bool> holds = world.ground(q.fluent, q.values.data());
-                if (!holds) return false;
-                d = d->follow(internal::ground_read(q.fluent, arity, q.values.data(), *holds));
-                if (d == nullptr) return false;
+                if (!holds) return std::nullopt;
+                d = d->follow_ground(*holds);
+                if (d == nullptr) return std::nullopt;
                 continue;
             }
             ListPtr list = world.list(q.fluent);
-            if (!list) return false;
+            if (!list) return std::nullopt;
             Value query[internal::kMaxFluentArity];
             bool bound[internal::kMaxFluentArity] = {};
             for (std::size_t a = 0, v = 0; a < arity; ++a)
@@ -104,16 +118,19 @@ public:
                 }
             const Read answer = internal::read_of(*list, q.fluent, arity, query, bound);
             d = d->follow(answer);
-            if (d == nullptr) return false;
+            if (d == nullptr) return std::nullopt;
         }
     }
 
-    /// Remembers that a check whose world answered `reads` failed.
-    void add(const std::vector<Read>& reads) {
+    /// Remembers that a run whose world answered `reads` ended so.
+    void add(const std::vector<Read>& reads, bool outcome) {
         if (inconsistent_ || kept_ > kMaxKeptValues) return;
         Decision* d = &root_;
         for (const Read& r : reads) {
-            if (d->fails) return;  // known already
+            if (d->outcome) {
+                if (*d->outcome != outcome) inconsistent_ = true;  // not deterministic
+                return;                                            // known already
+            }
             if (!d->asks) {
                 d->asks = true;
                 d->question.fluent = r.fluent;
@@ -133,15 +150,15 @@ public:
             }
             d = next;
         }
-        if (d->asks) {
-            inconsistent_ = true;  // another run on the same answers went on asking
+        if (d->asks || (d->outcome && *d->outcome != outcome)) {
+            inconsistent_ = true;  // another run on the same answers went on asking, or ended otherwise
             return;
         }
-        d->fails = true;
+        d->outcome = outcome;
     }
 
 private:
-    /// A copy of values that keeps their atoms alive as long as the memo.
+    /// A copy of values that keeps their atoms alive as long as the tree.
     std::vector<Value> keep(const std::vector<Value>& values) {
         std::vector<Value> kept;
         kept.reserve(values.size());
@@ -165,6 +182,39 @@ private:
     std::size_t kept_ = 0;
     bool inconsistent_ = false;
 };
+
+}  // namespace
+
+/// The failed checks of one search (one remaining program, one context),
+/// and whether the search's candidate actions are possible, by rank
+/// (golem_search_table), by what they read of the world.
+class CheckMemo {
+public:
+    /// Whether the world answers as the world of a failed check did.
+    template <typename World>
+    bool fails(World& world) const {
+        return checks_.outcome(world) == std::optional<bool>(false);
+    }
+    void add_failure(const std::vector<Read>& reads) { checks_.add(reads, false); }
+
+    /// Whether the action of rank `rank` is possible in the world, when it
+    /// answers as a world where that was found did.
+    template <typename World>
+    std::optional<bool> possible(std::uint32_t rank, World& world) const {
+        const auto tree = possible_.find(rank);
+        if (tree == possible_.end()) return std::nullopt;
+        return tree->second.outcome(world);
+    }
+    void add_possible(std::uint32_t rank, const std::vector<Read>& reads, bool possible) {
+        possible_[rank].add(reads, possible);
+    }
+
+private:
+    DecisionTree checks_;
+    std::unordered_map<std::uint32_t, DecisionTree> possible_;
+};
+
+namespace {
 
 /// A made situation, asked as the store answers.
 struct MadeWorld {
@@ -228,6 +278,7 @@ CheckMemo* memo(term_t handle) {
 struct ThreadRecording {
     CheckRecording recording;
     CheckMemo* memo = nullptr;
+    std::optional<std::uint32_t> rank;  // recording whether the action of this rank is possible
     int nested = 0;
 };
 
@@ -272,6 +323,21 @@ foreign_t pl_memo_fails(term_t handle, term_t node) {
     return m->fails(world);
 }
 
+/// golem_native_memo_possible(+Memo, +Rank, +Node, -Possible): semidet;
+/// Possible (true or false) is whether the action of rank Rank is
+/// possible in Node's world, as the memo knows it (fails when it does
+/// not).  The search table's sweep asks this in C++; this is for tests.
+foreign_t pl_memo_possible(term_t handle, term_t rank, term_t node, term_t possible) {
+    const CheckMemo* m = memo(handle);
+    Node* n = nullptr;
+    int r = 0;
+    if (m == nullptr) return internal::raise("no such memo of checks");
+    if (!PL_get_integer(rank, &r) || r < 0) return internal::raise("not an action's rank");
+    if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
+    const std::optional<bool> known = known_possible(*m, static_cast<std::uint32_t>(r), n);
+    return known && PL_unify_atom_chars(possible, *known ? "true" : "false");
+}
+
 /// golem_native_memo_fails_after(+Memo, +Node, +Action): semidet; the
 /// world of do(Action, Node), a situation not made, answers as the world
 /// of a check remembered failed did, told by its parent's atoms (false
@@ -281,15 +347,12 @@ foreign_t pl_memo_fails_after(term_t handle, term_t node, term_t action) {
     Node* n = nullptr;
     if (m == nullptr) return internal::raise("no such memo of checks");
     if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
-    UnmadeWorld world{n, action, 0, {}};
-    if (!m->fails(world)) return FALSE;
-    internal::note_unmade_failure();
-    return TRUE;
+    return fails_after(*m, n, action);
 }
 
-/// golem_native_memo_record(+Memo, +Node): what the check about to run
-/// from Node reads of its world is recorded, until memo_recorded/2.
-foreign_t pl_memo_record(term_t handle, term_t node) {
+/// Starts recording what the run about to start from node reads of its
+/// world: a check (no rank) or the precondition of the action of rank.
+foreign_t start_recording(term_t handle, term_t node, std::optional<std::uint32_t> rank) {
     CheckMemo* m = memo(handle);
     Node* n = nullptr;
     if (m == nullptr) return internal::raise("no such memo of checks");
@@ -302,14 +365,29 @@ foreign_t pl_memo_record(term_t handle, term_t node) {
     t.recording = CheckRecording{};
     t.recording.root = n;
     t.memo = m;
+    t.rank = rank;
     internal::check_recording() = &t.recording;
     return TRUE;
 }
 
-/// golem_native_memo_recorded(+Memo, ?Outcome): the check recorded since
-/// memo_record/2 ended; when Outcome is fails and it read nothing but its
-/// world, the memo remembers it.  Any other Outcome (unbound after an
-/// exception) forgets it.
+/// golem_native_memo_record(+Memo, +Node): what the check about to run
+/// from Node reads of its world is recorded, until memo_recorded/2.
+foreign_t pl_memo_record(term_t handle, term_t node) { return start_recording(handle, node, std::nullopt); }
+
+/// golem_native_memo_record_possible(+Memo, +Node, +Rank): what the
+/// precondition of the search's action of rank Rank (golem_search_table)
+/// reads of Node's world is recorded, until memo_recorded/2.
+foreign_t pl_memo_record_possible(term_t handle, term_t node, term_t rank) {
+    int r = 0;
+    if (!PL_get_integer(rank, &r) || r < 0) return internal::raise("not an action's rank");
+    return start_recording(handle, node, static_cast<std::uint32_t>(r));
+}
+
+/// golem_native_memo_recorded(+Memo, ?Outcome): the run recorded since
+/// memo_record/2 or memo_record_possible/3 ended.  When it read nothing
+/// but its world, the memo remembers a check whose Outcome is fails, or
+/// a precondition whose Outcome is holds or fails.  Any other Outcome
+/// (unbound after an exception) forgets it.
 foreign_t pl_memo_recorded(term_t handle, term_t outcome) {
     (void)handle;
     ThreadRecording& t = thread_recording();
@@ -320,14 +398,34 @@ foreign_t pl_memo_recorded(term_t handle, term_t outcome) {
     if (internal::check_recording() != &t.recording) return TRUE;
     internal::check_recording() = nullptr;
     char* text = nullptr;
-    if (!t.recording.tainted && PL_get_atom_chars(outcome, &text) && std::string(text) == "fails")
-        t.memo->add(t.recording.reads);
+    if (!t.recording.tainted && PL_get_atom_chars(outcome, &text)) {
+        const std::string ended(text);
+        if (t.rank && (ended == "holds" || ended == "fails"))
+            t.memo->add_possible(*t.rank, t.recording.reads, ended == "holds");
+        else if (!t.rank && ended == "fails")
+            t.memo->add_failure(t.recording.reads);
+    }
     t.recording = CheckRecording{};
     t.memo = nullptr;
+    t.rank.reset();
     return TRUE;
 }
 
 }  // namespace
+
+CheckMemo* find_check_memo(term_t handle) { return memo(handle); }
+
+bool fails_after(const CheckMemo& m, Node* parent, term_t action) {
+    UnmadeWorld world{parent, action, 0, {}};
+    if (!m.fails(world)) return false;
+    internal::note_unmade_failure();
+    return true;
+}
+
+std::optional<bool> known_possible(const CheckMemo& m, std::uint32_t rank, Node* n) {
+    MadeWorld world{n};
+    return m.possible(rank, world);
+}
 
 void register_predicates_of_check_memo() {
     PL_register_foreign_in_module("golem_native", "golem_native_memo_begin", 1,
@@ -340,6 +438,10 @@ void register_predicates_of_check_memo() {
                                   reinterpret_cast<pl_function_t>(pl_memo_fails_after), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_memo_record", 2,
                                   reinterpret_cast<pl_function_t>(pl_memo_record), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_memo_possible", 4,
+                                  reinterpret_cast<pl_function_t>(pl_memo_possible), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_memo_record_possible", 3,
+                                  reinterpret_cast<pl_function_t>(pl_memo_record_possible), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_memo_recorded", 2,
                                   reinterpret_cast<pl_function_t>(pl_memo_recorded), 0);
 }

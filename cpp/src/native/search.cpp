@@ -26,6 +26,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "native/check_memo.hpp"
 #include "native/store.hpp"
 #include "native/store_internal.hpp"
 
@@ -197,6 +198,7 @@ public:
     bool use_cached_actions(atom_t domain) {
         actions_ = action_tables().find(domain, classes_);
         undominated_.clear();
+        sweep_node_ = 0;
         return actions_ != nullptr;
     }
 
@@ -226,6 +228,7 @@ public:
         action_tables().add(domain, classes_, table);
         actions_ = std::move(table);
         undominated_.clear();
+        sweep_node_ = 0;
         return true;
     }
 
@@ -242,6 +245,82 @@ public:
         for (auto r = ranks.rbegin(); r != ranks.rend(); ++r)
             if (!PL_recorded(actions[*r].record, action) || !PL_cons_list(list, action, list)) return false;
         return PL_unify(out, list);
+    }
+
+    /// Where a sweep of a world's candidate actions stopped.
+    struct SweepStop {
+        enum class Kind { done, nodes, seconds, ask_possible, check } kind = Kind::done;
+        std::size_t index = 0;  // of the action among the candidates
+        std::uint32_t rank = 0;
+    };
+    /// The budgets of a recovery search (golem_search: over_budget/3).
+    struct Budgets {
+        std::size_t nodes;  // 0: none
+        double seconds;     // 0: none
+        double start;       // when the search began, in get_time/1's seconds
+    };
+
+    /// Goes through n's candidate actions from index `from`, as
+    /// golem_search's try_actions/10 does, for as long as it needs no
+    /// Prolog: an action the memo knows impossible is passed; a possible
+    /// one is counted against the budgets, and when the memo fails the
+    /// world it leads to without making it, kept for the next level
+    /// (unless `last_level`) and passed.  Stops at the first action
+    /// whose precondition the memo does not know (ask_possible: the
+    /// caller checks it, and goes on from it with from_possible), or
+    /// whose world must be tested (check), at a budget, or at the end;
+    /// `action` is then the stop's action.  False with an exception
+    /// pending on an error.
+    bool sweep(Node* n, const CheckMemo& memo, std::int64_t expanded, bool last_level, const Budgets& budgets,
+               std::size_t from, bool from_possible, SweepStop* stop, term_t action) {
+        if (sweep_node_ != n->id) {
+            std::vector<std::vector<atom_t>> found;
+            if (!groups(n, &found)) return false;
+            sweep_ranks_ = undominated(found);
+            sweep_node_ = n->id;
+        }
+        const auto& actions = actions_->actions;
+        for (std::size_t i = from; i < sweep_ranks_.size(); ++i) {
+            const std::uint32_t rank = sweep_ranks_[i];
+            fid_t fid = PL_open_foreign_frame();
+            const auto stop_here = [&](SweepStop::Kind kind) {
+                stop->kind = kind;
+                stop->index = i;
+                stop->rank = rank;
+                const bool ok = PL_recorded(actions[rank].record, action) != 0;
+                PL_close_foreign_frame(fid);
+                return ok;
+            };
+            if (!(i == from && from_possible)) {
+                const std::optional<bool> possible = known_possible(memo, rank, n);
+                if (!possible) {
+                    if (PL_exception(0) != 0) return PL_close_foreign_frame(fid), false;
+                    return stop_here(SweepStop::Kind::ask_possible);
+                }
+                if (!*possible) {
+                    PL_discard_foreign_frame(fid);
+                    continue;
+                }
+            }
+            const std::size_t count = tick();
+            if (budgets.nodes != 0 && count > budgets.nodes) return stop_here(SweepStop::Kind::nodes);
+            if (budgets.seconds > 0 && wall_seconds() - budgets.start > budgets.seconds)
+                return stop_here(SweepStop::Kind::seconds);
+            term_t a = PL_new_term_ref();
+            if (!PL_recorded(actions[rank].record, a)) return PL_close_foreign_frame(fid), false;
+            if (!fails_after(memo, n, a)) {
+                if (PL_exception(0) != 0) return PL_close_foreign_frame(fid), false;
+                return stop_here(SweepStop::Kind::check);
+            }
+            if (!last_level && !add_entry(expanded, a)) return PL_close_foreign_frame(fid), false;
+            PL_discard_foreign_frame(fid);
+        }
+        stop->kind = SweepStop::Kind::done;
+        return true;
+    }
+
+    static double wall_seconds() {
+        return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     }
 
     /// The ranks of the actions no earlier action dominates when the
@@ -544,6 +623,8 @@ private:
     }
 
     Seen seen_;
+    std::uint64_t sweep_node_ = 0;  // the node sweep_ranks_ are the candidates of
+    std::vector<std::uint32_t> sweep_ranks_;
     std::vector<std::vector<atom_t>> classes_;
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::unordered_map<std::string, std::uint64_t> compounds_;
@@ -730,6 +811,54 @@ foreign_t pl_search_candidates(term_t search, term_t node, term_t actions) {
     return search_and_node(search, node, &t, &n) && t->candidates(n, actions);
 }
 
+/// golem_native_search_sweep(+Search, +Memo, +Node, +Expanded, +Keep,
+/// +Budgets, +From, +FromPossible, -Stop): SearchTable::sweep over
+/// Node's candidate actions from index From (FromPossible: true when the
+/// action at From is known possible, unknown otherwise), Node being
+/// expanded world Expanded; Keep is next_level or last_level, Budgets
+/// limits(Nodes, Seconds, Start).  Stop is done, nodes or seconds (a
+/// budget), possible(I, Rank, Action) or check(I, Action).
+foreign_t pl_search_sweep(term_t search, term_t memo_handle, term_t node, term_t expanded, term_t keep,
+                          term_t budgets, term_t from, term_t from_possible, term_t stop) {
+    internal::taint_check();
+    SearchTable* t = nullptr;
+    Node* n = nullptr;
+    if (!search_and_node(search, node, &t, &n)) return FALSE;
+    const CheckMemo* memo = find_check_memo(memo_handle);
+    if (memo == nullptr) return internal::raise("no such memo of checks");
+    int64_t x = 0;
+    int64_t first = 0;
+    char* keep_text = nullptr;
+    char* possible_text = nullptr;
+    term_t arg = PL_new_term_ref();
+    int64_t nodes = 0;
+    SearchTable::Budgets limits{0, 0, 0};
+    if (!PL_get_int64(expanded, &x) || !PL_get_int64(from, &first) || first < 0 ||
+        !PL_get_atom_chars(keep, &keep_text) || !PL_get_atom_chars(from_possible, &possible_text) ||
+        !PL_get_arg(1, budgets, arg) || !PL_get_int64(arg, &nodes) || nodes < 0 || !PL_get_arg(2, budgets, arg) ||
+        !PL_get_float(arg, &limits.seconds) || !PL_get_arg(3, budgets, arg) || !PL_get_float(arg, &limits.start))
+        return internal::raise("not a sweep of a search's world");
+    limits.nodes = static_cast<std::size_t>(nodes);
+    SearchTable::SweepStop result;
+    term_t action = PL_new_term_ref();
+    if (!t->sweep(n, *memo, x, std::string(keep_text) == "last_level", limits, static_cast<std::size_t>(first),
+                  std::string(possible_text) == "true", &result, action))
+        return FALSE;
+    using Kind = SearchTable::SweepStop::Kind;
+    switch (result.kind) {
+        case Kind::done: return PL_unify_atom_chars(stop, "done");
+        case Kind::nodes: return PL_unify_atom_chars(stop, "nodes");
+        case Kind::seconds: return PL_unify_atom_chars(stop, "seconds");
+        case Kind::ask_possible:
+            return PL_unify_term(stop, PL_FUNCTOR_CHARS, "possible", 3, PL_INT64, static_cast<int64_t>(result.index),
+                                 PL_INT64, static_cast<int64_t>(result.rank), PL_TERM, action);
+        case Kind::check:
+            return PL_unify_term(stop, PL_FUNCTOR_CHARS, "check", 2, PL_INT64, static_cast<int64_t>(result.index),
+                                 PL_TERM, action);
+    }
+    return FALSE;
+}
+
 /// golem_native_search_expanded(+Search, +Node, +Parent, +ActionNumber,
 /// -Expanded): notes Node's situation as expanded, reached from expanded
 /// world Parent (-1: the root) by the action numbered ActionNumber.
@@ -847,6 +976,7 @@ void register_predicates_of_search() {
         {"golem_native_search_actions", 3, reinterpret_cast<pl_function_t>(pl_search_actions)},
         {"golem_native_search_candidates", 3, reinterpret_cast<pl_function_t>(pl_search_candidates)},
         {"golem_native_search_expanded", 5, reinterpret_cast<pl_function_t>(pl_search_expanded)},
+        {"golem_native_search_sweep", 9, reinterpret_cast<pl_function_t>(pl_search_sweep)},
         {"golem_native_search_keep", 3, reinterpret_cast<pl_function_t>(pl_search_keep)},
         {"golem_native_search_level", 2, reinterpret_cast<pl_function_t>(pl_search_level)},
         {"golem_native_search_entry", 6, reinterpret_cast<pl_function_t>(pl_search_entry)},

@@ -1,0 +1,31 @@
+// Internal: the memo of failed checks (check_memo.cpp), as the native
+// search table's sweep over a world's actions (search.cpp) asks it.
+#pragma once
+
+#include <SWI-Prolog.h>
+
+#include <cstdint>
+#include <optional>
+
+#include "native/store_internal.hpp"
+
+namespace golem::native {
+
+/// Failed checks and candidate actions' preconditions of one search,
+/// remembered by what they read of their worlds.
+class CheckMemo;
+
+/// The memo a Prolog handle names (golem_native_memo_begin/1), or null.
+CheckMemo* find_check_memo(term_t handle);
+
+/// Whether the world of do(action, parent), a situation not made, answers
+/// as the world of a failed check did (false also when that cannot be
+/// told without making it, or with a Prolog exception pending).
+bool fails_after(const CheckMemo& memo, internal::Node* parent, term_t action);
+
+/// Whether the action of rank `rank` (the search's action table) is
+/// possible in n's world, when n answers as a world where that was found
+/// did; empty when not known (or with a Prolog exception pending).
+std::optional<bool> known_possible(const CheckMemo& memo, std::uint32_t rank, internal::Node* n);
+
+}  // namespace golem::native
