@@ -31,6 +31,7 @@ namespace golem::native {
 namespace {
 
 using internal::CheckRecording;
+using internal::AtomList;
 using internal::ListPtr;
 using internal::Node;
 using internal::Read;
@@ -107,7 +108,7 @@ public:
                 if (d == nullptr) return std::nullopt;
                 continue;
             }
-            ListPtr list = world.list(q.fluent);
+            const AtomList* list = world.list(q.fluent);
             if (!list) return std::nullopt;
             Value query[internal::kMaxFluentArity];
             bool bound[internal::kMaxFluentArity] = {};
@@ -222,7 +223,7 @@ struct MadeWorld {
     std::optional<bool> ground(std::uint32_t f, const Value* query) const {
         return internal::ground_holds(node, f, query);
     }
-    ListPtr list(std::uint32_t f) const { return internal::list_at(node, f); }
+    const AtomList* list(std::uint32_t f) const { return internal::list_at(node, f); }
 };
 
 /// do(action, parent), not made: asked its ground atoms by their axioms
@@ -241,15 +242,15 @@ struct UnmadeWorld {
             return holds;
         if (PL_exception(0) != 0) return std::nullopt;
         // past the probes a made situation answers by its fluent's atoms
-        ListPtr atoms = list(f);
-        if (!atoms) return std::nullopt;
+        const AtomList* atoms = list(f);
+        if (atoms == nullptr) return std::nullopt;
         return atoms->contains(query);
     }
-    ListPtr list(std::uint32_t f) {
-        if (const auto known = lists.find(f); known != lists.end()) return known->second;
+    const AtomList* list(std::uint32_t f) {
+        if (const auto known = lists.find(f); known != lists.end()) return known->second.get();
         ListPtr computed = internal::list_after(parent, action, f);
-        if (computed) lists.emplace(f, computed);
-        return computed;
+        if (!computed) return nullptr;
+        return lists.emplace(f, std::move(computed)).first->second.get();
     }
 };
 

@@ -557,7 +557,7 @@ private:
     bool world(Node* n, std::vector<Fact>* facts) {
         const std::size_t fluents = n->domain->fluents.size();
         for (std::size_t f = 0; f < fluents; ++f) {
-            ListPtr list = internal::list_at(n, f);
+            const AtomList* list = internal::list_at(n, f);
             if (!list) return false;
             const std::size_t arity = list->arity();
             for (std::size_t i = 0; i < list->count(); ++i) {

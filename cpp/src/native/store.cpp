@@ -84,7 +84,8 @@ Node* make_node(DomainStore* domain, Node* parent, record_t action) {
     n->action = action;
     n->id = store().next_id.fetch_add(1, std::memory_order_relaxed);
     n->depth = parent == nullptr ? 0 : parent->depth + 1;
-    n->lists = std::make_unique<ListPtr[]>(domain->fluents.size());
+    n->lists = std::make_unique<std::atomic<const AtomList*>[]>(domain->fluents.size());
+    n->owners = std::make_unique<ListPtr[]>(domain->fluents.size());
     if (parent != nullptr) retain(parent);
     store().live_nodes.fetch_add(1, std::memory_order_relaxed);
     store().created_nodes.fetch_add(1, std::memory_order_relaxed);
@@ -382,7 +383,7 @@ ListPtr compute_list_for(DomainStore* d, std::size_t f, term_t situation) {
                 for (std::size_t a = 1; a <= arity; ++a) {
                     Value v;
                     _PL_get_arg(a, head, arg);
-                    if (too_deep(arg)) {
+                    if (PL_is_compound(arg) && too_deep(arg)) {  // atoms and numbers are not deep
                         deep = true;
                         break;
                     }
@@ -434,19 +435,20 @@ ListPtr compute_list(Node* n, std::size_t f) {
 
 /// Fluent f's atoms at n, computing them (and, recursively, what the
 /// axioms ask of the parent) if need be.
-ListPtr lazy_list_at(Node* n, std::size_t f) {
-    ListPtr known = std::atomic_load(&n->lists[f]);
-    if (known) return known;
+const AtomList* lazy_list_at(Node* n, std::size_t f) {
+    if (const AtomList* known = n->lists[f].load(std::memory_order_acquire)) return known;
     ListPtr computed = compute_list(n, f);
     if (!computed) return nullptr;
-    ListPtr expected;
-    if (!std::atomic_compare_exchange_strong(&n->lists[f], &expected, computed)) return expected;
-    return computed;
+    const AtomList* expected = nullptr;
+    const AtomList* mine = computed.get();
+    if (!n->lists[f].compare_exchange_strong(expected, mine, std::memory_order_acq_rel)) return expected;
+    n->owners[f] = std::move(computed);
+    return mine;
 }
 
 bool complete(const Node* n) {
     for (std::size_t f = 0; f < n->domain->fluents.size(); ++f)
-        if (!std::atomic_load(&n->lists[f])) return false;
+        if (n->lists[f].load(std::memory_order_acquire) == nullptr) return false;
     return true;
 }
 
@@ -457,9 +459,8 @@ bool complete(const Node* n) {
 /// time, so that each computation finds its parent complete.
 constexpr std::size_t kLazyDepth = 32;
 
-ListPtr list_at(Node* n, std::size_t f) {
-    ListPtr known = std::atomic_load(&n->lists[f]);
-    if (known) return known;
+const AtomList* list_at(Node* n, std::size_t f) {
+    if (const AtomList* known = n->lists[f].load(std::memory_order_acquire)) return known;
     std::vector<Node*> incomplete;
     for (Node* m = n->parent; m != nullptr && !complete(m); m = m->parent) incomplete.push_back(m);
     if (incomplete.size() > kLazyDepth) {
@@ -534,11 +535,11 @@ bool may_probe(Node* n, std::size_t arity, const Value* query) {
 }
 
 std::optional<bool> ground_holds(Node* n, std::size_t f, const Value* query) {
-    if (ListPtr known = std::atomic_load(&n->lists[f])) return known->contains(query);
+    if (const AtomList* known = n->lists[f].load(std::memory_order_acquire)) return known->contains(query);
     const std::size_t arity = PL_functor_arity(n->domain->fluents[f]);
     if (may_probe(n, arity, query)) return probe(n, f, query);
-    ListPtr list = list_at(n, f);
-    if (!list) return std::nullopt;
+    const AtomList* list = list_at(n, f);
+    if (list == nullptr) return std::nullopt;
     return list->contains(query);
 }
 
@@ -678,7 +679,7 @@ foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
     CheckRecording* recording = start == 0 ? check_recording() : nullptr;
 
     if (arity == 0) {
-        ListPtr list = list_at(n, fluent);
+        const AtomList* list = list_at(n, fluent);
         if (!list) return FALSE;  // exception pending, or the axioms failed
         if (recording != nullptr)
             note_read(recording, n, [&] { return read_of(*list, fluent, 0, nullptr, nullptr); });
@@ -704,7 +705,7 @@ foreign_t pl_holds(term_t node, term_t atom, control_t handle) {
         if (recording != nullptr) note_read(recording, n, [&] { return ground_read(fluent, arity, query, *holds); });
         return *holds;
     }
-    ListPtr list = list_at(n, fluent);
+    const AtomList* list = list_at(n, fluent);
     if (!list) return FALSE;  // exception pending, or the axioms failed
     if (recording != nullptr) note_read(recording, n, [&] { return read_of(*list, fluent, arity, query, bound); });
 

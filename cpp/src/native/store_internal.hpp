@@ -103,7 +103,10 @@ struct Node {
     std::uint64_t id = 0;
     std::size_t depth = 0;
     std::atomic<long> refs{0};       // the blob, children, and the root's domain
-    std::unique_ptr<ListPtr[]> lists;  // per fluent, computed on first use
+    /// Per fluent, its atoms, computed on first use and then never
+    /// changed: read without a lock (an atomic shared_ptr takes one).
+    std::unique_ptr<std::atomic<const AtomList*>[]> lists;
+    std::unique_ptr<ListPtr[]> owners;  // keep lists alive; written once, by the thread that set lists[f]
     std::atomic<std::uint32_t> probes{0};  // ground atoms answered by their axioms alone (ground_holds)
 };
 
@@ -173,8 +176,8 @@ bool get_node(term_t t, Node** n);
 /// Unifies t with n's blob.
 bool unify_node(term_t t, Node* n);
 /// Fluent f's atoms at n, computed if need be (null: failure or a
-/// pending Prolog exception).
-ListPtr list_at(Node* n, std::size_t f);
+/// pending Prolog exception); they live as long as n.
+const AtomList* list_at(Node* n, std::size_t f);
 /// Whether the ground atom `query` (arity arguments) of fluent f holds at
 /// n, computing what is needed (empty: a pending Prolog exception).
 std::optional<bool> ground_holds(Node* n, std::size_t f, const Value* query);
