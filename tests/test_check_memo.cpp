@@ -18,15 +18,18 @@ namespace {
 struct MemoReport {
     std::string text;  ///< ok(Worlds, Answered, Failed, Unmade, Possible) or a mismatch
     long worlds = 0, answered = 0, failed = 0, unmade = 0, possible = 0;
+    std::size_t remembered_atoms = 0;  ///< atoms the probe trees answered (the store's count)
 };
 
 MemoReport compare(const golem::Domain& domain, const std::string& program, int first, int count, int max_length) {
     const std::string goal = "memo_differential(" + domain.module() + ", \"" + program + "\", " +
                              std::to_string(first) + ", " + std::to_string(count) + ", " +
                              std::to_string(max_length) + ", R)";
+    const std::size_t before = golem::native_store_statistics().remembered_atoms;
     const auto found = golem_test::solutions(domain, "R", goal);
     REQUIRE(found.size() == 1);
     MemoReport r;
+    r.remembered_atoms = golem::native_store_statistics().remembered_atoms - before;
     r.text = found[0];
     std::sscanf(r.text.c_str(), "ok(%ld,%ld,%ld,%ld,%ld)", &r.worlds, &r.answered, &r.failed, &r.unmade,
                 &r.possible);
@@ -46,6 +49,7 @@ TEST_CASE("a remembered failed check answers as running it does, on random world
     CHECK(r.answered > 50);
     CHECK(r.unmade > 50);
     CHECK(r.possible > 100);
+    CHECK(r.remembered_atoms > 0);
     // the rest of the paper's program after its second step, from worlds
     // the first two moves may not have reached
     const auto rest = compare(golem_test::blocks(), "move(m2, e1) : pi(b2, ?(o(b2)) : move(b2, m2)) : ?(goal)", 1, 400, 6);
@@ -54,6 +58,7 @@ TEST_CASE("a remembered failed check answers as running it does, on random world
     CHECK(rest.answered > 50);
     CHECK(rest.unmade > 50);
     CHECK(rest.possible > 100);
+    CHECK(rest.remembered_atoms > 0);
 }
 
 TEST_CASE("a remembered failed check answers as running it does on domains of other styles",
@@ -65,6 +70,7 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(letters.answered > 20);
     CHECK(letters.unmade > 20);
     CHECK(letters.possible > 100);
+    CHECK(letters.remembered_atoms > 0);
 
     const auto coffee = load("examples/04_your_domain/coffee.pl");
     const auto served = compare(coffee, coffee.default_program()->to_string(), 1, 200, 5);
@@ -73,6 +79,7 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(served.answered > 20);
     CHECK(served.unmade > 20);
     CHECK(served.possible > 100);
+    CHECK(served.remembered_atoms > 0);
 
     const auto toy = golem_test::toy();
     const auto down = compare(toy, "put_two(x1, x2) : put(x3) : ?(all_down)", 1, 200, 4);
@@ -81,6 +88,7 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(down.answered > 20);
     CHECK(down.unmade > 20);
     CHECK(down.possible > 100);
+    CHECK(down.remembered_atoms > 0);
 
     // Knowledge in Action style, not/1 in the axioms: terminates where
     // exactly one lamp is on
@@ -92,6 +100,8 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(lit.answered > 20);
     CHECK(lit.unmade > 20);
     CHECK(lit.possible > 100);
+    // (its checks first ask on(N) with N unbound: the probe trees, which
+    // keep ground atoms, have nothing to answer here)
 
     // A domain whose axioms take situations apart reads the history: its
     // checks are never remembered (and recovery takes the listing's search)

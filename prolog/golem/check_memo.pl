@@ -74,4 +74,4 @@ remembered_possible(Memo, Rank, S, Possible) :-
 %   A search's worlds are mostly failed this way: making a situation
 %   costs more than the few questions the memo asks.
 remembered_failure_after(Memo, '$golem_sit'(Node), A) :-
-    golem_native:golem_native_memo_fails_after(Memo, Node, A).
+    golem_native:golem_native_memo_fails_after(Memo, Node, A, none).

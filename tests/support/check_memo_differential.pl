@@ -49,7 +49,8 @@ seeds(Seed, Last, MaxLength, Prog, Actions, Memo, Ctx, counts(W0, A0, F0, U0, P0
     history(Length, Actions, Ctx, S0, S, S0, Before, [], History),
     S = '$golem_sit'(Node),
     (   golem_native:golem_native_memo_fails(Memo, Node) -> Answered = 1 ; Answered = 0 ),
-    unmade(History, Memo, Before, Ctx, Unmade),
+    (   Seed mod 3 =:= 0 -> Ranked = unranked ; Ranked = ranked(Actions) ),
+    unmade(History, Ranked, Memo, Before, Ctx, Unmade),
     (   Seed mod 2 =:= 0
     ->  run(Prog, S, Ctx, Run),
         remembered(Memo, Prog, S, Ctx, Remembered)
@@ -96,13 +97,21 @@ precondition(Actions, Memo, S, Node, Ctx, Mismatch, I, P0, P) :-
     (   golem_check_memo:remembered_possible(Memo, I, S, golem_evaluator:possible(A, S, Ctx)) -> true ; true ).
 
 %   Unmade is 1 when the memo, asked of the last action after every atom
-%   of the world before it was computed, says the check fails.
-unmade([], _, _, _, 0).
-unmade([A|As], Memo, Before, Ctx, Unmade) :-
+%   of the world before it was computed, says the check fails.  Ranked
+%   is unranked, or ranked(Actions): the action is then keyed by its
+%   place in Actions, as the search keys it by its rank, and what its
+%   axioms answer is remembered too (the probe trees).
+unmade([], _, _, _, _, 0).
+unmade([A|As], Ranked, Memo, Before, Ctx, Unmade) :-
     last([A|As], Last),
     golem_context:ctx_domain(Ctx, D),
     forall(D:fluent(P), findall(P, golem_evaluator:fluent_holds(P, Before, Ctx), _)),
-    (   golem_check_memo:remembered_failure_after(Memo, Before, Last) -> Unmade = 1 ; Unmade = 0 ).
+    (   Ranked = ranked(Actions)
+    ->  once(nth1(Rank, Actions, Last))
+    ;   Rank = none
+    ),
+    Before = '$golem_sit'(Node),
+    (   golem_native:golem_native_memo_fails_after(Memo, Node, Last, Rank) -> Unmade = 1 ; Unmade = 0 ).
 
 run(Prog, S, Ctx, Outcome) :-
     (   golem_lookahead:terminates(Prog, S, Ctx) -> Outcome = true ; Outcome = false ).

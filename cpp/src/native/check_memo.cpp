@@ -15,6 +15,8 @@
 // search of its own), or raised an exception, is not remembered.
 #include <SWI-Prolog.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -210,9 +212,48 @@ public:
         possible_[rank].add(reads, possible);
     }
 
+    /// What a ground atom's axioms answer at do(A, W) for the action A of
+    /// rank `rank`, by what they read of W (null: no more are kept).
+    DecisionTree* probe_tree(std::uint32_t rank, std::uint32_t fluent, std::size_t arity, const Value* query) {
+        ProbeKey key;
+        key.rank = rank;
+        key.fluent = fluent;
+        key.arity = static_cast<std::uint8_t>(arity);
+        for (std::size_t a = 0; a < arity; ++a) {
+            key.kinds[a] = static_cast<std::uint8_t>(query[a].kind);
+            key.words[a] = query[a].word;
+        }
+        const auto found = probes_.find(key);
+        if (found != probes_.end()) return &found->second;
+        if (probes_.size() >= kMaxProbeTrees) return nullptr;
+        return &probes_.emplace(key, DecisionTree{}).first->second;
+    }
+
 private:
+    /// A ground atom (atoms and numbers) and an action's rank.
+    struct ProbeKey {
+        std::uint32_t rank = 0;
+        std::uint32_t fluent = 0;
+        std::uint8_t arity = 0;
+        std::array<std::uint8_t, internal::kMaxFluentArity> kinds{};
+        std::array<std::uintptr_t, internal::kMaxFluentArity> words{};
+        bool operator==(const ProbeKey& o) const {
+            return rank == o.rank && fluent == o.fluent && arity == o.arity && kinds == o.kinds && words == o.words;
+        }
+    };
+    struct ProbeKeyHash {
+        std::size_t operator()(const ProbeKey& k) const {
+            std::size_t h = internal::combine(k.rank, k.fluent);
+            for (std::size_t a = 0; a < k.arity; ++a) h = internal::combine(internal::combine(h, k.kinds[a]), k.words[a]);
+            return h;
+        }
+    };
+    /// The probe trees kept, at most.
+    static constexpr std::size_t kMaxProbeTrees = 1'000'000;
+
     DecisionTree checks_;
     std::unordered_map<std::uint32_t, DecisionTree> possible_;
+    std::unordered_map<ProbeKey, DecisionTree, ProbeKeyHash> probes_;
 };
 
 namespace {
@@ -234,12 +275,38 @@ struct MadeWorld {
 struct UnmadeWorld {
     Node* parent;
     term_t action;
+    /// With the action's rank in the search, the memo's probe trees answer
+    /// what the axioms answered for worlds that read alike, and learn.
+    CheckMemo* memo = nullptr;
+    std::optional<std::uint32_t> rank;
     std::uint32_t probes = 0;
     std::unordered_map<std::uint32_t, ListPtr> lists;
     std::optional<bool> ground(std::uint32_t f, const Value* query) {
         if (const auto known = lists.find(f); known != lists.end()) return known->second->contains(query);
-        if (const std::optional<bool> holds = internal::ground_holds_after(parent, action, f, query, &probes))
+        DecisionTree* tree = nullptr;
+        if (rank && internal::check_recording() == nullptr && internal::complete(parent)) {
+            const std::size_t arity = PL_functor_arity(parent->domain->fluents[f]);
+            if (std::none_of(query, query + arity, [](const Value& v) { return v.kind == Value::Kind::Compound; }))
+                tree = memo->probe_tree(*rank, f, arity, query);
+        }
+        if (tree != nullptr) {
+            MadeWorld before{parent};
+            if (const std::optional<bool> known = tree->outcome(before)) {
+                internal::note_remembered_atom();
+                return known;
+            }
+            if (PL_exception(0) != 0) return std::nullopt;
+            std::vector<Read> reads;
+            bool tainted = false;
+            const std::optional<bool> holds =
+                internal::ground_holds_after(parent, action, f, query, &probes, &reads, &tainted);
+            if (holds) {
+                if (!tainted) tree->add(reads, *holds);
+                return holds;
+            }
+        } else if (const std::optional<bool> holds = internal::ground_holds_after(parent, action, f, query, &probes)) {
             return holds;
+        }
         if (PL_exception(0) != 0) return std::nullopt;
         // past the probes a made situation answers by its fluent's atoms
         const AtomList* atoms = list(f);
@@ -339,16 +406,24 @@ foreign_t pl_memo_possible(term_t handle, term_t rank, term_t node, term_t possi
     return known && PL_unify_atom_chars(possible, *known ? "true" : "false");
 }
 
-/// golem_native_memo_fails_after(+Memo, +Node, +Action): semidet; the
-/// world of do(Action, Node), a situation not made, answers as the world
-/// of a check remembered failed did, told by its parent's atoms (false
-/// also when that cannot be told without making it).
-foreign_t pl_memo_fails_after(term_t handle, term_t node, term_t action) {
-    const CheckMemo* m = memo(handle);
+/// golem_native_memo_fails_after(+Memo, +Node, +Action, +Rank): semidet;
+/// the world of do(Action, Node), a situation not made, answers as the
+/// world of a check remembered failed did, told by its parent's atoms
+/// (false also when that cannot be told without making it).  Rank is
+/// none, or the action's rank in the search (its axioms' answers are
+/// then remembered by what they read of Node).
+foreign_t pl_memo_fails_after(term_t handle, term_t node, term_t action, term_t rank) {
+    CheckMemo* m = memo(handle);
     Node* n = nullptr;
+    int r = 0;
     if (m == nullptr) return internal::raise("no such memo of checks");
     if (!internal::get_node(node, &n)) return internal::raise("not a native situation");
-    return fails_after(*m, n, action);
+    std::optional<std::uint32_t> ranked;
+    if (PL_get_integer(rank, &r) && r >= 0)
+        ranked = static_cast<std::uint32_t>(r);
+    else if (!PL_is_atom(rank))
+        return internal::raise("not an action's rank");
+    return fails_after(*m, n, action, ranked);
 }
 
 /// Starts recording what the run about to start from node reads of its
@@ -416,8 +491,8 @@ foreign_t pl_memo_recorded(term_t handle, term_t outcome) {
 
 CheckMemo* find_check_memo(term_t handle) { return memo(handle); }
 
-bool fails_after(const CheckMemo& m, Node* parent, term_t action) {
-    UnmadeWorld world{parent, action, 0, {}};
+bool fails_after(CheckMemo& m, Node* parent, term_t action, std::optional<std::uint32_t> rank) {
+    UnmadeWorld world{parent, action, &m, rank, 0, {}};
     if (!m.fails(world)) return false;
     internal::note_unmade_failure();
     return true;
@@ -435,7 +510,7 @@ void register_predicates_of_check_memo() {
                                   reinterpret_cast<pl_function_t>(pl_memo_end), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_memo_fails", 2,
                                   reinterpret_cast<pl_function_t>(pl_memo_fails), 0);
-    PL_register_foreign_in_module("golem_native", "golem_native_memo_fails_after", 3,
+    PL_register_foreign_in_module("golem_native", "golem_native_memo_fails_after", 4,
                                   reinterpret_cast<pl_function_t>(pl_memo_fails_after), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_memo_record", 2,
                                   reinterpret_cast<pl_function_t>(pl_memo_record), 0);

@@ -20,8 +20,11 @@ CheckMemo* find_check_memo(term_t handle);
 
 /// Whether the world of do(action, parent), a situation not made, answers
 /// as the world of a failed check did (false also when that cannot be
-/// told without making it, or with a Prolog exception pending).
-bool fails_after(const CheckMemo& memo, internal::Node* parent, term_t action);
+/// told without making it, or with a Prolog exception pending).  With the
+/// action's rank in the search, what the axioms answer at do(action,
+/// parent) is remembered by what they read of the parent (and answered
+/// so for parents that read alike).
+bool fails_after(CheckMemo& memo, internal::Node* parent, term_t action, std::optional<std::uint32_t> rank);
 
 /// Whether the action of rank `rank` (the search's action table) is
 /// possible in n's world, when n answers as a world where that was found

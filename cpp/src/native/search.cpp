@@ -271,7 +271,7 @@ public:
     /// whose world must be tested (check), at a budget, or at the end;
     /// `action` is then the stop's action.  False with an exception
     /// pending on an error.
-    bool sweep(Node* n, const CheckMemo& memo, std::int64_t expanded, bool last_level, const Budgets& budgets,
+    bool sweep(Node* n, CheckMemo& memo, std::int64_t expanded, bool last_level, const Budgets& budgets,
                std::size_t from, bool from_possible, SweepStop* stop, term_t action) {
         if (sweep_node_ != n->id) {
             std::vector<std::vector<atom_t>> found;
@@ -308,7 +308,7 @@ public:
                 return stop_here(SweepStop::Kind::seconds);
             term_t a = PL_new_term_ref();
             if (!PL_recorded(actions[rank].record, a)) return PL_close_foreign_frame(fid), false;
-            if (!fails_after(memo, n, a)) {
+            if (!fails_after(memo, n, a, rank)) {
                 if (PL_exception(0) != 0) return PL_close_foreign_frame(fid), false;
                 return stop_here(SweepStop::Kind::check);
             }
@@ -824,7 +824,7 @@ foreign_t pl_search_sweep(term_t search, term_t memo_handle, term_t node, term_t
     SearchTable* t = nullptr;
     Node* n = nullptr;
     if (!search_and_node(search, node, &t, &n)) return FALSE;
-    const CheckMemo* memo = find_check_memo(memo_handle);
+    CheckMemo* memo = find_check_memo(memo_handle);
     if (memo == nullptr) return internal::raise("no such memo of checks");
     int64_t x = 0;
     int64_t first = 0;

@@ -37,6 +37,7 @@ struct Store {
     std::atomic<std::size_t> computed_lists{0};
     std::atomic<std::size_t> probed_atoms{0};
     std::atomic<std::size_t> unmade_failures{0};
+    std::atomic<std::size_t> remembered_atoms{0};
 };
 
 Store& store() {
@@ -552,18 +553,45 @@ bool put_unmade_situation(term_t t, Node* parent, term_t action) {
 }
 
 void note_unmade_failure() { store().unmade_failures.fetch_add(1, std::memory_order_relaxed); }
+void note_remembered_atom() { store().remembered_atoms.fetch_add(1, std::memory_order_relaxed); }
+
+/// While alive, the thread records into `recording` (when not null).
+class RecordingScope {
+public:
+    explicit RecordingScope(CheckRecording* recording) : active_(recording != nullptr) {
+        if (active_) check_recording() = recording;
+    }
+    ~RecordingScope() {
+        if (active_) check_recording() = nullptr;
+    }
+    RecordingScope(const RecordingScope&) = delete;
+    RecordingScope& operator=(const RecordingScope&) = delete;
+
+private:
+    bool active_;
+};
 
 std::optional<bool> ground_holds_after(Node* parent, term_t action, std::size_t f, const Value* query,
-                                      std::uint32_t* probes) {
+                                      std::uint32_t* probes, std::vector<Read>* reads, bool* tainted) {
     const std::size_t arity = PL_functor_arity(parent->domain->fluents[f]);
     if (check_recording() != nullptr || !complete(parent) || !probe_able(arity, query) || *probes >= kMaxProbes)
         return std::nullopt;
     ++*probes;
-    fid_t fid = PL_open_foreign_frame();
-    term_t situation = PL_new_term_ref();
+    CheckRecording recording;
+    recording.root = parent;
     std::optional<bool> holds;
-    if (put_unmade_situation(situation, parent, action)) holds = run_axioms_for(parent->domain, f, query, situation);
-    PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
+    {
+        const RecordingScope scope(reads != nullptr ? &recording : nullptr);
+        fid_t fid = PL_open_foreign_frame();
+        term_t situation = PL_new_term_ref();
+        if (put_unmade_situation(situation, parent, action))
+            holds = run_axioms_for(parent->domain, f, query, situation);
+        PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
+    }
+    if (reads != nullptr) {
+        *reads = std::move(recording.reads);
+        *tainted = recording.tainted;
+    }
     return holds;
 }
 
@@ -815,6 +843,7 @@ NativeStoreStatistics statistics() {
     s.computed_lists = store().computed_lists.load();
     s.probed_atoms = store().probed_atoms.load();
     s.unmade_failures = store().unmade_failures.load();
+    s.remembered_atoms = store().remembered_atoms.load();
     std::lock_guard<std::mutex> lock(store().mutex);
     for (const auto& entry : store().lists)
         if (!entry.second.expired()) ++s.live_lists;

@@ -175,6 +175,8 @@ inline void taint_check() {
 bool get_node(term_t t, Node** n);
 /// Unifies t with n's blob.
 bool unify_node(term_t t, Node* n);
+/// Whether every fluent's atoms at n are known.
+bool complete(const Node* n);
 /// Fluent f's atoms at n, computed if need be (null: failure or a
 /// pending Prolog exception); they live as long as n.
 const AtomList* list_at(Node* n, std::size_t f);
@@ -188,8 +190,12 @@ std::optional<bool> ground_holds(Node* n, std::size_t f, const Value* query);
 /// them).  Empty when it cannot be answered so (the parent's atoms not
 /// all known, a compound argument, a check being recorded, the count
 /// reached) or with a pending Prolog exception.
+/// With `reads`, what the axioms read of the parent is recorded there
+/// (a CheckRecording whose root is the parent: *tainted when they used
+/// the store otherwise).
 std::optional<bool> ground_holds_after(Node* parent, term_t action, std::size_t f, const Value* query,
-                                      std::uint32_t* probes);
+                                      std::uint32_t* probes, std::vector<Read>* reads = nullptr,
+                                      bool* tainted = nullptr);
 /// Fluent f's atoms at do(action, parent), a situation not made (null
 /// when the parent's atoms are not all known, a check is being recorded,
 /// or with a pending Prolog exception).
@@ -197,6 +203,9 @@ ListPtr list_after(Node* parent, term_t action, std::size_t f);
 /// Counts a world the memo of failed checks failed without its situation
 /// being made (NativeStoreStatistics::unmade_failures).
 void note_unmade_failure();
+/// Counts a ground atom of a situation not made that a probe tree
+/// answered (NativeStoreStatistics::remembered_atoms).
+void note_remembered_atom();
 /// Adds a reference to n / drops one.
 void retain(Node* n);
 void release(Node* n);
