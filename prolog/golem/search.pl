@@ -83,7 +83,7 @@ breadth_first_plan(Prog, S1, Result, Ctx) :-
                       )).
 
 %   With interchangeable objects, and only ground primitive actions, the
-%   table filters the actions (see successors/4).
+%   table filters the actions (see sweep_actions/10).
 search_actions(Classes, D, Search, Symmetric) :-
     (   Classes == []
     ->  Symmetric = false
@@ -151,27 +151,60 @@ expand_entries(I, Count, Prog, Limits, Search, Ctx, Keep, Found) :-
 %   Expands the world of S, reached from expanded world Parent by the
 %   action numbered ActionNumber, unless it was met before.
 expand_world(S, Parent, ActionNumber, Prog, Limits, Search, Ctx, Keep, Found) :-
-    Search = search(Table, _, _),
+    Search = search(Table, Symmetric, _),
     (   \+ new_world(Table, S)
     ->  Found = continue
     ;   expanded_world(Table, S, Parent, ActionNumber, Expanded),
-        (   Search = search(_, true, _)
+        (   Symmetric == true
         ->  sweep_actions(0, unknown, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
-        ;   successors(S, Search, Ctx, Known, Actions),
-            try_actions(Actions, Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+        ;   possible_actions(S, Ctx, Actions),
+            try_actions(Actions, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
         )
     ).
 
-%   try_actions/10 over the candidate actions (Symmetric = true), with
-%   the actions the memo answers for gone through in C++ (the search
-%   table's sweep: those it knows impossible passed, those whose worlds
-%   it fails counted, kept and passed, in the same order): only the
+%   Without interchangeable objects: the primitive actions possible in S,
+%   in declaration order, each once for each way it is possible (as the
+%   listing meets them).
+possible_actions(S, Ctx, Actions) :-
+    ctx_domain(Ctx, D),
+    findall(A, ( D:primitive_action(A), possible(A, S, Ctx) ), Actions).
+
+%   Tries the actions possible in S, expanded world Expanded, in order:
+%   each is counted against the budgets; the world it leads to is tested
+%   (failed by the memo before it is made where the memo can tell, or
+%   made and checked), and kept for the next level if it fails.
+try_actions([], _, _, _, _, _, _, _, continue).
+try_actions([A|As], Expanded, S, Prog, Limits, Search, Ctx, Keep, Found) :-
+    Search = search(Table, _, Memo),
+    (   over_budget(Limits, Search, Over)
+    ->  Found = Over
+    ;   remembered_failure_after(Memo, S, A)
+    ->  kept(Keep, Table, Expanded, A),
+        try_actions(As, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+    ;   tested(A, Expanded, S, Prog, Search, Ctx, Found0),
+        (   Found0 == continue
+        ->  kept(Keep, Table, Expanded, A),
+            try_actions(As, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+        ;   Found = Found0
+        )
+    ).
+
+%   With interchangeable objects (ground actions only): the candidate
+%   actions of S's world, in declaration order, without those that name
+%   an interchangeable object where an earlier action names another one
+%   of its group: swapping the two leaves the world as it is, so the
+%   earlier action leads to the same world up to the swap, and it is met
+%   first.  (Trying a ground action once per way its precondition holds
+%   only repeats a world already tested.)  They are tried as
+%   try_actions/9 tries the possible ones, each precondition checked when
+%   its turn comes; the search table's sweep goes through those the memo
+%   answers for in C++ (preconditions it knows false passed, worlds it
+%   fails counted, kept and passed, in the same order), and only the
 %   others come back here.  From is the index of the next candidate;
 %   FromPossible is true when it is known possible.
 sweep_actions(From, FromPossible, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found) :-
     Search = search(Table, _, Memo),
-    Limits = limits(Nodes, Seconds, Start),
-    sweep(Table, Memo, S, Expanded, Keep, limits(Nodes, Seconds, Start), From, FromPossible, Stop),
+    sweep(Table, Memo, S, Expanded, Keep, Limits, From, FromPossible, Stop),
     swept(Stop, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found).
 
 swept(done, _, _, _, _, _, _, _, continue).
@@ -185,48 +218,30 @@ swept(possible(I, Rank, A), Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
         sweep_actions(I1, unknown, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
     ).
 swept(check(I, A), Expanded, S, Prog, Limits, Search, Ctx, Keep, Found) :-
-    Search = search(Table, _, Memo),
+    tested(A, Expanded, S, Prog, Search, Ctx, Found0),
+    (   Found0 == continue
+    ->  Search = search(Table, _, _),
+        kept(Keep, Table, Expanded, A),
+        I1 is I + 1,
+        sweep_actions(I1, unknown, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+    ;   Found = Found0
+    ).
+
+%   The world A leads to from S is made and checked: Found is the plan
+%   to it when the program terminates off-line from there, else
+%   continue.
+tested(A, Expanded, S, Prog, search(Table, _, Memo), Ctx, Found) :-
     successor(A, S, S2, Ctx),
     (   remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
     ->  expanded_plan(Table, Expanded, Before),
         append(Before, [A], Plan),
         Found = plan(Plan, true)
-    ;   kept(Keep, Table, Expanded, A),
-        I1 is I + 1,
-        sweep_actions(I1, unknown, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
-    ).
-
-%   Actions are known possible in S, expanded world Expanded (Known =
-%   possible) or candidates (Known = candidate: each is checked here,
-%   when its turn comes, so that a search that ends early never checks
-%   the rest).
-try_actions([], _, _, _, _, _, _, _, _, continue).
-try_actions([A|As], Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found) :-
-    Search = search(Table, _, Memo),
-    (   possible_action(Known, A, S, Ctx)
-    ->  (   over_budget(Limits, Search, Over)
-        ->  Found = Over
-        ;   remembered_failure_after(Memo, S, A)
-        ->  kept(Keep, Table, Expanded, A),
-            try_actions(As, Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
-        ;   successor(A, S, S2, Ctx),
-            remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
-        ->  expanded_plan(Table, Expanded, Before),
-            append(Before, [A], Plan),
-            Found = plan(Plan, true)
-        ;   kept(Keep, Table, Expanded, A),
-            try_actions(As, Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
-        )
-    ;   try_actions(As, Known, Expanded, S, Prog, Limits, Search, Ctx, Keep, Found)
+    ;   Found = continue
     ).
 
 kept(next_level, Table, Expanded, A) :-
     keep_entry(Table, Expanded, A).
 kept(last_level, _, _, _).
-
-possible_action(possible, _, _, _).
-possible_action(candidate, A, S, Ctx) :-
-    once(possible(A, S, Ctx)).
 
 %   Counts the situation about to be tested against the budgets.
 over_budget(limits(Nodes, Seconds, Start), search(Table, _, _), Over) :-
@@ -236,24 +251,6 @@ over_budget(limits(Nodes, Seconds, Start), search(Table, _, _), Over) :-
         get_time(Now),
         Now - Start > Seconds
     ->  Over = budget(seconds, Seconds)
-    ).
-
-%   The primitive actions to try in S, in declaration order.  Without
-%   interchangeable objects: those possible in S, each once for each way
-%   it is possible (as the listing meets them).  With them (ground
-%   actions only): candidates, whose preconditions try_actions/10 checks,
-%   without those that name an interchangeable object where an earlier
-%   action names another one of its group: swapping the two leaves the
-%   world as it is, so the earlier action leads to the same world up to
-%   the swap, and it is met first.  (Trying a ground action once per way
-%   its precondition holds only repeats a world already tested.)
-successors(S, search(Table, Symmetric, _), Ctx, Known, Actions) :-
-    (   Symmetric == true
-    ->  Known = candidate,
-        candidate_actions(Table, S, Actions)
-    ;   Known = possible,
-        ctx_domain(Ctx, D),
-        findall(A, ( D:primitive_action(A), possible(A, S, Ctx) ), Actions)
     ).
 
 % ---------------------------------------------------------------------------

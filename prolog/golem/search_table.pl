@@ -20,7 +20,6 @@
             new_configuration/3,      % +Table, +Key, +NativeS
             within_node_budget/2,     % +Table, +Nodes
             table_actions/3,          % +Table, +Domain, -Symmetric
-            candidate_actions/3,      % +Table, +NativeS, -Actions
             sweep/9,                  % +Table, +Memo, +NativeS, +Expanded, +Keep, +Limits, +From, +FromPossible, -Stop
             expanded_world/5,         % +Table, +NativeS, +Parent, +ActionNumber, -Expanded
             keep_entry/3,             % +Table, +Expanded, +Action
@@ -75,7 +74,7 @@ within_node_budget(Table, Nodes) :-
 %!  table_actions(+Table, +Domain, -Symmetric) is det.
 %
 %   Gives Table the domain's ground primitive actions, in declaration
-%   order, so that it can filter them by symmetry (candidate_actions/3):
+%   order, so that it can filter them by symmetry (sweep/9):
 %   Symmetric is true then, false when it cannot (no interchangeable
 %   objects, or actions that are not ground).  The store keeps a domain's
 %   actions for its later searches with the same classes.
@@ -88,13 +87,6 @@ table_actions(Table, Domain, Symmetric) :-
         Symmetric = true
     ;   Symmetric = false
     ).
-
-%!  candidate_actions(+Table, +NativeS, -Actions) is det.
-%
-%   The actions of table_actions/3, in declaration order, that no earlier
-%   action dominates in the world of NativeS.
-candidate_actions(Table, '$golem_sit'(Node), Actions) :-
-    golem_native:golem_native_search_candidates(Table, Node, Actions).
 
 %!  sweep(+Table, +Memo, +NativeS, +Expanded, +Keep, +Limits, +From, +FromPossible, -Stop) is det.
 %

@@ -232,21 +232,6 @@ public:
         return true;
     }
 
-    /// The actions no earlier action dominates in n's world (see
-    /// golem_search:successors/4), as a Prolog list in rank order.
-    bool candidates(Node* n, term_t out) {
-        std::vector<std::vector<atom_t>> found;
-        if (!groups(n, &found)) return false;
-        const std::vector<std::uint32_t>& ranks = undominated(found);
-        term_t list = PL_new_term_ref();
-        term_t action = PL_new_term_ref();
-        PL_put_nil(list);
-        const auto& actions = actions_->actions;
-        for (auto r = ranks.rbegin(); r != ranks.rend(); ++r)
-            if (!PL_recorded(actions[*r].record, action) || !PL_cons_list(list, action, list)) return false;
-        return PL_unify(out, list);
-    }
-
     /// Where a sweep of a world's candidate actions stopped.
     struct SweepStop {
         enum class Kind { done, nodes, seconds, ask_possible, check } kind = Kind::done;
@@ -802,15 +787,6 @@ foreign_t pl_search_actions(term_t search, term_t domain, term_t actions) {
     return t->set_actions(module, actions) || internal::raise("search actions must be ground");
 }
 
-/// golem_native_search_candidates(+Search, +Node, -Actions): the actions,
-/// in declaration order, that no earlier action dominates in Node's world.
-foreign_t pl_search_candidates(term_t search, term_t node, term_t actions) {
-    internal::taint_check();
-    SearchTable* t = nullptr;
-    Node* n = nullptr;
-    return search_and_node(search, node, &t, &n) && t->candidates(n, actions);
-}
-
 /// golem_native_search_sweep(+Search, +Memo, +Node, +Expanded, +Keep,
 /// +Budgets, +From, +FromPossible, -Stop): SearchTable::sweep over
 /// Node's candidate actions from index From (FromPossible: true when the
@@ -974,7 +950,6 @@ void register_predicates_of_search() {
         {"golem_native_search_visit_keyed", 4, reinterpret_cast<pl_function_t>(pl_search_visit_keyed)},
         {"golem_native_search_cached_actions", 2, reinterpret_cast<pl_function_t>(pl_search_cached_actions)},
         {"golem_native_search_actions", 3, reinterpret_cast<pl_function_t>(pl_search_actions)},
-        {"golem_native_search_candidates", 3, reinterpret_cast<pl_function_t>(pl_search_candidates)},
         {"golem_native_search_expanded", 5, reinterpret_cast<pl_function_t>(pl_search_expanded)},
         {"golem_native_search_sweep", 9, reinterpret_cast<pl_function_t>(pl_search_sweep)},
         {"golem_native_search_keep", 3, reinterpret_cast<pl_function_t>(pl_search_keep)},
