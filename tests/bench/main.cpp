@@ -331,6 +331,7 @@ golem::Domain blocks_with(std::size_t n) {
 struct RecoveryTime {
     double seconds = 0;
     std::size_t situations = 0;  ///< situations the search made
+    std::size_t unmade = 0;      ///< worlds it tested and failed without making their situations
     std::string plan;
 };
 
@@ -347,7 +348,9 @@ RecoveryTime time_recovery(const golem::Domain& d, std::size_t k, const char* ho
     RecoveryTime r;
     r.seconds = seconds_of(timed.out(0));
     r.plan = golem::detail::writeq(timed.out(1));
-    r.situations = golem::native_store_statistics(false).created_nodes - before.created_nodes;
+    const auto after = golem::native_store_statistics(false);
+    r.situations = after.created_nodes - before.created_nodes;
+    r.unmade = after.unmade_failures - before.unmade_failures;
     return r;
 }
 
@@ -374,10 +377,11 @@ void recovery_memory() {
 void recoveries(bool smoke) {
     std::cout << "\n4. Recovery: a tower of k blocks put on o2, which the program needs clear\n"
               << "   (N blocks: the paper's 14 and clear distractors on the table; fast: median of 3 runs, or one\n"
-              << "    where a run takes seconds; both stopped at 60 s; situations: how many the search made)\n"
+              << "    where a run takes seconds; both stopped at 60 s; situations: how many the search made;\n"
+              << "    unmade: worlds fast recovery tested and failed without making their situations)\n"
               << std::setw(4) << "N" << std::setw(3) << "k" << std::setw(12) << "fast ms" << std::setw(12)
-              << "situations" << std::setw(14) << "reference ms" << std::setw(12) << "situations" << std::setw(10)
-              << "ratio" << "  plan\n";
+              << "situations" << std::setw(10) << "unmade" << std::setw(14) << "reference ms" << std::setw(12)
+              << "situations" << std::setw(10) << "ratio" << "  plan\n";
     const std::vector<std::size_t> sizes = smoke ? std::vector<std::size_t>{14} : std::vector<std::size_t>{14, 30, 60};
     const std::size_t deepest = smoke ? 2 : 5;
     for (std::size_t n : sizes) {
@@ -398,7 +402,7 @@ void recoveries(bool smoke) {
                 std::cout << "> 60000";
             else
                 std::cout << fast.seconds * 1e3;
-            std::cout << std::setw(12) << fast.situations;
+            std::cout << std::setw(12) << fast.situations << std::setw(10) << fast.unmade;
             if (reference_too_slow) {
                 std::cout << std::setw(14) << "(> 60 s)" << std::setw(12) << "" << std::setw(10) << "";
             } else {
