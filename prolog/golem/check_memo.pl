@@ -12,6 +12,13 @@
     more than its world (a history, a search of its own) or raises an
     exception is not remembered.  Only the native store's situations can
     be watched: elsewhere every check runs.
+
+    The same memo keeps, by the same principle, whether the search's
+    candidate actions are possible (remembered_possible/4, both outcomes)
+    and what a ground atom's axioms answer at do(A, S) (by what they read
+    of S), so that a tested world can be failed before its situation is
+    made (remembered_failure_after/3; docs/design.md, "Failed checks
+    remembered").
 */
 :- module(golem_check_memo,
           [ with_check_memo/2,        % -Memo, :Goal

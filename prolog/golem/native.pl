@@ -20,8 +20,7 @@
     fluents, successor-state axioms) read native situations too.
 */
 :- module(golem_native,
-          [ fluent_solutions/4,       % +Module, +Pattern, +Situation, -Atoms
-            native_clause/3           % +Name, +Arity, -Clause
+          [ native_clause/3           % +Name, +Arity, -Clause
           ]).
 
 :- use_module(context).
@@ -53,14 +52,6 @@ situation_term('$golem_sit'(Node), Term, _) :-
     foldl(do_action, Actions, s0, Term).
 
 do_action(A, S, do(A, S)).
-
-%!  fluent_solutions(+Module, +Pattern, +Situation, -Atoms) is det.
-%
-%   Atoms are the instances of Pattern (a fluent without its situation)
-%   that the domain's clauses give for Situation (s0, or do(A, '$golem_sit'(P))),
-%   in their order.  Called by the store to fill a node.
-fluent_solutions(Module, Pattern, Situation, Atoms) :-
-    findall(Pattern, call(Module:Pattern, Situation), Atoms).
 
 %!  native_clause(+Name, +Arity, -Clause) is det.
 %

@@ -238,7 +238,7 @@ public:
         std::size_t index = 0;  // of the action among the candidates
         std::uint32_t rank = 0;
     };
-    /// The budgets of a recovery search (golem_search: over_budget/3).
+    /// The budgets of a recovery search (golem_search:over_budget/3).
     struct Budgets {
         std::size_t nodes;  // 0: none
         double seconds;     // 0: none
@@ -246,8 +246,8 @@ public:
     };
 
     /// Goes through n's candidate actions from index `from`, as
-    /// golem_search's try_actions/10 does, for as long as it needs no
-    /// Prolog: an action the memo knows impossible is passed; a possible
+    /// golem_search:try_actions/9 goes through possible actions, for as
+    /// long as it needs no Prolog (golem_search:sweep_actions/10): an action the memo knows impossible is passed; a possible
     /// one is counted against the budgets, and when the memo fails the
     /// world it leads to without making it, kept for the next level
     /// (unless `last_level`) and passed.  Stops at the first action
@@ -268,6 +268,10 @@ public:
         for (std::size_t i = from; i < sweep_ranks_.size(); ++i) {
             const std::uint32_t rank = sweep_ranks_[i];
             fid_t fid = PL_open_foreign_frame();
+            const auto failed = [fid] {  // an exception is pending
+                PL_close_foreign_frame(fid);
+                return false;
+            };
             const auto stop_here = [&](SweepStop::Kind kind) {
                 stop->kind = kind;
                 stop->index = i;
@@ -279,7 +283,7 @@ public:
             if (!(i == from && from_possible)) {
                 const std::optional<bool> possible = known_possible(memo, rank, n);
                 if (!possible) {
-                    if (PL_exception(0) != 0) return PL_close_foreign_frame(fid), false;
+                    if (PL_exception(0) != 0) return failed();
                     return stop_here(SweepStop::Kind::ask_possible);
                 }
                 if (!*possible) {
@@ -292,12 +296,12 @@ public:
             if (budgets.seconds > 0 && wall_seconds() - budgets.start > budgets.seconds)
                 return stop_here(SweepStop::Kind::seconds);
             term_t a = PL_new_term_ref();
-            if (!PL_recorded(actions[rank].record, a)) return PL_close_foreign_frame(fid), false;
+            if (!PL_recorded(actions[rank].record, a)) return failed();
             if (!fails_after(memo, n, a, rank)) {
-                if (PL_exception(0) != 0) return PL_close_foreign_frame(fid), false;
+                if (PL_exception(0) != 0) return failed();
                 return stop_here(SweepStop::Kind::check);
             }
-            if (!last_level && !add_entry(expanded, a)) return PL_close_foreign_frame(fid), false;
+            if (!last_level && !add_entry(expanded, a)) return failed();
             PL_discard_foreign_frame(fid);
         }
         stop->kind = SweepStop::Kind::done;
@@ -568,8 +572,8 @@ private:
     };
 
     /// n's facts and signatures.  A search asks for the same world's
-    /// twice in a row (visit/3 to tell whether it is new, then
-    /// candidates/2 to expand it): the last one is kept.  Null with an
+    /// twice in a row (visit/3 to tell whether it is new, then sweep/9 to
+    /// expand it): the last one is kept.  Null with an
     /// exception pending when the world cannot be computed.
     const Seen* seen_world(Node* n) {
         if (seen_.node == n->id && n->id != 0) return &seen_;

@@ -364,60 +364,60 @@ ListPtr compute_list_for(DomainStore* d, std::size_t f, term_t situation) {
     const functor_t functor = d->fluents[f];
     const std::size_t arity = PL_functor_arity(functor);
     fid_t fid = PL_open_foreign_frame();
-    term_t args = PL_new_term_refs(4);
+    // The axioms' solutions one by one, as findall/3 would collect them
+    // (in order, with repetitions), without collecting and copying them.
+    term_t args = PL_new_term_refs(arity + 1);
     ListPtr result;
-    static predicate_t solutions = PL_predicate("fluent_solutions", 4, "golem_native");
-    if (PL_put_atom(args, d->module) && PL_put_functor(args + 1, functor) && PL_put_term(args + 2, situation)) {
-        qid_t q = PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, solutions, args);
-        const int ok = q != 0 && PL_next_solution(q);
-        if (q != 0) PL_cut_query(q);
-        if (ok) {
-            std::vector<Value> values;
-            std::size_t count = 0;
-            term_t tail = PL_copy_term_ref(args + 3);
-            term_t head = PL_new_term_ref();
-            term_t arg = PL_new_term_ref();
-            bool ground = true;
-            bool deep = false;
-            while (ground && !deep && PL_get_list(tail, head, tail)) {
-                ++count;
-                for (std::size_t a = 1; a <= arity; ++a) {
-                    Value v;
-                    _PL_get_arg(a, head, arg);
-                    if (PL_is_compound(arg) && too_deep(arg)) {  // atoms and numbers are not deep
-                        deep = true;
-                        break;
-                    }
-                    if (!to_value(arg, &v)) {
-                        ground = false;
-                        break;
-                    }
-                    if (v.kind == Value::Kind::Atom) PL_register_atom(static_cast<atom_t>(v.word));
-                    if (v.kind == Value::Kind::Compound) v.record = PL_record(arg);
-                    values.push_back(std::move(v));
-                }
+    std::vector<Value> values;
+    std::size_t count = 0;
+    enum class Fault { none, unbound, deep } fault = Fault::none;
+    bool failed = !PL_put_term(args + arity, situation);
+    qid_t q = failed ? 0 : PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, d->axioms[f], args);
+    failed = failed || q == 0;
+    while (!failed && fault == Fault::none && PL_next_solution(q)) {
+        ++count;
+        for (std::size_t a = 0; a < arity; ++a) {
+            Value v;
+            const term_t arg = args + a;
+            if (PL_is_compound(arg) && too_deep(arg)) {  // atoms and numbers are not deep
+                fault = Fault::deep;
+                break;
             }
-            if (deep) {
-                AtomList discard(arity, std::move(values));
-                raise(std::string("the axioms of fluent ") + PL_atom_chars(PL_functor_name(functor)) + "/" +
-                      std::to_string(arity) + " give an atom with an argument nested deeper than " +
-                      std::to_string(kMaxStoredDepth) +
-                      " levels, which the native evaluator cannot store; use the regression evaluator");
-            } else if (!ground) {
-                // values registered so far are released with the list
-                AtomList discard(arity, std::move(values));
-                char* s = nullptr;
-                if (!PL_get_chars(head, &s, CVT_WRITEQ | BUF_STACK)) s = nullptr;
-                raise(std::string("the axioms of fluent ") + PL_atom_chars(PL_functor_name(functor)) + "/" +
-                      std::to_string(arity) + " give an atom with unbound arguments, " + (s ? s : "?") +
-                      ", which the native evaluator cannot store; use the regression evaluator");
-            } else {
-                auto list = std::make_unique<AtomList>(arity, std::move(values));
-                if (arity == 0) list->set_zero_arity_count(count);
-                store().computed_lists.fetch_add(1, std::memory_order_relaxed);
-                result = intern(std::move(list));
+            if (!to_value(arg, &v)) {
+                fault = Fault::unbound;
+                break;
             }
+            if (v.kind == Value::Kind::Atom) PL_register_atom(static_cast<atom_t>(v.word));
+            if (v.kind == Value::Kind::Compound) v.record = PL_record(arg);
+            values.push_back(std::move(v));
         }
+    }
+    std::string atom_text = "?";
+    if (fault == Fault::unbound) {
+        term_t atom = PL_new_term_ref();
+        char* text = nullptr;
+        if (PL_cons_functor_v(atom, functor, args) && PL_get_chars(atom, &text, CVT_WRITEQ | BUF_STACK))
+            atom_text = text;
+    }
+    const bool raised = q != 0 && PL_exception(q) != 0;
+    if (q != 0) PL_cut_query(q);  // passes an exception on
+    if (fault != Fault::none) {
+        AtomList discard(arity, std::move(values));  // releases the values registered so far
+        const std::string fluent = std::string(PL_atom_chars(PL_functor_name(functor))) + "/" + std::to_string(arity);
+        if (fault == Fault::deep)
+            raise("the axioms of fluent " + fluent + " give an atom with an argument nested deeper than " +
+                  std::to_string(kMaxStoredDepth) +
+                  " levels, which the native evaluator cannot store; use the regression evaluator");
+        else
+            raise("the axioms of fluent " + fluent + " give an atom with unbound arguments, " + atom_text +
+                  ", which the native evaluator cannot store; use the regression evaluator");
+    } else if (!failed && !raised) {
+        auto list = std::make_unique<AtomList>(arity, std::move(values));
+        if (arity == 0) list->set_zero_arity_count(count);
+        store().computed_lists.fetch_add(1, std::memory_order_relaxed);
+        result = intern(std::move(list));
+    } else {
+        AtomList discard(arity, std::move(values));
     }
     PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
     return result;
