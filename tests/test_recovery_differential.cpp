@@ -104,6 +104,17 @@ TEST_CASE("fast recovery equals the listing on the toy domain", "[recovery][diff
     CHECK(lengths[1] + lengths[2] > 0);
 }
 
+// The search identifies worlds by their facts and keeps three arguments
+// of a fact in place (more go to the heap): facts of four arguments, with
+// interchangeable boxes and places (tests/domains/wide/boxes.pl).
+TEST_CASE("fast recovery equals the listing on a domain whose fluent has four arguments", "[recovery][differential]") {
+    const auto boxes = golem::Domain::load(golem_test::source_path("tests/domains/wide/boxes.pl"));
+    std::map<std::size_t, std::size_t> lengths;
+    same_runs(*boxes.default_program(), 1, 60, 0.6, 3, lengths);
+    CHECK(lengths[1] > 0);
+    CHECK(lengths[2] > 0);
+}
+
 // Distractor blocks (no letters) are interchangeable, and the fast search
 // counts worlds that differ only by a permutation of them once.  The plans
 // it returns must still name the very blocks the listing's plans name.

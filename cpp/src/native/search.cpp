@@ -47,10 +47,42 @@ struct Code {
     bool operator==(const Code& o) const { return kind == o.kind && payload == o.payload; }
 };
 
+/// A fact's arguments: up to kInline of them kept in place (most fluents
+/// have one or two), more on the heap.  A search copies and sorts many
+/// facts per world it identifies, and a vector each allocated.
+class Codes {
+public:
+    void reserve(std::size_t n) {
+        if (n > kInline) heap_.reserve(n);
+    }
+    void push_back(const Code& c) {
+        if (size_ < kInline) {
+            in_place_[size_] = c;
+        } else {
+            if (size_ == kInline) heap_.assign(in_place_.begin(), in_place_.end());
+            heap_.push_back(c);
+        }
+        ++size_;
+    }
+    std::size_t size() const { return size_; }
+    Code* begin() { return size_ <= kInline ? in_place_.data() : heap_.data(); }
+    Code* end() { return begin() + size_; }
+    const Code* begin() const { return size_ <= kInline ? in_place_.data() : heap_.data(); }
+    const Code* end() const { return begin() + size_; }
+    bool operator==(const Codes& o) const { return size_ == o.size_ && std::equal(begin(), end(), o.begin()); }
+    bool operator<(const Codes& o) const { return std::lexicographical_compare(begin(), end(), o.begin(), o.end()); }
+
+private:
+    static constexpr std::size_t kInline = 3;
+    std::size_t size_ = 0;
+    std::array<Code, kInline> in_place_{};
+    std::vector<Code> heap_;
+};
+
 /// An atom of the world: its fluent and arguments.
 struct Fact {
     std::uint32_t fluent;
-    std::vector<Code> args;
+    Codes args;
     bool operator<(const Fact& o) const { return fluent != o.fluent ? fluent < o.fluent : args < o.args; }
     bool operator==(const Fact& o) const { return fluent == o.fluent && args == o.args; }
 };
@@ -199,6 +231,7 @@ public:
         actions_ = action_tables().find(domain, classes_);
         undominated_.clear();
         sweep_node_ = 0;
+        number_of_rank_.clear();
         return actions_ != nullptr;
     }
 
@@ -229,6 +262,7 @@ public:
         actions_ = std::move(table);
         undominated_.clear();
         sweep_node_ = 0;
+        number_of_rank_.clear();
         return true;
     }
 
@@ -301,7 +335,7 @@ public:
                 if (PL_exception(0) != 0) return failed();
                 return stop_here(SweepStop::Kind::check);
             }
-            if (!last_level && !add_entry(expanded, a)) return failed();
+            if (!last_level && !add_ranked_entry(expanded, rank, a)) return failed();
             PL_discard_foreign_frame(fid);
         }
         stop->kind = SweepStop::Kind::done;
@@ -396,6 +430,17 @@ public:
         std::uint32_t number = 0;
         if (expanded < 0 || static_cast<std::size_t>(expanded) >= expanded_.size() ||
             !action_number(action, &number))
+            return internal::raise("not an expanded world and an action of this search");
+        next_level_.push_back({static_cast<std::uint32_t>(expanded), number});
+        return true;
+    }
+    /// add_entry for the action of rank `rank` (term `action`), whose
+    /// number is looked up once per search.
+    bool add_ranked_entry(std::int64_t expanded, std::uint32_t rank, term_t action) {
+        if (number_of_rank_.size() <= rank) number_of_rank_.resize(actions_->actions.size(), kUnnumbered);
+        std::uint32_t& number = number_of_rank_[rank];
+        if (expanded < 0 || static_cast<std::size_t>(expanded) >= expanded_.size() ||
+            (number == kUnnumbered && !action_number(action, &number)))
             return internal::raise("not an expanded world and an action of this search");
         next_level_.push_back({static_cast<std::uint32_t>(expanded), number});
         return true;
@@ -653,6 +698,8 @@ private:
     std::size_t depth_ = 0;
     std::vector<Expanded> expanded_;
     std::vector<Entry> level_, next_level_;
+    static constexpr std::uint32_t kUnnumbered = 0xffffffffU;
+    std::vector<std::uint32_t> number_of_rank_;                      // by rank: the action's number, or kUnnumbered
     std::vector<record_t> level_actions_;                            // by action number
     std::unordered_map<std::string, std::uint32_t> action_numbers_;  // an action's external record -> its number
 
