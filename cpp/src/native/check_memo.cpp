@@ -249,7 +249,7 @@ private:
         }
     };
     /// The probe trees kept, at most.
-    static constexpr std::size_t kMaxProbeTrees = 1'000'000;
+    static constexpr std::size_t kMaxProbeTrees = 100'000;
 
     DecisionTree checks_;
     std::unordered_map<std::uint32_t, DecisionTree> possible_;
