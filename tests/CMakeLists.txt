@@ -58,11 +58,15 @@ target_compile_definitions(golem_tests PRIVATE
 # actions at which printing a situation used to crash).
 # The replay test (test_replay.cpp) records and replays 20 seeded runs,
 # and 5 under the sanitizers, where each CLI run starts in a second or so:
-# what they check there is memory and threads, not more seeds.
+# what they check there is memory and threads, not more seeds.  The deep
+# recoveries' differential (test_recovery_differential.cpp) runs all its
+# disturbances (0: no limit), and 12 under the sanitizers.
 if(GOLEM_SANITIZE)
-  target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=20000 GOLEM_TEST_REPLAY_SEEDS=5)
+  target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=20000 GOLEM_TEST_REPLAY_SEEDS=5
+                                                 GOLEM_TEST_DEEP_THROWS=12)
 else()
-  target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=50000 GOLEM_TEST_REPLAY_SEEDS=20)
+  target_compile_definitions(golem_tests PRIVATE GOLEM_TEST_LONG_RUN_STEPS=50000 GOLEM_TEST_REPLAY_SEEDS=20
+                                                 GOLEM_TEST_DEEP_THROWS=0)
 endif()
 golem_strict_warnings(golem_tests)
 # The test files took two thirds of a build (117 s of 177 here): Catch2's

@@ -6,10 +6,13 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "golem/golem.hpp"
 #include "support/prolog_test.hpp"
@@ -113,6 +116,80 @@ TEST_CASE("fast recovery equals the listing on a domain whose fluent has four ar
     same_runs(*boxes.default_program(), 1, 60, 0.6, 3, lengths);
     CHECK(lengths[1] > 0);
     CHECK(lengths[2] > 0);
+}
+
+// Deep recoveries: after one of the steps of the line domain's
+// program (tests/domains/line.pl: t1 walks from c0 to c4, blockers t2
+// and t3 at home on c9 and c10), the world throws the blockers and t1 onto
+// free cells; walking them back takes several steps, and more where one
+// stands in another's way.  The disturbances whose tokens end three to
+// five steps from where the program needs them, plans of up to five actions,
+// the listing against fast recovery (GOLEM_TEST_DEEP_THROWS of them, spread
+// over the rest, under the sanitizers).
+TEST_CASE("fast recovery equals the listing on recoveries of depth 4 and 5", "[recovery][differential]") {
+    const auto line = golem::Domain::load(golem_test::source_path("tests/domains/line.pl"));
+    const auto program = *line.default_program();
+    std::vector<std::vector<std::string>> scripts;  // one exogenous program per monitor call
+    const int home2 = 9, home3 = 10, kStay = -1;     // kStay: not thrown
+    for (int step = 1; step <= 4; ++step)
+        for (int b2 = kStay; b2 <= 10; ++b2)
+            for (int b3 = kStay; b3 <= 10; ++b3)
+                for (int t1 = kStay; t1 <= 10; ++t1) {
+                    const int at2 = b2 == kStay ? home2 : b2, at3 = b3 == kStay ? home3 : b3, at1 = t1 == kStay ? step : t1;
+                    // thrown in this order (t2, t3, t1), each onto a cell free then
+                    const bool possible = (b2 == kStay || (b2 != step && b2 != home2 && b2 != home3)) &&
+                                          (b3 == kStay || (b3 != step && b3 != at2 && b3 != home3)) &&
+                                          (t1 == kStay || (t1 != step && t1 != at2 && t1 != at3));
+                    // how far the tokens are from where the rest of the program needs them, at least:
+                    // t1 next to the next cell of its walk (or on c4 at the end), the blockers home
+                    const int walk = step < 4 ? std::min(std::abs(at1 - step), std::abs(at1 - (step + 2))) : std::abs(at1 - 4);
+                    const int away = walk + std::min(std::abs(at2 - home2) + std::abs(at3 - home3),
+                                                     std::abs(at2 - home3) + std::abs(at3 - home2));
+                    if (!possible || away < 3 || away > 5) continue;
+                    std::string throws;
+                    const auto add = [&](const char* token, int cell) {
+                        if (cell == kStay) return;
+                        throws += (throws.empty() ? "" : " : ") + std::string("throw(") + token + ", c" +
+                                  std::to_string(cell) + ")";
+                    };
+                    add("t2", b2);
+                    add("t3", b3);
+                    add("t1", t1);
+                    std::vector<std::string> script(static_cast<std::size_t>(step - 1), "noOp");
+                    script.push_back(throws);
+                    scripts.push_back(script);
+                }
+    std::size_t limit = GOLEM_TEST_DEEP_THROWS;  // 0: all of them
+    if (limit > 0 && scripts.size() > limit) {     // every k-th of them
+        std::vector<std::vector<std::string>> spread;
+        for (std::size_t i = 0; spread.size() < limit; i += scripts.size() / limit) spread.push_back(scripts[i]);
+        scripts = spread;
+    }
+    std::map<std::size_t, std::size_t> lengths;
+    for (const auto& script : scripts) {
+        INFO("disturbance after step " << script.size() << ": " << script.back());
+        const auto run = [&](golem::Recovery recovery, golem::Lookahead lookahead) {
+            golem::MonitorOptions options;
+            options.recovery = recovery;
+            options.lookahead = lookahead;
+            options.max_recovery = 5;
+            golem::Monitor monitor(program, options);
+            std::vector<golem::Program> exogenous;
+            for (const std::string& text : script) exogenous.push_back(golem::Program::parse_exogenous(line, text));
+            monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(std::move(exogenous)));
+            std::ostringstream out;
+            monitor.add_observer(std::make_shared<golem::JsonlTrace>(out, "d"));
+            monitor.run();
+            const std::string all = out.str();
+            return all.substr(all.find('\n') + 1);
+        };
+        const std::string listing = run(golem::Recovery::Reference, golem::Lookahead::Reference);
+        const std::string fast = run(golem::Recovery::Fast, golem::Lookahead::Complete);
+        REQUIRE(fast == listing);
+        count_plans(fast, lengths);
+    }
+    INFO(scripts.size() << " disturbances; plans of length 4: " << lengths[4] << ", of length 5: " << lengths[5]);
+    CHECK(lengths[4] + lengths[5] >= (limit > 0 ? 1 : 200));
 }
 
 // Distractor blocks (no letters) are interchangeable, and the fast search

@@ -106,15 +106,26 @@ describe(not(G), S, D, Text) :- !,
     describe(\+ G, S, D, Text).
 describe(\+ G, S, D, Text) :- !,
     (   situation_free(G, S, D, Atom)
-    ->  format(string(Text), "~q holds", [Atom])
-    ;   format(string(Text), "~q holds", [G])
+    ->  shown(Atom, "~W holds", Text)
+    ;   shown(G, "~W holds", Text)
     ).
 describe(G, S, D, Text) :-
     (   situation_free(G, S, D, Atom)
-    ->  format(string(Text), "~q does not hold", [Atom])
+    ->  shown(Atom, "~W does not hold", Text)
     ;   goal_without_situation(G, S, Shown),
-        format(string(Text), "~q fails", [Shown])
+        shown(Shown, "~W fails", Text)
     ).
+
+%!  shown(+Term, +Format, -Text) is det.
+%
+%   Text is Format with Term written quoted and its variables as _: the
+%   names Prolog gives variables differ from run to run, and a message
+%   (in the JSONL trace, say) must not.
+shown(Term, Format, Text) :-
+    copy_term(Term, Copy),
+    term_variables(Copy, Vars),
+    maplist(=('$VAR'('_')), Vars),
+    format(string(Text), Format, [Copy, [quoted(true), numbervars(true)]]).
 
 %   G without its situation argument S: a fluent's atom, or a defined
 %   predicate's (locked_between(o3, o4) for locked_between(o3, o4, S)).
@@ -216,9 +227,9 @@ situation_in(S, S1, T, T1) :-
     situation_replaced(T, S, S1, T1).
 
 thing_reason(test(C), _, Why, _) :-
-    format(string(Why), "the test ?(~q) does not hold", [C]).
+    shown(C, "the test ?(~W) does not hold", Why).
 thing_reason(action(A), S, Why, Ctx) :-
     (   ground(A)
     ->  first_impossible([A], S, Why, Ctx)
-    ;   format(string(Why), "no instance of ~q is possible", [A])
+    ;   shown(A, "no instance of ~W is possible", Why)
     ).
