@@ -13,6 +13,15 @@
 // its own atoms, with store lookups and no Prolog; reaching a leaf, its
 // check fails.  A check that used the store otherwise (a history, a
 // search of its own), or raised an exception, is not remembered.
+//
+// Two more kinds of deterministic run are kept the same way, with both
+// outcomes at the leaves: whether the search's action of a rank is
+// possible in a world (its poss/2), and what a ground atom's axioms
+// answer at do(A, S) for the action of a rank, by what they read of S
+// (probe trees).  With these, a world do(A, S) is walked down the tree of
+// failed checks before its situation is made (UnmadeWorld), and the
+// search table's sweep (search.cpp) goes through an expanded world's
+// actions without Prolog while the trees answer.
 #include <SWI-Prolog.h>
 
 #include <algorithm>
