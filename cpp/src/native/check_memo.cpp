@@ -24,7 +24,6 @@
 // actions without Prolog while the trees answer.
 #include <SWI-Prolog.h>
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -292,12 +291,9 @@ struct UnmadeWorld {
     std::unordered_map<std::uint32_t, ListPtr> lists;
     std::optional<bool> ground(std::uint32_t f, const Value* query) {
         if (const auto known = lists.find(f); known != lists.end()) return known->second->contains(query);
-        DecisionTree* tree = nullptr;
-        if (rank && internal::check_recording() == nullptr && internal::complete(parent)) {
-            const std::size_t arity = PL_functor_arity(parent->domain->fluents[f]);
-            if (std::none_of(query, query + arity, [](const Value& v) { return v.kind == Value::Kind::Compound; }))
-                tree = memo->probe_tree(*rank, f, arity, query);
-        }
+        DecisionTree* tree = rank && internal::may_probe_after(parent, f, query)
+                                 ? memo->probe_tree(*rank, f, PL_functor_arity(parent->domain->fluents[f]), query)
+                                 : nullptr;
         if (tree != nullptr) {
             MadeWorld before{parent};
             if (const std::optional<bool> known = tree->outcome(before)) {
@@ -305,15 +301,13 @@ struct UnmadeWorld {
                 return known;
             }
             if (PL_exception(0) != 0) return std::nullopt;
-            std::vector<Read> reads;
-            bool tainted = false;
-            const std::optional<bool> holds =
-                internal::ground_holds_after(parent, action, f, query, &probes, &reads, &tainted);
-            if (holds) {
-                if (!tainted) tree->add(reads, *holds);
-                return holds;
-            }
-        } else if (const std::optional<bool> holds = internal::ground_holds_after(parent, action, f, query, &probes)) {
+        }
+        std::vector<Read> reads;
+        bool tainted = false;
+        const std::optional<bool> holds = internal::ground_holds_after(
+            parent, action, f, query, &probes, tree != nullptr ? &reads : nullptr, &tainted);
+        if (holds) {
+            if (tree != nullptr && !tainted) tree->add(reads, *holds);
             return holds;
         }
         if (PL_exception(0) != 0) return std::nullopt;

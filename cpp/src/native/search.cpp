@@ -229,9 +229,7 @@ public:
     /// classes, if there is one.
     bool use_cached_actions(atom_t domain) {
         actions_ = action_tables().find(domain, classes_);
-        undominated_.clear();
-        sweep_node_ = 0;
-        number_of_rank_.clear();
+        forget_by_rank();
         return actions_ != nullptr;
     }
 
@@ -260,9 +258,7 @@ public:
         }
         action_tables().add(domain, classes_, table);
         actions_ = std::move(table);
-        undominated_.clear();
-        sweep_node_ = 0;
-        number_of_rank_.clear();
+        forget_by_rank();
         return true;
     }
 
@@ -428,22 +424,16 @@ public:
     /// exception pending when the action cannot be recorded.
     bool add_entry(std::int64_t expanded, term_t action) {
         std::uint32_t number = 0;
-        if (expanded < 0 || static_cast<std::size_t>(expanded) >= expanded_.size() ||
-            !action_number(action, &number))
-            return internal::raise("not an expanded world and an action of this search");
-        next_level_.push_back({static_cast<std::uint32_t>(expanded), number});
-        return true;
+        if (!action_number(action, &number)) return not_an_entry();
+        return push_entry(expanded, number);
     }
     /// add_entry for the action of rank `rank` (term `action`), whose
     /// number is looked up once per search.
     bool add_ranked_entry(std::int64_t expanded, std::uint32_t rank, term_t action) {
         if (number_of_rank_.size() <= rank) number_of_rank_.resize(actions_->actions.size(), kUnnumbered);
         std::uint32_t& number = number_of_rank_[rank];
-        if (expanded < 0 || static_cast<std::size_t>(expanded) >= expanded_.size() ||
-            (number == kUnnumbered && !action_number(action, &number)))
-            return internal::raise("not an expanded world and an action of this search");
-        next_level_.push_back({static_cast<std::uint32_t>(expanded), number});
-        return true;
+        if (number == kUnnumbered && !action_number(action, &number)) return not_an_entry();
+        return push_entry(expanded, number);
     }
     /// The next level becomes the current one; how many entries it has.
     std::size_t start_level() {
@@ -502,6 +492,20 @@ private:
         level_actions_.push_back(record);
         action_numbers_.emplace(std::move(key), *number);
         return true;
+    }
+    /// Adds (expanded world, action number) to the next level; false with
+    /// an exception pending when `expanded` is not an expanded world.
+    bool push_entry(std::int64_t expanded, std::uint32_t number) {
+        if (expanded < 0 || static_cast<std::size_t>(expanded) >= expanded_.size()) return not_an_entry();
+        next_level_.push_back({static_cast<std::uint32_t>(expanded), number});
+        return true;
+    }
+    static bool not_an_entry() { return internal::raise("not an expanded world and an action of this search"); }
+    /// What was kept by action rank, when the actions change.
+    void forget_by_rank() {
+        undominated_.clear();
+        sweep_node_ = 0;
+        number_of_rank_.clear();
     }
     bool recorded_action(std::uint32_t number, term_t action) const {
         return number < level_actions_.size() && PL_recorded(level_actions_[number], action);

@@ -423,15 +423,24 @@ ListPtr compute_list_for(DomainStore* d, std::size_t f, term_t situation) {
     return result;
 }
 
+/// run(situation) on the situation term put(situation) makes, in a
+/// foreign frame of its own that keeps a pending exception; an empty
+/// result when the term cannot be made.
+template <typename Put, typename Run>
+auto at_situation(Put put, Run run) -> decltype(run(term_t{})) {
+    fid_t fid = PL_open_foreign_frame();
+    term_t situation = PL_new_term_ref();
+    decltype(run(term_t{})) result{};
+    if (put(situation)) result = run(situation);
+    PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
+    return result;
+}
+
 /// Runs the axioms of fluent f at n.
 ListPtr compute_list(Node* n, std::size_t f) {
     const Filling filling(n);
-    fid_t fid = PL_open_foreign_frame();
-    term_t situation = PL_new_term_ref();
-    ListPtr result;
-    if (put_axiom_situation(situation, n)) result = compute_list_for(n->domain, f, situation);
-    PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
-    return result;
+    return at_situation([n](term_t t) { return put_axiom_situation(t, n); },
+                        [n, f](term_t situation) { return compute_list_for(n->domain, f, situation); });
 }
 
 /// Fluent f's atoms at n, computing them (and, recursively, what the
@@ -507,12 +516,8 @@ std::optional<bool> run_axioms_for(DomainStore* d, std::size_t f, const Value* q
 /// Runs fluent f's axioms at n for the one ground atom `query`.
 std::optional<bool> probe(Node* n, std::size_t f, const Value* query) {
     const Filling filling(n);
-    fid_t fid = PL_open_foreign_frame();
-    term_t situation = PL_new_term_ref();
-    std::optional<bool> holds;
-    if (put_axiom_situation(situation, n)) holds = run_axioms_for(n->domain, f, query, situation);
-    PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
-    return holds;
+    return at_situation([n](term_t t) { return put_axiom_situation(t, n); },
+                        [&](term_t situation) { return run_axioms_for(n->domain, f, query, situation); });
 }
 
 bool probe_able(std::size_t arity, const Value* query) {
@@ -571,22 +576,22 @@ private:
     bool active_;
 };
 
+bool may_probe_after(const Node* parent, std::size_t f, const Value* query) {
+    return check_recording() == nullptr && complete(parent) &&
+           probe_able(PL_functor_arity(parent->domain->fluents[f]), query);
+}
+
 std::optional<bool> ground_holds_after(Node* parent, term_t action, std::size_t f, const Value* query,
                                       std::uint32_t* probes, std::vector<Read>* reads, bool* tainted) {
-    const std::size_t arity = PL_functor_arity(parent->domain->fluents[f]);
-    if (check_recording() != nullptr || !complete(parent) || !probe_able(arity, query) || *probes >= kMaxProbes)
-        return std::nullopt;
+    if (*probes >= kMaxProbes || !may_probe_after(parent, f, query)) return std::nullopt;
     ++*probes;
     CheckRecording recording;
     recording.root = parent;
     std::optional<bool> holds;
     {
         const RecordingScope scope(reads != nullptr ? &recording : nullptr);
-        fid_t fid = PL_open_foreign_frame();
-        term_t situation = PL_new_term_ref();
-        if (put_unmade_situation(situation, parent, action))
-            holds = run_axioms_for(parent->domain, f, query, situation);
-        PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
+        holds = at_situation([&](term_t t) { return put_unmade_situation(t, parent, action); },
+                             [&](term_t situation) { return run_axioms_for(parent->domain, f, query, situation); });
     }
     if (reads != nullptr) {
         *reads = std::move(recording.reads);
@@ -597,12 +602,8 @@ std::optional<bool> ground_holds_after(Node* parent, term_t action, std::size_t 
 
 ListPtr list_after(Node* parent, term_t action, std::size_t f) {
     if (check_recording() != nullptr || !complete(parent)) return nullptr;
-    fid_t fid = PL_open_foreign_frame();
-    term_t situation = PL_new_term_ref();
-    ListPtr result;
-    if (put_unmade_situation(situation, parent, action)) result = compute_list_for(parent->domain, f, situation);
-    PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
-    return result;
+    return at_situation([&](term_t t) { return put_unmade_situation(t, parent, action); },
+                        [&](term_t situation) { return compute_list_for(parent->domain, f, situation); });
 }
 
 // ---------------------------------------------------------------------------

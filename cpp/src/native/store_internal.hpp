@@ -183,6 +183,11 @@ const AtomList* list_at(Node* n, std::size_t f);
 /// Whether the ground atom `query` (arity arguments) of fluent f holds at
 /// n, computing what is needed (empty: a pending Prolog exception).
 std::optional<bool> ground_holds(Node* n, std::size_t f, const Value* query);
+/// Whether a ground atom `query` of fluent f at do(A, parent), a situation
+/// not made, may be answered by the fluent's axioms for that atom alone:
+/// the parent's atoms are all known, no check is being recorded, and the
+/// atom's arguments are atoms or numbers.
+bool may_probe_after(const Node* parent, std::size_t f, const Value* query);
 /// Whether the ground atom `query` of fluent f holds at do(action,
 /// parent), a situation not made: answered by the fluent's axioms for
 /// that atom alone, as ground_holds would answer it for the made
