@@ -1,6 +1,6 @@
-% 13 switches, each toggled on its own; the world can reset them all.
+% 14 switches, each toggled on its own; the world can reset them all.
 % After a reset, the shortest recovery toggles every switch back on: a
-% breadth-first search over 2^13 worlds (no two switches are
+% breadth-first search over 2^14 worlds (no two switches are
 % interchangeable, since the program names each), long enough for a run
 % to show its progress on a terminal (tests/test_progress.cpp).
 
@@ -17,6 +17,7 @@ switch(s10).
 switch(s11).
 switch(s12).
 switch(s13).
+switch(s14).
 
 primitive_action(toggle(X)) :- switch(X).
 primitive_action(wait).
@@ -30,4 +31,4 @@ fluent(on(_)).
 on(X, s0) :- switch(X).
 on(X, do(A, S)) :- A = toggle(X), \+ on(X, S) ; on(X, S), \+ A = toggle(X), \+ A = reset.
 
-default_program(wait : ?(on(s1) & on(s2) & on(s3) & on(s4) & on(s5) & on(s6) & on(s7) & on(s8) & on(s9) & on(s10) & on(s11) & on(s12) & on(s13))).
+default_program(wait : ?(on(s1) & on(s2) & on(s3) & on(s4) & on(s5) & on(s6) & on(s7) & on(s8) & on(s9) & on(s10) & on(s11) & on(s12) & on(s13) & on(s14))).
