@@ -26,11 +26,14 @@ TEST_CASE("situations only a search reached are reclaimed", "[native][memory]") 
                 history = monitor.situation().actions().size();
                 const auto during = golem::native_store_statistics(true);
                 const std::size_t made = during.created_nodes - before.created_nodes;
-                INFO("made " << made << ", alive " << during.live_nodes - before.live_nodes);
+                // (signed: the collector may also reclaim situations an earlier
+                // section left alive, so fewer may be alive than before)
+                const auto alive = static_cast<long long>(during.live_nodes) - static_cast<long long>(before.live_nodes);
+                INFO("made " << made << ", alive " << alive);
                 // the lookahead and recovery searched situations ...
                 CHECK(made > (recovery == golem::Recovery::Reference ? 20 : 2) * history);
                 // ... and only the history (and a few the last steps refer to) is alive
-                CHECK(during.live_nodes - before.live_nodes <= 4 * history);
+                CHECK(alive <= static_cast<long long>(4 * history));
             }
             // The Prolog engine may still refer to the last few situations it
             // handled (until later work replaces them), and so to their

@@ -24,6 +24,7 @@
 :- use_module(library(error)).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
+:- use_module(library(occurs), [sub_term/2]).
 :- reexport(constructs, [substitute/4]).   % the paper's delta^v_x, here for conditions' users
 
 %!  holds(+Condition, +S, +Ctx) is nondet.

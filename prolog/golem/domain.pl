@@ -32,7 +32,10 @@
 :- use_module(procedure_calls).
 :- use_module(library(option)).
 :- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(occurs), [sub_term/2]).
 :- use_module(library(error)).
+:- use_module(library(yall)).
 
 :- thread_local
     scanning/1,                       % scanning(Module) while pre-scanning
@@ -417,15 +420,18 @@ note_static_classes(Module) :-
 
 %   Whether some clause takes situations apart (it was rewritten to call
 %   golem_situation_patterns) depends on the domain alone: noted once, for
-%   the searches that identify configurations by their world.
+%   the searches that identify configurations by their world.  Noted
+%   either way: asking an undefined predicate would consult the
+%   autoloader's library index.
 note_history_dependence(Module) :-
     (   domain_rule(Module, _, Body, _),
         sub_term(Sub, Body),
         nonvar(Sub),
         Sub = golem_situation_patterns:_
-    ->  assertz(Module:'$golem_history_dependent')
-    ;   true
-    ).
+    ->  Dependent = true
+    ;   Dependent = false
+    ),
+    assertz(Module:'$golem_history_dependent'(Dependent)).
 
 optional_declaration(Name, Arity) :-
     declaration(Name/Arity, optional, _).

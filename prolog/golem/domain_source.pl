@@ -27,6 +27,8 @@
 :- use_module(input_limits).
 :- use_module(library(sandbox)).
 :- use_module(library(lists)).
+:- use_module(library(readutil), [read_file_to_string/3]).
+:- use_module(library(occurs), [sub_term/2]).
 :- use_module(library(apply)).
 
 %!  vet_domain_source(+Path, +Module) is det.

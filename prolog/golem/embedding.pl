@@ -73,6 +73,8 @@
 :- use_module(verify).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
+:- use_module(library(aggregate), [aggregate_all/3]).
+:- use_module(library(option)).
 
 golem_load_domain(File, Module, Options, Warnings) :-
     load_domain(File, Module, Options, Warnings).

@@ -25,6 +25,7 @@
 :- use_module(constructs, [straight_line/2, program_construct/1]).
 :- use_module(conditions, [holds/3]).
 :- use_module(library(lists)).
+:- use_module(library(occurs), [sub_term/2]).
 :- use_module(library(apply)).
 
 %!  impossibility(+Exo, +S, -Why, +Ctx) is det.

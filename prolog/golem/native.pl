@@ -25,6 +25,7 @@
 
 :- use_module(context).
 :- use_module(library(apply)).
+:- use_module(library(lists)).
 
 initial_situation('$golem_sit'(Root), Ctx) :-
     ctx_domain(Ctx, D),

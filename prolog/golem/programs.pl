@@ -32,6 +32,7 @@
 :- use_module(observation, [sensed_action/1]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
+:- use_module(library(occurs), [sub_term/2]).
 :- use_module(library(apply)).
 
 %!  read_program_text(+Text, +Domain, +Role, -Prog) is det.
@@ -355,7 +356,8 @@ declared_instance(Generator, Action) :-
 
 role_actions(robot, Domain, Domain:primitive_action).
 role_actions(exogenous, Domain, Generator) :-
-    (   predicate_property(Domain:exogenous_action(_), number_of_clauses(N)),
+    (   current_predicate(Domain:exogenous_action/1),  % asks no autoloader
+        predicate_property(Domain:exogenous_action(_), number_of_clauses(N)),
         N > 0
     ->  Generator = Domain:exogenous_action
     ;   Generator = Domain:primitive_action

@@ -34,6 +34,7 @@
           ]).
 
 :- use_module(library(lists)).
+:- use_module(library(occurs), [sub_term/2]).
 :- use_module(library(apply)).
 :- use_module(clause_goals).
 :- use_module(declarations, [declaration/3]).
@@ -206,4 +207,4 @@ clause_problem(_, Body, Why) :-
 %   the domain loaded), so two situations with the same world may still
 %   differ to the domain.
 history_dependent(Module) :-
-    catch(Module:'$golem_history_dependent', _, fail).
+    catch(Module:'$golem_history_dependent'(true), _, fail).

@@ -44,6 +44,8 @@
           ]).
 
 :- use_module(library(lists)).
+:- use_module(library(occurs), [sub_term/2]).
+:- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
 :- use_module(library(assoc)).
