@@ -30,6 +30,7 @@
 :- use_module(clause_goals).
 :- use_module(domain_source).
 :- use_module(procedure_calls).
+:- use_module(guards, [procedure_constructs/2]).
 :- use_module(library(option)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -100,7 +101,9 @@ load_domain(File, Module, Options, Warnings) :-
     retractall(scanned_fluent(Module, _, _)),
     retractall(situation_head(Module, _, _, _, _)),
     note_static_classes(Module),
-    note_history_dependence(Module).
+    note_history_dependence(Module),
+    procedure_constructs(Module, Kinds),
+    assertz(Module:'$golem_procedure_constructs'(Kinds)).
 
 note_situation_head(Module, Term) :-
     (   Term = (Head :- _) -> true ; Head = Term ),

@@ -38,11 +38,13 @@
           [ guards/4,                 % +Prog, +S, -Guards, +Ctx
             has_search_block/2,       % +Prog, +Ctx
             has_interrupts/2,         % +Prog, +Ctx
-            replace_block/4           % +Prog, +Path, +Body, -Prog1
+            replace_block/4,          % +Prog, +Path, +Body, -Prog1
+            procedure_constructs/2    % +Domain, -Kinds
           ]).
 
 :- use_module(context).
 :- use_module(constructs).
+:- use_module(declarations, [check_inferences/1]).
 :- use_module(lookahead, [terminates/3, bounded_final/3]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -103,7 +105,15 @@ interrupts(prioritized_interrupts(_)).
 
 %   A construct Kind names occurs in Prog or the procedures it can call.
 %   The domain's proc/2 is asked within the context's inference budget,
-%   as a Trans step asks it.
+%   as a Trans step asks it.  When no procedure of the domain reaches
+%   Kind (noted as it loaded: procedure_constructs/2), Prog alone is
+%   looked into: the monitor asks this at every step.
+reaches(Kind, Prog, Ctx) :-
+    ctx_domain(Ctx, D),
+    catch(D:'$golem_procedure_constructs'(Kinds), _, fail),
+    \+ memberchk(Kind, Kinds),
+    !,
+    reachable(Kind, [Prog], no_procedures, []).
 reaches(Kind, Prog, Ctx) :-
     ctx_domain(Ctx, D),
     ctx_budget(Ctx, budget(_, _, Inferences)),
@@ -128,7 +138,8 @@ reachable(Kind, [P|Ps], D, Seen) :-
         P =.. [_|Arguments],
         foldl(subprograms, Kinds, Arguments, Ps, Ps1),
         reachable(Kind, Ps1, D, Seen)
-    ;   callable(P),
+    ;   D \== no_procedures,
+        callable(P),
         functor(P, Name, Arity),
         \+ memberchk(Name/Arity, Seen),
         functor(Head, Name, Arity),
@@ -138,6 +149,24 @@ reachable(Kind, [P|Ps], D, Seen) :-
         reachable(Kind, Ps1, D, [Name/Arity|Seen])
     ;   reachable(Kind, Ps, D, Seen)
     ).
+
+%!  procedure_constructs(+Domain, -Kinds) is det.
+%
+%   Kinds are those of search_block and interrupts that some procedure
+%   of Domain reaches (through the procedures its body calls).  A walk
+%   that does not end within the check budget counts as reaching both:
+%   the monitor's own walk then says so, under the run's budget.
+procedure_constructs(D, Kinds) :-
+    check_inferences(Limit),
+    findall(Kind,
+            ( member(Kind, [search_block, interrupts]),
+              call_with_inference_limit(procedures_reach(Kind, D), Limit, _)
+            ),
+            Kinds).
+
+procedures_reach(Kind, D) :-
+    findall(Body, catch(D:proc(_, Body), _, fail), Bodies),
+    reachable(Kind, Bodies, D, []).
 
 subprograms(program, P, Ps, [P|Ps]) :- !.
 subprograms(programs, List, Ps, Ps1) :-

@@ -208,6 +208,20 @@ test(a_search_block_in_a_procedure_counts) :-
     golem_context([domain(congolog_coffee)], C),
     has_search_block(star(coffee_robot), C),         % through the procedure's body
     \+ has_search_block(serve(o1) : wait, C).
+test(what_the_procedures_reach_is_noted_as_the_domain_loads) :-
+    procedure_constructs(congolog_coffee, Coffee),
+    Coffee == [search_block, interrupts],
+    congolog_coffee:'$golem_procedure_constructs'(Coffee),
+    procedure_constructs(congolog_toy, Toy),
+    Toy == [],
+    congolog_toy:'$golem_procedure_constructs'(Toy).
+test(where_no_procedure_has_a_search_block_the_program_alone_is_looked_into) :-
+    ctx(C),
+    has_search_block(a : conc(b, search(a)), C),
+    has_search_block(while(true, search(a)), C),
+    \+ has_search_block(a : conc(b, put(x1)), C),
+    has_interrupts(a : prioritized_interrupts([interrupt(true, a)]), C),
+    \+ has_interrupts(a : b, C).
 test(a_disturbance_is_judged_and_repaired_inside_its_search_block, [nondet]) :-
     ctx([mode(brave)], C),
     Prog = conc(search(?(has(x1))), a),
