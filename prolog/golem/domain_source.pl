@@ -248,7 +248,16 @@ max_domain_bytes(67108864).
 %   Every clause body must be one the sandbox proves safe.  The domain's
 %   own predicates are looked into (they are in Scratch); when a body
 %   fails through another clause's goal, the clause that calls the goal
-%   itself is the one named.
+%   itself is the one named.  All bodies are first proved at once, as
+%   one conjunction (the clauses share no variables, so it is safe
+%   exactly when each body is): the proof of a predicate many bodies
+%   call is then made once.  Only when that fails is each body looked
+%   into, to name the clause.
+check_bodies(Clauses, Scratch) :-
+    findall(Body, ( member(clause((_ :- Body), _, _), Clauses), Body \== true ), Bodies),
+    conjunction(Bodies, All),
+    \+ unsafe_body(Scratch:All, _),
+    !.
 check_bodies(Clauses, Scratch) :-
     reverse(Clauses, InOrder),
     findall(unsafe(Culprit, File, Line, Clause),
@@ -268,6 +277,12 @@ check_bodies(Clauses, Scratch) :-
         unsafe_message(Clause, Culprit, Message),
         load_error(File, Line, Message)
     ).
+
+%!  conjunction(+Goals, -Conjunction) is det.
+conjunction([], true).
+conjunction([Goal], Goal) :- !.
+conjunction([Goal|Goals], (Goal, Conjunction)) :-
+    conjunction(Goals, Conjunction).
 
 %   The sandbox stops at the first predicate that is not defined.  One of
 %   the domain's own (defined by no clause here: declared multifile, or
