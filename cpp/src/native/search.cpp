@@ -87,6 +87,47 @@ struct Fact {
     bool operator==(const Fact& o) const { return fluent == o.fluent && args == o.args; }
 };
 
+/// Each class member's signature in a world: the facts it is in, itself
+/// and the other members blanked, sorted.  One sorted array of (member,
+/// fact) for all members, kept and refilled world after world: a map of
+/// vectors allocated a node and a vector per member of every world.
+class Signatures {
+public:
+    struct Entry {
+        std::uint64_t member;
+        Fact fact;
+        bool operator<(const Entry& o) const { return member != o.member ? member < o.member : fact < o.fact; }
+    };
+    /// One member's signature (empty for a member in no fact).
+    struct Span {
+        const Entry* first = nullptr;
+        const Entry* last = nullptr;
+        bool operator==(const Span& o) const {
+            return last - first == o.last - o.first &&
+                   std::equal(first, last, o.first, [](const Entry& a, const Entry& b) { return a.fact == b.fact; });
+        }
+        bool operator!=(const Span& o) const { return !(*this == o); }
+        bool operator<(const Span& o) const {
+            return std::lexicographical_compare(first, last, o.first, o.last,
+                                                [](const Entry& a, const Entry& b) { return a.fact < b.fact; });
+        }
+    };
+
+    void clear() { entries_.clear(); }
+    void add(std::uint64_t member, Fact fact) { entries_.push_back({member, std::move(fact)}); }
+    void sort() { std::sort(entries_.begin(), entries_.end()); }
+    Span of(std::uint64_t member) const {
+        const auto by_member = [](const Entry& e, std::uint64_t m) { return e.member < m; };
+        const Entry* first = std::lower_bound(entries_.data(), entries_.data() + entries_.size(), member, by_member);
+        const Entry* last = first;
+        while (last != entries_.data() + entries_.size() && last->member == member) ++last;
+        return {first, last};
+    }
+
+private:
+    std::vector<Entry> entries_;
+};
+
 /// An action's name and encoded arguments, as a hash key (at most
 /// kMaxArity arguments: actions with more are never pruned).
 constexpr std::size_t kMaxArity = 8;
@@ -198,9 +239,9 @@ public:
     bool visit(Node* n, const std::string& key, bool* is_new) {
         const Seen* seen = seen_world(n);
         if (seen == nullptr) return false;
-        std::vector<Fact> facts = seen->facts;
-        canonicalize(seen->signatures, &facts);
-        const std::uint32_t id = world_number(facts);
+        canonical_.assign(seen->facts.begin(), seen->facts.end());
+        canonicalize(seen->signatures, &canonical_);
+        const std::uint32_t id = world_number(canonical_);
         if (key.empty()) {
             *is_new = !met_unkeyed_[id];
             met_unkeyed_[id] = true;
@@ -376,17 +417,15 @@ public:
         const Seen* seen = seen_world(n);
         if (seen == nullptr) return false;
         const std::vector<Fact>& facts = seen->facts;
-        const std::map<std::uint64_t, std::vector<Fact>>& signatures = seen->signatures;
+        const Signatures& signatures = seen->signatures;
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
             // members with equal signatures, in class order
             std::vector<std::vector<std::uint32_t>> by_signature;
-            std::vector<const std::vector<Fact>*> keys;
-            static const std::vector<Fact> none;
+            std::vector<Signatures::Span> keys;
             for (std::uint32_t r = 0; r < classes_[c].size(); ++r) {
-                const auto found = signatures.find((std::uint64_t{c} << 32) | r);
-                const std::vector<Fact>* sig = found == signatures.end() ? &none : &found->second;
+                const Signatures::Span sig = signatures.of((std::uint64_t{c} << 32) | r);
                 std::size_t g = 0;
-                while (g < keys.size() && *keys[g] != *sig) ++g;
+                while (g < keys.size() && keys[g] != sig) ++g;
                 if (g == keys.size()) {
                     keys.push_back(sig);
                     by_signature.emplace_back();
@@ -559,8 +598,8 @@ private:
 
     /// Each member's signature: the facts it is in, itself and other
     /// members blanked (sorted).
-    static std::map<std::uint64_t, std::vector<Fact>> member_signatures(const std::vector<Fact>& facts) {
-        std::map<std::uint64_t, std::vector<Fact>> signatures;
+    static void member_signatures(const std::vector<Fact>& facts, Signatures* signatures) {
+        signatures->clear();
         for (const Fact& f : facts)
             for (const Code& c : f.args) {
                 if (c.kind != Code::Member) continue;
@@ -569,10 +608,9 @@ private:
                     if (b.kind != Code::Member) continue;
                     b = b.payload == c.payload ? Code{Code::Self, 0} : Code{Code::Class, b.payload >> 32};
                 }
-                signatures[c.payload].push_back(std::move(blanked));
+                signatures->add(c.payload, std::move(blanked));
             }
-        for (auto& [member, signature] : signatures) std::sort(signature.begin(), signature.end());
-        return signatures;
+        signatures->sort();
     }
 
     Code encode(const Value& v) {
@@ -594,9 +632,17 @@ private:
     /// Every true atom of every primitive fluent at n, each once, sorted.
     bool world(Node* n, std::vector<Fact>* facts) {
         const std::size_t fluents = n->domain->fluents.size();
+        lists_.clear();
+        std::size_t count = 0;
         for (std::size_t f = 0; f < fluents; ++f) {
             const AtomList* list = internal::list_at(n, f);
             if (!list) return false;
+            lists_.push_back(list);
+            count += list->count();
+        }
+        facts->reserve(count);
+        for (std::size_t f = 0; f < fluents; ++f) {
+            const AtomList* list = lists_[f];
             const std::size_t arity = list->arity();
             for (std::size_t i = 0; i < list->count(); ++i) {
                 Fact fact{static_cast<std::uint32_t>(f), {}};
@@ -617,7 +663,7 @@ private:
     struct Seen {
         std::uint64_t node = 0;  // the node's id
         std::vector<Fact> facts;
-        std::map<std::uint64_t, std::vector<Fact>> signatures;
+        Signatures signatures;
     };
 
     /// n's facts and signatures.  A search asks for the same world's
@@ -629,36 +675,42 @@ private:
         seen_.node = 0;
         seen_.facts.clear();
         if (!world(n, &seen_.facts)) return nullptr;
-        seen_.signatures = member_signatures(seen_.facts);
+        member_signatures(seen_.facts, &seen_.signatures);
         seen_.node = n->id;
         return &seen_;
     }
 
     /// Renames class members by their signatures in this world.
-    void canonicalize(const std::map<std::uint64_t, std::vector<Fact>>& signatures, std::vector<Fact>* facts) {
+    void canonicalize(const Signatures& signatures, std::vector<Fact>* facts) {
         if (classes_.empty()) return;
-        // new index of each member within its class
-        std::unordered_map<std::uint64_t, std::uint64_t> renamed;
+        // new index of each member within its class: renamed_[c][r]
+        renamed_.resize(classes_.size());
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
-            std::vector<std::pair<const std::vector<Fact>*, std::uint32_t>> order;
-            static const std::vector<Fact> none;
-            for (std::uint32_t r = 0; r < classes_[c].size(); ++r) {
-                const std::uint64_t code = (std::uint64_t{c} << 32) | r;
-                const auto found = signatures.find(code);
-                order.emplace_back(found == signatures.end() ? &none : &found->second, r);
-            }
-            std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
-                if (*x.first != *y.first) return *x.first < *y.first;
+            order_.clear();
+            for (std::uint32_t r = 0; r < classes_[c].size(); ++r)
+                order_.emplace_back(signatures.of((std::uint64_t{c} << 32) | r), r);
+            std::stable_sort(order_.begin(), order_.end(), [](const auto& x, const auto& y) {
+                if (x.first != y.first) return x.first < y.first;
                 return x.second < y.second;
             });
-            for (std::uint32_t i = 0; i < order.size(); ++i)
-                renamed[(std::uint64_t{c} << 32) | order[i].second] = (std::uint64_t{c} << 32) | i;
+            renamed_[c].resize(order_.size());
+            for (std::uint32_t i = 0; i < order_.size(); ++i) renamed_[c][order_[i].second] = i;
         }
         for (Fact& f : *facts)
             for (Code& c : f.args)
-                if (c.kind == Code::Member) c.payload = renamed.at(c.payload);
+                if (c.kind == Code::Member) {
+                    const auto cls = static_cast<std::uint32_t>(c.payload >> 32);
+                    c.payload = (std::uint64_t{cls} << 32) | renamed_.at(cls).at(c.payload & 0xffffffffULL);
+                }
         std::sort(facts->begin(), facts->end());
     }
+
+    // Buffers kept from world to world (identifying one allocated several).
+    std::vector<const AtomList*> lists_;
+    std::vector<Fact> canonical_;
+    std::vector<std::pair<Signatures::Span, std::uint32_t>> order_;
+    std::vector<std::vector<std::uint32_t>> renamed_;
+    std::vector<std::uint64_t> flat_;
 
     Seen seen_;
     std::uint64_t sweep_node_ = 0;  // the node sweep_ranks_ are the candidates of
@@ -668,8 +720,8 @@ private:
     std::unordered_map<std::string, std::uint64_t> compounds_;
     /// The number of a world (its facts, canonical), new or met before.
     std::uint32_t world_number(const std::vector<Fact>& facts) {
-        std::vector<std::uint64_t> flat;
-        flat.reserve(facts.size() * 4);
+        std::vector<std::uint64_t>& flat = flat_;
+        flat.clear();
         std::size_t h = 1469598103934665603ULL;
         for (const Fact& f : facts) {
             flat.push_back(0xffffffff00000000ULL | f.fluent);
@@ -683,7 +735,7 @@ private:
         for (const auto& [other, id] : bucket)
             if (other == flat) return id;
         const auto id = static_cast<std::uint32_t>(met_unkeyed_.size());
-        bucket.emplace_back(std::move(flat), id);
+        bucket.emplace_back(flat, id);
         met_unkeyed_.push_back(false);
         return id;
     }

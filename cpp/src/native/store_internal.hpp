@@ -5,6 +5,7 @@
 
 #include <SWI-Prolog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -48,7 +49,8 @@ public:
         hash_ = combine(arity_, count());
         for (const auto& v : values_) hash_ = combine(hash_, v.hash());
         index_.reserve(count());
-        for (std::size_t i = 0; i < count(); ++i) index_.emplace(tuple_hash(&values_[i * arity_]), i);
+        for (std::size_t i = 0; i < count(); ++i) index_.emplace_back(tuple_hash(&values_[i * arity_]), i);
+        std::sort(index_.begin(), index_.end());
     }
     ~AtomList() {
         for (auto& v : values_) {
@@ -67,8 +69,10 @@ public:
 
     /// Whether the ground tuple is in the list.
     bool contains(const Value* tuple) const {
-        auto range = index_.equal_range(tuple_hash(tuple));
-        for (auto it = range.first; it != range.second; ++it)
+        const std::size_t h = tuple_hash(tuple);
+        auto it = std::lower_bound(index_.begin(), index_.end(), h,
+                                   [](const std::pair<std::size_t, std::size_t>& e, std::size_t key) { return e.first < key; });
+        for (; it != index_.end() && it->first == h; ++it)
             if (std::equal(tuple, tuple + arity_, this->tuple(it->second))) return true;
         return false;
     }
@@ -85,7 +89,9 @@ private:
     std::vector<Value> values_;
     std::size_t zero_arity_count_ = 0;  // for fluents without arguments: how often they hold
     std::size_t hash_ = 0;
-    std::unordered_multimap<std::size_t, std::size_t> index_;
+    // (tuple hash, tuple number), sorted: one allocation per list (a hash
+    // map allocated a node per tuple, and lists are made by the thousand)
+    std::vector<std::pair<std::size_t, std::size_t>> index_;
 };
 
 using ListPtr = std::shared_ptr<const AtomList>;
