@@ -432,7 +432,7 @@ initial_fact(Module, Head, true) :-
 %   the swaps.
 answer_classes(Answers, Named, Classes) :-
     sort(Answers, Set),
-    findall(O, ( member(Answer, Answers), sub_term(O, Answer), atom(O) ), Os0),
+    findall(O, ( member(Answer, Answers), sub_atom_of(Answer, O) ), Os0),
     list_to_set(Os0, Objects),
     exclude(ord_member_of(Named), Objects, Candidates),
     sort(Candidates, CandidateSet),
@@ -533,9 +533,12 @@ first_place(Members, First-Members) :-
     Members = [First-_|_].
 
 %!  term_atoms(+Term, -Atoms) is det.
+%
+%   Atoms are the atoms that occur in Term as arguments (or Term itself),
+%   sorted, each once.
 term_atoms(Term, Atoms) :-
     findall(A, sub_atom_of(Term, A), Atoms0),
-    list_to_set(Atoms0, Atoms).
+    sort(Atoms0, Atoms).
 
 sub_atom_of(T, A) :-
     (   atom(T)
