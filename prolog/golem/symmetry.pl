@@ -98,14 +98,36 @@ theory_classes(Module, Classes, Internal) :-
     append(Static, Declared, Answering),
     (   \+ reads_names(Module, Theory),
         forall(member(D, Declared), calls_only(Module, Answering, D)),
-        maplist(extension(Module), Extended, Extensions)
-    ->  append(Extensions, Answers),
+        maplist(extension(Module), Extended, Extensions0)
+    ->  distinct_extensions(Extensions0, [], Extensions),
+        append(Extensions, Answers),
         named_atoms(Module, Theory, Named0),
         findall(Name, member(Name/_, Predicates), PredicateNames),
         append(PredicateNames, Named0, Named1),     % defined_fluent(goal): goal is no object
         sort(Named1, Named),
         answer_classes(Answers, Named, Classes)
     ;   Classes = []
+    ).
+
+%   An extension whose answers have the arguments of an earlier one's is
+%   left out (exogenous_action(A) :- primitive_action(A), in most
+%   domains): a swap maps the one onto itself exactly when it maps the
+%   other, and the two add alike to every object's profile.  Seen holds
+%   the sorted argument lists of the extensions kept.
+distinct_extensions([], _, []).
+distinct_extensions([Extension|Extensions], Seen, Distinct) :-
+    maplist(answer_arguments, Extension, Arguments0),
+    msort(Arguments0, Arguments),
+    (   memberchk(Arguments, Seen)
+    ->  Distinct = Distinct1
+    ;   Distinct = [Extension|Distinct1]
+    ),
+    distinct_extensions(Extensions, [Arguments|Seen], Distinct1).
+
+answer_arguments(Answer, Arguments) :-
+    (   compound(Answer)
+    ->  compound_name_arguments(Answer, _, Arguments)
+    ;   Arguments = []
     ).
 
 %   The declarations that take no situation and describe the world's

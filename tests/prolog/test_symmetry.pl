@@ -136,3 +136,54 @@ test(listed_blocks, [true(C == Paper)]) :-
     blocks_classes('../domains/spellings/listed_blocks.pl', C).
 
 :- end_tests(symmetry_of_the_blocks_world).
+
+%   Random facts over a few objects: pick(X) for some, rel(X, Y) for
+%   some pairs; then each fact naming a again, with d (a's twin) in its
+%   place, so that a and d can be swapped (and others may be too).
+random_facts(Facts) :-
+    Objects = [a, b, c, e],
+    findall(pick(X), ( member(X, Objects), random(0, 3, R), R > 0 ), Picks),
+    findall(rel(X, Y), ( member(X, Objects), member(Y, Objects), random(0, 4, R), R =:= 0 ), Rels),
+    append(Picks, Rels, Facts0),
+    findall(Twin, ( member(Fact, Facts0), sub_term(a, Fact), twin(Fact, Twin) ), Twins),
+    append(Facts0, Twins, Facts).
+
+twin(a, d) :- !.
+twin(Term, Twin) :-
+    compound(Term),
+    !,
+    Term =.. [Name|Arguments],
+    maplist(twin, Arguments, Twins),
+    Twin =.. [Name|Twins].
+twin(Term, Term).
+
+renamed(Name, Fact, Renamed) :-
+    Fact =.. [_|Arguments],
+    Renamed =.. [Name|Arguments].
+
+:- begin_tests(repeated_extensions).
+
+%   An extension with the arguments of an earlier one (as
+%   exogenous_action(A) :- primitive_action(A) gives) is left out: the
+%   classes are those of all the answers.
+test(leaving_out_a_repeated_extension_keeps_the_classes, [forall(between(1, 300, Seed))]) :-
+    set_random(seed(Seed)),
+    random_facts(Facts),
+    maplist(renamed(primitive_action), Facts, Primitive),
+    maplist(renamed(exogenous_action), Facts, Exogenous),
+    random_facts(Facts2),
+    maplist(renamed(other), Facts2, Other0),
+    include([F]>>( F = other(_) ), Other0, Other),  % other/1 only: its own arguments
+    Extensions = [Other, Primitive, Exogenous],
+    golem_symmetry:distinct_extensions(Extensions, [], Distinct),
+    assertion(Distinct == [Other, Primitive]),
+    append(Extensions, All),
+    append(Distinct, Kept),
+    golem_symmetry:answer_classes(All, [], FromAll),
+    golem_symmetry:answer_classes(Kept, [], FromKept),
+    assertion(FromKept == FromAll).
+test(an_extension_with_other_arguments_is_kept) :-
+    golem_symmetry:distinct_extensions([[p(a), p(b)], [q(a)], [r(b), r(a)]], [], Distinct),
+    Distinct == [[p(a), p(b)], [q(a)]].
+
+:- end_tests(repeated_extensions).
