@@ -470,14 +470,39 @@ ord_member_of(Set, X) :- ord_memberchk(X, Set).
 %   pass over the answers, so that a domain of many facts loads in time
 %   near linear in their number.
 answers_by_object(Set, ByObject) :-
-    findall(Object-Answer,
-            ( member(Answer, Set),
-              term_atoms(Answer, Distinct),
-              member(Object, Distinct) ),
-            Pairs),
+    foldl(object_pairs, Set, Pairs, []),
     keysort(Pairs, Sorted),
     group_pairs_by_key(Sorted, Grouped),
     list_to_assoc(Grouped, ByObject).
+
+%   The pairs Object-Answer for the distinct atoms of Answer, as a
+%   difference list.
+object_pairs(Answer, Pairs0, Pairs) :-
+    atoms_in(Answer, Atoms0, []),
+    sort(Atoms0, Atoms),
+    foldl(object_pair(Answer), Atoms, Pairs0, Pairs).
+
+object_pair(Answer, Object, [Object-Answer|Pairs], Pairs).
+
+%   atoms_in(+Term, -Atoms, ?Tail): the atoms sub_atom_of/2 finds, in its
+%   order, as a difference list (no findall/3 per answer).
+atoms_in(T, Atoms0, Atoms) :-
+    (   atom(T)
+    ->  Atoms0 = [T|Atoms]
+    ;   compound(T)
+    ->  compound_name_arity(T, _, Arity),
+        atoms_in_args(1, Arity, T, Atoms0, Atoms)
+    ;   Atoms0 = Atoms
+    ).
+
+atoms_in_args(I, Arity, T, Atoms0, Atoms) :-
+    (   I > Arity
+    ->  Atoms0 = Atoms
+    ;   arg(I, T, Arg),
+        atoms_in(Arg, Atoms0, Atoms1),
+        I1 is I + 1,
+        atoms_in_args(I1, Arity, T, Atoms1, Atoms)
+    ).
 
 object_answers(ByObject, Object, Answers) :-
     (   get_assoc(Object, ByObject, Answers) -> true ; Answers = [] ).
@@ -494,11 +519,16 @@ alike(Object, Candidates, Term, Alike) :-
     ;   atom(Term), ord_memberchk(Term, Candidates)
     ->  Alike = '$other'
     ;   compound(Term)
-    ->  Term =.. [F|Args],
-        maplist(alike(Object, Candidates), Args, AArgs),
-        Alike =.. [F|AArgs]
+    ->  compound_name_arguments(Term, F, Args),
+        alike_list(Args, Object, Candidates, AArgs),
+        compound_name_arguments(Alike, F, AArgs)
     ;   Alike = Term
     ).
+
+alike_list([], _, _, []).
+alike_list([T|Ts], Object, Candidates, [A|As]) :-
+    alike(Object, Candidates, T, A),
+    alike_list(Ts, Object, Candidates, As).
 
 %   Splits a group of equal profile into classes of objects any two of
 %   which can be swapped (the first of a class stands for it: swaps are
@@ -527,11 +557,16 @@ swapped(A, B, Term, Swapped) :-
     ;   Term == B
     ->  Swapped = A
     ;   compound(Term)
-    ->  Term =.. [F|Args],
-        maplist(swapped(A, B), Args, SArgs),
-        Swapped =.. [F|SArgs]
+    ->  compound_name_arguments(Term, F, Args),
+        swapped_list(Args, A, B, SArgs),
+        compound_name_arguments(Swapped, F, SArgs)
     ;   Swapped = Term
     ).
+
+swapped_list([], _, _, []).
+swapped_list([T|Ts], A, B, [S|Ss]) :-
+    swapped(A, B, T, S),
+    swapped_list(Ts, A, B, Ss).
 
 % Groups objects of equal profile, classes and members in first-seen
 % order: sorted by profile (stable, so members stay in order), then the
