@@ -284,7 +284,7 @@ TEST_CASE("the paper's program with the monitor's recovery bound 1 fails strong 
     const golem::Program program = golem::Program::parse(blocks, "tower : ?(goal)");
     const auto found = golem::verify(program, options);
     REQUIRE(found.verdict == golem::Verdict::Fails);
-    CHECK_THAT(found.message, Catch::Contains("no recovery plan of at most 1 actions repairs it"));
+    CHECK_THAT(found.message, Catch::Contains("no recovery plan of at most 1 action repairs it"));
     // step 2 picked m1 for rome's "m"; n onto m1 and f onto n bury it under
     // two blocks, and no plan of one action frees it
     CHECK(found.exogenous == std::vector<std::string>{"noOp", "move(n,m1):move(f,n)"});

@@ -386,7 +386,8 @@ outcome_report(unrecoverable(S1, Why), Exo, Prog, _, Ctx,
 
 %   Why a recovery found no plan: bound(N) or budget(nodes|seconds, Limit).
 unrecoverable_reason(bound(N), Reason) :-
-    format(string(Reason), "no recovery plan of at most ~d actions repairs it", [N]).
+    (   N =:= 1 -> Actions = action ; Actions = actions ),
+    format(string(Reason), "no recovery plan of at most ~d ~w repairs it", [N, Actions]).
 unrecoverable_reason(budget(nodes, Limit), Reason) :-
     format(string(Reason), "the recovery search stopped at its node budget of ~d situations tested before finding a plan",
            [Limit]).
