@@ -54,7 +54,7 @@ void add_common_options(CLI::App& command, RunOptions& o) {
 /// monitor it checks.
 void add_monitor_options(CLI::App& command, RunOptions& o) {
     command.add_option("--mode", o.mode, "On-line interpreter: cautious (looks ahead, Section 3) or brave")
-        ->check(CLI::IsMember({"cautious", "brave"}))
+        ->check(CLI::IsMember(golem::names_of<golem::Mode>()))
         ->capture_default_str();
     using Limits = golem::MonitorOptions;
     command.add_option("--max-recovery", o.max_recovery, "Longest recovery plan to search for")
@@ -64,13 +64,13 @@ void add_monitor_options(CLI::App& command, RunOptions& o) {
                        "Recovery search: fast (breadth-first over distinct world states), reference (the "
                        "paper's iterative deepening; the same plans), or undo-first (undo the disturbance "
                        "when the domain declares undo/3: not necessarily shortest)")
-        ->check(CLI::IsMember({"fast", "reference", "undo-first"}))
+        ->check(CLI::IsMember(golem::names_of<golem::Recovery>()))
         ->capture_default_str();
     command.add_option("--lookahead", o.lookahead,
                        "Termination check of the cautious interpreter and the monitor: complete (the paper's "
                        "depth-first search, then a complete one where that does not answer) or reference "
                        "(depth-first only; may never return)")
-        ->check(CLI::IsMember({"complete", "reference"}))
+        ->check(CLI::IsMember(golem::names_of<golem::Lookahead>()))
         ->capture_default_str();
     command.add_option("--recovery-nodes", o.recovery_nodes,
                        "Most situations one recovery may test (0: no limit)")
@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     run_command->add_option("--evaluator", o.evaluator,
                             "Fluent evaluator: native (fast, the default when the domain allows it) or "
                             "regression (the paper's); both give the same answers")
-        ->check(CLI::IsMember({"native", "regression"}));
+        ->check(CLI::IsMember(golem::names_of<golem::Evaluator>()));
     run_command->add_option("--trace", o.trace,
                             "Trace format: text (as the paper prints), steps (numbered steps, who acted, what each "
                             "changed, and a summary) or jsonl")
@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
                                "weak (a program Monitor gives can still end where P holds), strong (Monitor always "
                                "gives one), even-stronger (and all its executions end where P holds), system (every "
                                "monitored run that terminates ends where P holds)")
-        ->check(CLI::IsMember({"weak", "strong", "even-stronger", "system"}))
+        ->check(CLI::IsMember(golem::names_of<golem::Property>()))
         ->capture_default_str();
     verify_command->add_option("--post", bounds.post,
                                "P, the condition a run must end in (default: the test the program ends in)");

@@ -52,6 +52,13 @@ std::optional<Enum> value_of(const Name<Enum> (&table)[N], std::string_view name
     return std::nullopt;
 }
 
+template <typename Enum, std::size_t N>
+std::vector<std::string> names(const Name<Enum> (&table)[N]) {
+    std::vector<std::string> out;
+    for (const auto& entry : table) out.emplace_back(entry.name);
+    return out;
+}
+
 }  // namespace
 
 const char* to_string(Status status) noexcept { return name_of(kStatus, status); }
@@ -84,5 +91,24 @@ template <>
 std::optional<Property> from_string<Property>(std::string_view name) { return value_of(kProperty, name); }
 template <>
 std::optional<Verdict> from_string<Verdict>(std::string_view name) { return value_of(kVerdict, name); }
+
+template <>
+std::vector<std::string> names_of<Status>() { return names(kStatus); }
+template <>
+std::vector<std::string> names_of<Mode>() { return names(kMode); }
+template <>
+std::vector<std::string> names_of<Evaluator>() { return names(kEvaluator); }
+template <>
+std::vector<std::string> names_of<ExogenousOutcome>() { return names(kOutcome); }
+template <>
+std::vector<std::string> names_of<Recovery>() { return names(kRecovery); }
+template <>
+std::vector<std::string> names_of<Lookahead>() { return names(kLookahead); }
+template <>
+std::vector<std::string> names_of<ActionStatus>() { return names(kActionStatus); }
+template <>
+std::vector<std::string> names_of<Property>() { return names(kProperty); }
+template <>
+std::vector<std::string> names_of<Verdict>() { return names(kVerdict); }
 
 }  // namespace golem

@@ -118,6 +118,11 @@ struct Outcome {
 template <typename Enum>
 std::optional<Enum> from_string(std::string_view name);
 
+/// Every name of an enum above, in the order of its values (the choices
+/// of the CLI option that takes it).  From the same table as to_string.
+template <typename Enum>
+std::vector<std::string> names_of();
+
 const char* to_string(Status status) noexcept;
 const char* to_string(Mode mode) noexcept;
 const char* to_string(Evaluator evaluator) noexcept;
