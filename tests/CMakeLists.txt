@@ -123,7 +123,8 @@ add_test(NAME example_06_python_client
 # No command waits at its end: wall time within CPU time plus a small
 # constant (issue 13).  Alone, so that other tests do not delay its runs.
 add_test(NAME no_command_waits_at_its_end
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/exit_time_test.py $<TARGET_FILE:golem-cli>)
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/exit_time_test.py $<TARGET_FILE:golem-cli>
+                 ${SWIPL_EXECUTABLE})
 set_tests_properties(no_command_waits_at_its_end PROPERTIES RUN_SERIAL TRUE)
 
 # The run report in headless Chromium (skipped, saying so, where it is
