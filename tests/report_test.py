@@ -138,6 +138,14 @@ def main():
         print("SKIPPED: Chromium is not installed (apt-get install chromium): the report's browser test did not run")
         return SKIPPED
     work = tempfile.mkdtemp(prefix="golem-report-")
+    try:
+        return check_report(browser, work)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def check_report(browser, work):
+    """The report of the paper's run, written and read in `work`."""
     trace = os.path.join(work, "run.jsonl")
     page = os.path.join(work, "run.html")
     subprocess.run([GOLEM, "run", "domains/blocks/blocks.pl", "--exo", "domains/blocks/paper-5.2.exo", "--trace", "jsonl",
