@@ -6,7 +6,12 @@ extern "C" {
 
 #ifdef GOLEM_TSAN_SUPPRESSIONS
 // Races inside libswipl, which is not instrumented (the file says which).
-const char* __tsan_default_options() { return "suppressions=" GOLEM_TSAN_SUPPRESSIONS; }
+// ThreadSanitizer also sleeps a second at every exit by default
+// (atexit_sleep_ms=1000, for threads still running to show races): a CLI
+// test's every process, and tests/exit_time_test.py, which reads a wait
+// at exit as golem's.  golem's threads are joined, or blocked in
+// sigwait(), by then.
+const char* __tsan_default_options() { return "suppressions=" GOLEM_TSAN_SUPPRESSIONS ":atexit_sleep_ms=0"; }
 #endif
 
 // Threads that attach a Prolog engine need use_sigaltstack=0.
