@@ -61,54 +61,25 @@ std::vector<std::string> names(const Name<Enum> (&table)[N]) {
 
 }  // namespace
 
-const char* to_string(Status status) noexcept { return name_of(kStatus, status); }
-const char* to_string(Mode mode) noexcept { return name_of(kMode, mode); }
-const char* to_string(Evaluator evaluator) noexcept { return name_of(kEvaluator, evaluator); }
-const char* to_string(ExogenousOutcome outcome) noexcept { return name_of(kOutcome, outcome); }
-const char* to_string(Recovery recovery) noexcept { return name_of(kRecovery, recovery); }
-const char* to_string(Lookahead lookahead) noexcept { return name_of(kLookahead, lookahead); }
-const char* to_string(ActionStatus status) noexcept { return name_of(kActionStatus, status); }
-const char* to_string(Property property) noexcept { return name_of(kProperty, property); }
-const char* to_string(Verdict verdict) noexcept { return name_of(kVerdict, verdict); }
+// Each enum's three functions, from its one table: to_string,
+// from_string and names_of (the enum and its table are named once).
+#define GOLEM_ENUM_NAMES(Enum, table)                                                                 \
+    const char* to_string(Enum value) noexcept { return name_of(table, value); }                     \
+    template <>                                                                                       \
+    std::optional<Enum> from_string<Enum>(std::string_view name) { return value_of(table, name); }   \
+    template <>                                                                                       \
+    std::vector<std::string> names_of<Enum>() { return names(table); }
 
-template <>
-std::optional<Status> from_string<Status>(std::string_view name) { return value_of(kStatus, name); }
-template <>
-std::optional<Mode> from_string<Mode>(std::string_view name) { return value_of(kMode, name); }
-template <>
-std::optional<Evaluator> from_string<Evaluator>(std::string_view name) { return value_of(kEvaluator, name); }
-template <>
-std::optional<ExogenousOutcome> from_string<ExogenousOutcome>(std::string_view name) {
-    return value_of(kOutcome, name);
-}
-template <>
-std::optional<Recovery> from_string<Recovery>(std::string_view name) { return value_of(kRecovery, name); }
-template <>
-std::optional<Lookahead> from_string<Lookahead>(std::string_view name) { return value_of(kLookahead, name); }
-template <>
-std::optional<ActionStatus> from_string<ActionStatus>(std::string_view name) { return value_of(kActionStatus, name); }
-template <>
-std::optional<Property> from_string<Property>(std::string_view name) { return value_of(kProperty, name); }
-template <>
-std::optional<Verdict> from_string<Verdict>(std::string_view name) { return value_of(kVerdict, name); }
+GOLEM_ENUM_NAMES(Status, kStatus)
+GOLEM_ENUM_NAMES(Mode, kMode)
+GOLEM_ENUM_NAMES(Evaluator, kEvaluator)
+GOLEM_ENUM_NAMES(ExogenousOutcome, kOutcome)
+GOLEM_ENUM_NAMES(Recovery, kRecovery)
+GOLEM_ENUM_NAMES(Lookahead, kLookahead)
+GOLEM_ENUM_NAMES(ActionStatus, kActionStatus)
+GOLEM_ENUM_NAMES(Property, kProperty)
+GOLEM_ENUM_NAMES(Verdict, kVerdict)
 
-template <>
-std::vector<std::string> names_of<Status>() { return names(kStatus); }
-template <>
-std::vector<std::string> names_of<Mode>() { return names(kMode); }
-template <>
-std::vector<std::string> names_of<Evaluator>() { return names(kEvaluator); }
-template <>
-std::vector<std::string> names_of<ExogenousOutcome>() { return names(kOutcome); }
-template <>
-std::vector<std::string> names_of<Recovery>() { return names(kRecovery); }
-template <>
-std::vector<std::string> names_of<Lookahead>() { return names(kLookahead); }
-template <>
-std::vector<std::string> names_of<ActionStatus>() { return names(kActionStatus); }
-template <>
-std::vector<std::string> names_of<Property>() { return names(kProperty); }
-template <>
-std::vector<std::string> names_of<Verdict>() { return names(kVerdict); }
+#undef GOLEM_ENUM_NAMES
 
 }  // namespace golem

@@ -454,7 +454,7 @@ initial_fact(Module, Head, true) :-
 %   the swaps.
 answer_classes(Answers, Named, Classes) :-
     sort(Answers, Set),
-    findall(O, ( member(Answer, Answers), sub_atom_of(Answer, O) ), Os0),
+    foldl(atoms_in, Answers, Os0, []),
     list_to_set(Os0, Objects),
     exclude(ord_member_of(Named), Objects, Candidates),
     sort(Candidates, CandidateSet),
@@ -484,8 +484,8 @@ object_pairs(Answer, Pairs0, Pairs) :-
 
 object_pair(Answer, Object, [Object-Answer|Pairs], Pairs).
 
-%   atoms_in(+Term, -Atoms, ?Tail): the atoms sub_atom_of/2 finds, in its
-%   order, as a difference list (no findall/3 per answer).
+%   atoms_in(+Term, -Atoms, ?Tail): the atoms that occur in Term as
+%   arguments (or Term itself), left to right, as a difference list.
 atoms_in(T, Atoms0, Atoms) :-
     (   atom(T)
     ->  Atoms0 = [T|Atoms]
@@ -594,14 +594,5 @@ first_place(Members, First-Members) :-
 %   Atoms are the atoms that occur in Term as arguments (or Term itself),
 %   sorted, each once.
 term_atoms(Term, Atoms) :-
-    findall(A, sub_atom_of(Term, A), Atoms0),
+    atoms_in(Term, Atoms0, []),
     sort(Atoms0, Atoms).
-
-sub_atom_of(T, A) :-
-    (   atom(T)
-    ->  A = T
-    ;   compound(T)
-    ->  T =.. [_|Args],
-        member(Arg, Args),
-        sub_atom_of(Arg, A)
-    ).
