@@ -3,10 +3,45 @@
 // monitor is gone.  Equal fluent atom lists are shared.
 #include <catch2/catch.hpp>
 
+#include <SWI-Prolog.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <optional>
 
 #include "golem/golem.hpp"
+#include "native/store.hpp"
 #include "support/prolog_test.hpp"
+
+namespace {
+
+// Situations alive when the test below ended; 0: that test did not run.
+std::size_t alive_at_test_end = 0;
+
+/// Does what Prolog's gc thread may do at any moment of a process's end:
+/// collect atoms, and so release the situation blobs no one refers to.
+/// Registered before main(), so it runs after every static object made
+/// later, the native store among them, has been destroyed.
+void collect_after_static_objects_are_gone() {
+    if (alive_at_test_end == 0) return;
+    const term_t goal = PL_new_term_ref();
+    if (!PL_chars_to_term("garbage_collect_atoms", goal) || !PL_call(goal, nullptr)) {
+        std::fputs("the atom garbage collection at exit failed\n", stderr);
+        ::_exit(1);
+    }
+    const std::size_t alive = golem::native::statistics().live_nodes;
+    if (alive >= alive_at_test_end) {
+        std::fprintf(stderr, "no situation was released at exit (%zu alive, %zu before): nothing was tested\n", alive,
+                     alive_at_test_end);
+        ::_exit(1);
+    }
+}
+
+[[maybe_unused]] const int collect_at_exit = std::atexit(collect_after_static_objects_are_gone);
+
+}  // namespace
 
 TEST_CASE("situations only a search reached are reclaimed", "[native][memory]") {
     const auto blocks = golem_test::blocks();
@@ -68,4 +103,27 @@ TEST_CASE("equal fluent atom lists are shared between situations", "[native][mem
     CHECK(alive <= 12);
     CHECK(there.actions().size() == 100);
     CHECK_FALSE(actions.empty());
+}
+
+TEST_CASE("situations Prolog frees after main() has returned find the store still there", "[native][memory]") {
+    // The check is at exit, in collect_after_static_objects_are_gone: it
+    // fails this test's process (a double free, or no situation freed).
+    // Destroyed before the store (made after it), so the situation its
+    // history ends in is garbage when the collector runs at exit.
+    static std::optional<golem::Situation> kept;
+    const auto blocks = golem_test::blocks();
+    {
+        golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"));
+        monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
+        REQUIRE(monitor.run().status == golem::Status::Completed);
+        kept = monitor.situation();
+    }
+    alive_at_test_end = golem::native::statistics().live_nodes;
+    CHECK(alive_at_test_end > 0);
+    // The run's other situations are released now and queued to be freed
+    // (nothing here frees them): the store holds them when it would be
+    // destroyed, as it did when the gc thread ran at the end of a run.
+    const term_t goal = PL_new_term_ref();
+    REQUIRE(PL_chars_to_term("garbage_collect_atoms", goal));
+    REQUIRE(PL_call(goal, nullptr));
 }

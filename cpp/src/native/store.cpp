@@ -10,6 +10,7 @@
 #include <cstring>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -40,9 +41,15 @@ struct Store {
     std::atomic<std::size_t> remembered_atoms{0};
 };
 
+/// The store is never destroyed.  Prolog's gc thread releases situation
+/// blobs (release() below) whenever it collects atoms, up to the process's
+/// very end, also after main() has returned and static objects are being
+/// destroyed: a destroyed store there was a double free at the end of long
+/// runs (golem verify --seconds aborted with SIGABRT after its verdict).
 Store& store() {
-    static Store s;
-    return s;
+    alignas(Store) static unsigned char storage[sizeof(Store)];
+    static Store* const s = ::new (storage) Store;  // placement: nothing owns it, so nothing destroys it
+    return *s;
 }
 
 void retain(Node* n) { n->refs.fetch_add(1, std::memory_order_relaxed); }
