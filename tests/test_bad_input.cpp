@@ -53,6 +53,14 @@ TEST_CASE("a clause that calls an undefined predicate is refused when the domain
     CHECK(e.problem().find("not defined") != std::string::npos);
 }
 
+TEST_CASE("a fluent declared by a rule is refused when the domain loads, naming the clause", "[bad-input][domain]") {
+    // (it used to pass the load's checks and then raise an instantiation
+    // error naming no file when golem listed the domain's fluents)
+    const auto e = golem_test::load_error("tests/domains/bad/fluent_rule.pl");
+    CHECK(e.line() == 3);
+    CHECK(e.problem().find("fluent/1 declares a fluent by its pattern, as a fact") != std::string::npos);
+}
+
 TEST_CASE("a directive that would run code is refused when the domain loads", "[bad-input][domain]") {
     const auto e = golem_test::load_error("tests/domains/bad/forbidden_directive.pl");
     CHECK(e.line() == 3);

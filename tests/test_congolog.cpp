@@ -321,3 +321,39 @@ TEST_CASE("a program that never ends: stopped at --max-steps, or stuck in cautio
                                              "interrupts never end: put its tasks in search blocks"));
     CHECK(golem_test::cli(run + " --max-steps -1", false).status == 2);
 }
+
+TEST_CASE("a procedure written as a rule runs as the same procedure written as facts", "[congolog][procedures]") {
+    // tidy(N) is a rule whose body depends on N (a search block for N > 0);
+    // golem used to run proc/2 with unbound arguments to find procedures
+    // and their search blocks, which such a rule cannot answer
+    const auto rules = golem::Domain::load(golem_test::source_path("tests/domains/congolog/procedure_rules.pl"));
+    const auto facts = golem::Domain::load(golem_test::source_path("tests/domains/congolog/procedure_facts.pl"));
+    const auto trace = [](const golem::Domain& domain, const std::string& program,
+                          const std::vector<std::string>& exogenous) {
+        std::vector<golem::Program> script;
+        for (const auto& text : exogenous) script.push_back(golem::Program::parse_exogenous(domain, text));
+        return golem_test::trace_without_start(golem::Program::parse(domain, program), golem::MonitorOptions{},
+                                               std::make_shared<golem::ScriptedExogenous>(std::move(script)));
+    };
+    // drop(x2) before the search block has started: no guard sees it (the
+    // test of has(x2) after the block fails); drop(x1) inside the block:
+    // the block is repaired
+    const std::string before = "put(x2) : tidy(1) : ?(has(x2))";
+    const std::string before_trace = trace(rules, before, {"drop(x2)"});
+    CHECK(before_trace == trace(facts, before, {"drop(x2)"}));
+    CHECK_THAT(before_trace, Catch::Contains("\"status\":\"stuck\""));
+    CHECK(recoveries_in(before_trace) == 0);
+    const std::string inside_trace = trace(rules, "both", {"drop(x1)"});
+    CHECK(inside_trace == trace(facts, "both", {"drop(x1)"}));
+    CHECK_THAT(inside_trace, Catch::Contains("\"program\":\"conc(search(put(x1):nil: ?(has(x1))),wait)\""));
+    std::size_t recoveries = 0;
+    for (const std::string program : {"both", "put(x2) : tidy(1) : ?(has(x2))", "tidy(0) : tidy(1)"}) {
+        for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+            INFO(program << ", seed " << seed);
+            const std::string expected = adversary_trace(golem::Program::parse(facts, program), golem::MonitorOptions{}, seed);
+            REQUIRE(adversary_trace(golem::Program::parse(rules, program), golem::MonitorOptions{}, seed) == expected);
+            recoveries += recoveries_in(expected);
+        }
+    }
+    CHECK(recoveries >= 5);
+}

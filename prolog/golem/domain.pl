@@ -456,6 +456,8 @@ check_domain(File, Module) :-
     ->  load_error(File, 0, "sensed/2 is golem's fictitious action for observed fluents (footnote 7); name the domain's action otherwise")
     ;   true
     ),
+    forall(member(Kind, [fluent, defined_fluent]),
+           check_declared_by_facts(Module, Kind)),
     forall(declared_fluent(Module, Kind, Pattern),
            check_fluent_defined(File, Module, Kind, Pattern)),
     forall(declared_fluent(Module, fluent, Pattern),
@@ -518,6 +520,20 @@ domain_rule(Module, Head, Body, Ref) :-
     \+ predicate_property(Module:Head, imported_from(_)),
     clause(Module:Head, Body, Ref),
     Body \== true.
+
+%   A fluent is declared by its pattern, as a fact: golem reads the
+%   declarations without running them (a rule such as
+%   fluent(level(N)) :- N > 0 cannot be asked which fluents it declares).
+check_declared_by_facts(Module, Kind) :-
+    Declaration =.. [Kind, _],
+    (   clause(Module:Declaration, Condition, Ref),
+        Condition \== true
+    ->  clause_location(Ref, File, Line),
+        format(string(Msg), "~w/1 declares a fluent by its pattern, as a fact (such as ~w(has(_))); this clause is a rule",
+               [Kind, Kind]),
+        load_error(File, Line, Msg)
+    ;   true
+    ).
 
 %   Every goal a clause calls must exist: a predicate of the domain, a
 %   built-in or a library predicate.  Otherwise the first run that reaches

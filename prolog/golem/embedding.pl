@@ -104,7 +104,7 @@ golem_domain_summary(Module, Text) :-
     atomic_list_concat(Actions, ', ', ActionText),
     aggregate_all(count, clause(Module:fluent(_), true), Fluents),
     aggregate_all(count, clause(Module:defined_fluent(_), true), Defined),
-    aggregate_all(count, clause(Module:proc(_, _), true), Procedures),
+    aggregate_all(count, clause(Module:proc(_, _), _), Procedures),
     format(string(Text), "actions ~w; exogenous ~w; ~d fluents, ~d defined; ~d procedures",
            [ActionText, Exogenous, Fluents, Defined, Procedures]).
 
@@ -522,7 +522,7 @@ golem_successor(S, A, Ctx, S1) :-
 %
 %   The domain's primitive fluents as Name/Arity (without the situation).
 golem_primitive_fluents(Module, Fluents) :-
-    findall(Name/Arity, ( Module:fluent(P), functor(P, Name, Arity) ), Fluents0),
+    findall(Name/Arity, ( clause(Module:fluent(P), true), functor(P, Name, Arity) ), Fluents0),
     list_to_set(Fluents0, Fluents).
 
 %!  golem_read_atoms(+Texts, +Module, -Atoms) is det.

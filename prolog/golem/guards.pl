@@ -142,8 +142,7 @@ reachable(Kind, [P|Ps], D, Seen) :-
         callable(P),
         functor(P, Name, Arity),
         \+ memberchk(Name/Arity, Seen),
-        functor(Head, Name, Arity),
-        findall(Body, catch(D:proc(Head, Body), _, fail), Bodies),
+        findall(Body, catch(D:proc(P, Body), _, fail), Bodies),   % the call's own arguments: a rule may need them
         Bodies \== []
     ->  append(Bodies, Ps, Ps1),
         reachable(Kind, Ps1, D, [Name/Arity|Seen])
@@ -155,14 +154,20 @@ reachable(Kind, [P|Ps], D, Seen) :-
 %   Kinds are those of search_block and interrupts that some procedure
 %   of Domain reaches (through the procedures its body calls).  A walk
 %   that does not end within the check budget counts as reaching both:
-%   the monitor's own walk then says so, under the run's budget.
+%   the monitor's own walk then says so, under the run's budget.  So do
+%   procedures written as rules: what a rule's body is depends on the
+%   arguments of each call, which only the monitor's walk knows.
 procedure_constructs(D, Kinds) :-
-    check_inferences(Limit),
-    findall(Kind,
-            ( member(Kind, [search_block, interrupts]),
-              call_with_inference_limit(procedures_reach(Kind, D), Limit, _)
-            ),
-            Kinds).
+    (   clause(D:proc(_, _), Condition),
+        Condition \== true
+    ->  Kinds = [search_block, interrupts]
+    ;   check_inferences(Limit),
+        findall(Kind,
+                ( member(Kind, [search_block, interrupts]),
+                  call_with_inference_limit(procedures_reach(Kind, D), Limit, _)
+                ),
+                Kinds)
+    ).
 
 procedures_reach(Kind, D) :-
     findall(Body, catch(D:proc(_, Body), _, fail), Bodies),

@@ -326,11 +326,13 @@ similar_arity(Domain, Role, Name, Arity, Known) :-
 
 %!  is_procedure(+Domain, +Call) is semidet.
 %
-%   Domain defines a procedure with the name and arity of Call.
+%   Domain defines a procedure with the name and arity of Call.  Its
+%   clauses are looked at, not run: a procedure may be a rule whose body
+%   needs its arguments bound.
 is_procedure(Domain, Call) :-
     functor(Call, Name, Arity),
     functor(Head, Name, Arity),
-    \+ \+ Domain:proc(Head, _).
+    \+ \+ clause(Domain:proc(Head, _), _).
 
 %!  domain_action(+Domain, +Role, ?Action) is nondet.
 %

@@ -22,7 +22,9 @@
    directory_file_path(Dir, '../../domains/coffee_robot/coffee_robot.pl', Coffee),
    load_domain(Coffee, congolog_coffee, _),
    directory_file_path(Dir, '../domains/congolog/stoppable.pl', Stoppable),
-   load_domain(Stoppable, congolog_stoppable, _).
+   load_domain(Stoppable, congolog_stoppable, _),
+   directory_file_path(Dir, '../domains/congolog/procedure_rules.pl', Rules),
+   load_domain(Rules, congolog_rules, _).
 
 ctx(C) :- ctx([], C).
 ctx(Options, C) :- golem_context([domain(congolog_toy)|Options], C).
@@ -215,6 +217,13 @@ test(what_the_procedures_reach_is_noted_as_the_domain_loads) :-
     procedure_constructs(congolog_toy, Toy),
     Toy == [],
     congolog_toy:'$golem_procedure_constructs'(Toy).
+test(a_procedure_written_as_a_rule_is_looked_into_with_the_arguments_of_its_call) :-
+    congolog_rules:'$golem_procedure_constructs'(Kinds),
+    Kinds == [search_block, interrupts],             % a rule: only a call's arguments tell
+    golem_context([domain(congolog_rules)], C),
+    has_search_block(both, C),                       % both calls tidy(1)
+    has_search_block(tidy(1), C),
+    \+ has_search_block(tidy(0), C).
 test(where_no_procedure_has_a_search_block_the_program_alone_is_looked_into) :-
     ctx(C),
     has_search_block(a : conc(b, search(a)), C),
