@@ -83,6 +83,28 @@ TEST_CASE("a ground atom answered by its axioms alone is what regression answers
     check_atoms_first(golem::Domain::load(golem_test::source_path("tests/domains/book/styles.pl")), 300, 25);
 }
 
+TEST_CASE("an axiom's frame carried over in C++ gives what regression answers, in every form the analysis takes",
+          "[native][differential][frames]") {
+    // tests/domains/frames/frames.pl: guards with constants and with a
+    // variable twice, \+ and not/1, no guard, integers, no arguments,
+    // compound atoms and actions (these run the whole axiom), effects in
+    // a clause of their own, and two axioms without a frame
+    const auto frames = golem::Domain::load(golem_test::source_path("tests/domains/frames/frames.pl"));
+    REQUIRE_FALSE(frames.native_problem());
+    const auto before = golem::native_store_statistics();
+    check_agreement(frames, 1, 600, 20);
+    std::string report;
+    CHECK(golem_test::evaluators_agree(frames, 601, 400, 20, report, "atoms_first"));
+    INFO(report);
+    const std::size_t framed = golem::native_store_statistics().framed_lists - before.framed_lists;
+    INFO(framed << " lists carried over by their frames");
+    CHECK(framed >= 1000);  // the path under test ran
+    // and the blocks world's three axioms all have frames
+    const auto blocks_before = golem::native_store_statistics();
+    check_agreement(golem_test::blocks(), 1, 20, kBlocksLength);
+    CHECK(golem::native_store_statistics().framed_lists - blocks_before.framed_lists >= 3 * 20);
+}
+
 TEST_CASE("the Section 5.2 trace is the same under both evaluators", "[native][paper]") {
     const auto blocks = golem_test::blocks();
     const auto program = golem::Program::parse(blocks, "tower : ?(goal)");

@@ -70,6 +70,7 @@
 :- use_module(guards, [has_search_block/2, has_interrupts/2]).
 :- use_module(observation).
 :- use_module(progression).
+:- use_module(frame_axioms, []).              % called by the native store (store.cpp)
 :- use_module(verify).
 :- use_module(library(apply)).
 :- use_module(library(lists)).

@@ -39,6 +39,7 @@ struct Store {
     std::atomic<std::size_t> probed_atoms{0};
     std::atomic<std::size_t> unmade_failures{0};
     std::atomic<std::size_t> remembered_atoms{0};
+    std::atomic<std::size_t> framed_lists{0};
 };
 
 /// The store is never destroyed.  Prolog's gc thread releases situation
@@ -364,22 +365,24 @@ private:
     CheckRecording* recording_;
 };
 
-/// Runs the axioms of fluent f of domain d at the situation term
-/// `situation` (s0 or do(A, '$golem_sit'(Parent))), a nested Prolog
-/// query; exceptions are left pending for the caller.  Null on failure.
-ListPtr compute_list_for(DomainStore* d, std::size_t f, term_t situation) {
+/// Runs `predicate` (the axiom of fluent f of domain d, or its effects)
+/// at the situation term `situation` (s0 or do(A, '$golem_sit'(Parent))),
+/// a nested Prolog query, and appends its solutions' arguments to
+/// *values, in order and with repetitions, as findall/3 would collect
+/// them (without collecting and copying them); *count counts the
+/// solutions.  False when the query could not run or raised (the
+/// exception is left pending for the caller); nothing is appended then.
+bool collect_solutions(DomainStore* d, std::size_t f, predicate_t predicate, term_t situation,
+                       std::vector<Value>* out, std::size_t* out_count) {
     const functor_t functor = d->fluents[f];
     const std::size_t arity = PL_functor_arity(functor);
     fid_t fid = PL_open_foreign_frame();
-    // The axioms' solutions one by one, as findall/3 would collect them
-    // (in order, with repetitions), without collecting and copying them.
     term_t args = PL_new_term_refs(arity + 1);
-    ListPtr result;
     std::vector<Value> values;
     std::size_t count = 0;
     enum class Fault { none, unbound, deep } fault = Fault::none;
     bool failed = !PL_put_term(args + arity, situation);
-    qid_t q = failed ? 0 : PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, d->axioms[f], args);
+    qid_t q = failed ? 0 : PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, predicate, args);
     failed = failed || q == 0;
     while (!failed && fault == Fault::none && PL_next_solution(q)) {
         ++count;
@@ -408,26 +411,129 @@ ListPtr compute_list_for(DomainStore* d, std::size_t f, term_t situation) {
     }
     const bool raised = q != 0 && PL_exception(q) != 0;
     if (q != 0) PL_cut_query(q);  // passes an exception on
-    if (fault != Fault::none) {
+    const bool collected = !failed && !raised && fault == Fault::none;
+    if (!collected) {
         AtomList discard(arity, std::move(values));  // releases the values registered so far
         const std::string fluent = std::string(PL_atom_chars(PL_functor_name(functor))) + "/" + std::to_string(arity);
         if (fault == Fault::deep)
             raise("the axioms of fluent " + fluent + " give an atom with an argument nested deeper than " +
                   std::to_string(kMaxStoredDepth) +
                   " levels, which the native evaluator cannot store; use the regression evaluator");
-        else
+        else if (fault == Fault::unbound)
             raise("the axioms of fluent " + fluent + " give an atom with unbound arguments, " + atom_text +
                   ", which the native evaluator cannot store; use the regression evaluator");
-    } else if (!failed && !raised) {
-        auto list = std::make_unique<AtomList>(arity, std::move(values));
-        if (arity == 0) list->set_zero_arity_count(count);
-        store().computed_lists.fetch_add(1, std::memory_order_relaxed);
-        result = intern(std::move(list));
     } else {
-        AtomList discard(arity, std::move(values));
+        out->insert(out->end(), std::make_move_iterator(values.begin()), std::make_move_iterator(values.end()));
+        *out_count += count;
     }
     PL_close_foreign_frame(fid);  // keep a pending exception; drop the rest
-    return result;
+    return collected;
+}
+
+/// The list of `count` atoms (flattened in `values`) of a fluent with
+/// `arity` arguments, shared with an equal one if there is one.
+ListPtr finish_list(std::size_t arity, std::vector<Value> values, std::size_t count) {
+    auto list = std::make_unique<AtomList>(arity, std::move(values));
+    if (arity == 0) list->set_zero_arity_count(count);
+    store().computed_lists.fetch_add(1, std::memory_order_relaxed);
+    return intern(std::move(list));
+}
+
+/// Runs the axioms of fluent f of domain d at the situation term
+/// `situation`; exceptions are left pending for the caller.  Null on
+/// failure.
+ListPtr compute_list_for(DomainStore* d, std::size_t f, term_t situation) {
+    std::vector<Value> values;
+    std::size_t count = 0;
+    if (!collect_solutions(d, f, d->axioms[f], situation, &values, &count)) return nullptr;
+    return finish_list(PL_functor_arity(d->fluents[f]), std::move(values), count);
+}
+
+/// Whether the action `name`(args) unifies with guard g's pattern, for
+/// the fluent atom `tuple`: then the test A \= P rules the atom out.
+bool guard_matches(const FrameGuard& g, atom_t name, std::size_t arity, const Value* args, const Value* tuple) {
+    if (g.name != name || g.arguments.size() != arity) return false;
+    const Value* fresh[kMaxFluentArity] = {};  // P's own variables, bound as they are met
+    for (std::size_t i = 0; i < arity; ++i) {
+        const FrameGuard::Argument& a = g.arguments[i];
+        switch (a.kind) {
+            case FrameGuard::Argument::Kind::Head:
+                if (!(args[i] == tuple[a.index])) return false;
+                break;
+            case FrameGuard::Argument::Kind::Constant:
+                if (!(args[i] == a.constant)) return false;
+                break;
+            case FrameGuard::Argument::Kind::Fresh:
+                if (fresh[a.index] == nullptr)
+                    fresh[a.index] = &args[i];
+                else if (!(*fresh[a.index] == args[i]))
+                    return false;
+                break;
+        }
+    }
+    return true;
+}
+
+/// Fluent f's atoms at the situation term do(A, '$golem_sit'(parent)) by
+/// its axiom's frame (prolog/golem/frame_axioms.pl): the solutions of the
+/// axiom's effects, run in Prolog, then the parent's atoms, in order,
+/// that no guard rules out, as the frame's clause would give them.
+/// Empty when the frame does not apply and the caller runs the whole
+/// axiom: no frame; a check being recorded (it notes what the axiom reads
+/// as the axiom reads it); a sensed action (golem_observation's clauses
+/// apply to it); an action with an argument other than an atom or an
+/// integer.  A null list: failure, or a pending exception.
+std::optional<ListPtr> frame_list(DomainStore* d, std::size_t f, Node* parent, term_t situation) {
+    const std::optional<FrameAxiom>& frame = d->frames[f];
+    if (!frame || check_recording() != nullptr) return std::nullopt;
+    static const atom_t sensed = PL_new_atom("sensed");
+    term_t action = PL_new_term_ref();
+    _PL_get_arg(1, situation, action);
+    atom_t name = 0;
+    size_t action_arity = 0;
+    if (!PL_get_name_arity(action, &name, &action_arity) || action_arity > kMaxFluentArity) return std::nullopt;
+    if (name == sensed && action_arity == 2) return std::nullopt;
+    Value args[kMaxFluentArity];
+    term_t arg = PL_new_term_ref();
+    for (std::size_t i = 0; i < action_arity; ++i) {
+        _PL_get_arg(i + 1, action, arg);
+        if (!PL_is_atom(arg) && !PL_is_integer(arg)) return std::nullopt;
+        if (!to_value(arg, &args[i])) return std::nullopt;
+    }
+    const std::size_t arity = PL_functor_arity(d->fluents[f]);
+    std::vector<Value> values;
+    std::size_t count = 0;
+    if (frame->effects != nullptr && !collect_solutions(d, f, frame->effects, situation, &values, &count))
+        return ListPtr{};
+    const AtomList* before = list_at(parent, f);
+    if (before == nullptr && PL_exception(0) != 0) {
+        AtomList discard(arity, std::move(values));
+        return ListPtr{};
+    }
+    // (a parent whose axioms failed: the frame's call of the fluent fails too)
+    const std::size_t parents = before == nullptr ? 0 : before->count();
+    const auto ruled_out = [&](const Value* tuple) {
+        return std::any_of(frame->guards.begin(), frame->guards.end(),
+                           [&](const FrameGuard& g) { return guard_matches(g, name, action_arity, args, tuple); });
+    };
+    if (arity == 0) {
+        if (!ruled_out(nullptr)) count += parents;
+    } else {
+        values.reserve(values.size() + parents * arity);
+        for (std::size_t i = 0; i < parents; ++i) {
+            const Value* tuple = before->tuple(i);
+            if (ruled_out(tuple)) continue;
+            ++count;
+            for (std::size_t a = 0; a < arity; ++a) {
+                Value v = tuple[a];
+                if (v.kind == Value::Kind::Atom) PL_register_atom(static_cast<atom_t>(v.word));
+                if (v.kind == Value::Kind::Compound) v.record = PL_duplicate_record(tuple[a].record);
+                values.push_back(std::move(v));
+            }
+        }
+    }
+    store().framed_lists.fetch_add(1, std::memory_order_relaxed);
+    return finish_list(arity, std::move(values), count);
 }
 
 /// run(situation) on the situation term put(situation) makes, in a
@@ -443,11 +549,21 @@ auto at_situation(Put put, Run run) -> decltype(run(term_t{})) {
     return result;
 }
 
+/// Fluent f's atoms at do(A, parent), by the axiom's frame if it applies
+/// (frame_list), otherwise by running the whole axiom.
+ListPtr successor_list(DomainStore* d, std::size_t f, Node* parent, term_t situation) {
+    if (std::optional<ListPtr> framed = frame_list(d, f, parent, situation)) return *framed;
+    return compute_list_for(d, f, situation);
+}
+
 /// Runs the axioms of fluent f at n.
 ListPtr compute_list(Node* n, std::size_t f) {
     const Filling filling(n);
     return at_situation([n](term_t t) { return put_axiom_situation(t, n); },
-                        [n, f](term_t situation) { return compute_list_for(n->domain, f, situation); });
+                        [n, f](term_t situation) {
+                            return n->parent == nullptr ? compute_list_for(n->domain, f, situation)
+                                                        : successor_list(n->domain, f, n->parent, situation);
+                        });
 }
 
 /// Fluent f's atoms at n, computing them (and, recursively, what the
@@ -610,11 +726,74 @@ std::optional<bool> ground_holds_after(Node* parent, term_t action, std::size_t 
 ListPtr list_after(Node* parent, term_t action, std::size_t f) {
     if (check_recording() != nullptr || !complete(parent)) return nullptr;
     return at_situation([&](term_t t) { return put_unmade_situation(t, parent, action); },
-                        [&](term_t situation) { return compute_list_for(parent->domain, f, situation); });
+                        [&](term_t situation) { return successor_list(parent->domain, f, parent, situation); });
 }
 
 // ---------------------------------------------------------------------------
 // Foreign predicates
+
+/// One argument of a guard, from head(I), fresh(K) or value(C).
+bool guard_argument(term_t spec, FrameGuard::Argument* out) {
+    atom_t name = 0;
+    size_t arity = 0;
+    term_t arg = PL_new_term_ref();
+    if (!PL_get_name_arity(spec, &name, &arity) || arity != 1 || !PL_get_arg(1, spec, arg)) return false;
+    const std::string kind = PL_atom_chars(name);
+    int index = 0;
+    if (kind == "head" || kind == "fresh") {
+        if (!PL_get_integer(arg, &index) || index < 1) return false;
+        out->kind = kind == "head" ? FrameGuard::Argument::Kind::Head : FrameGuard::Argument::Kind::Fresh;
+        out->index = static_cast<std::uint32_t>(index - 1);
+        return true;
+    }
+    if (kind != "value" || !to_value(arg, &out->constant) || out->constant.kind == Value::Kind::Compound) return false;
+    if (out->constant.kind == Value::Kind::Atom) PL_register_atom(static_cast<atom_t>(out->constant.word));  // the store lives on
+    out->kind = FrameGuard::Argument::Kind::Constant;
+    return true;
+}
+
+/// What golem_frame_axioms:frame_axiom/3 says of fluent `fluent` of
+/// `module`: *frame is left empty when its axiom has no frame.  False
+/// when the question raised (the exception is pending) or its answer
+/// cannot be read.
+bool frame_axiom_of(atom_t module, functor_t fluent, std::optional<FrameAxiom>* frame) {
+    static predicate_t frame_axiom = PL_predicate("frame_axiom", 3, "golem_frame_axioms");
+    fid_t fid = PL_open_foreign_frame();
+    term_t args = PL_new_term_refs(3);
+    bool ok = PL_put_atom(args, module) &&
+              PL_unify_term(args + 1, PL_FUNCTOR_CHARS, "/", 2, PL_ATOM, PL_functor_name(fluent), PL_INT,
+                            static_cast<int>(PL_functor_arity(fluent)));
+    qid_t q = ok ? PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, frame_axiom, args) : 0;
+    ok = q != 0 && PL_next_solution(q);
+    if (q != 0) PL_cut_query(q);
+    atom_t none = 0;
+    if (ok && !(PL_get_atom(args + 2, &none) && std::string(PL_atom_chars(none)) == "none")) {
+        FrameAxiom found;
+        term_t effects = PL_new_term_ref();
+        term_t guards = PL_new_term_ref();
+        atom_t effects_name = 0;
+        ok = PL_get_arg(1, args + 2, effects) && PL_get_arg(2, args + 2, guards) && PL_get_atom(effects, &effects_name);
+        if (ok && std::string(PL_atom_chars(effects_name)) != "none")
+            found.effects = PL_pred(PL_new_functor(effects_name, PL_functor_arity(fluent) + 1), PL_new_module(module));
+        term_t guard = PL_new_term_ref();
+        term_t pattern = PL_new_term_ref();
+        term_t spec = PL_new_term_ref();
+        while (ok && PL_get_list(guards, guard, guards)) {
+            FrameGuard g;
+            term_t specs = PL_new_term_ref();
+            ok = PL_get_arg(1, guard, pattern) && PL_get_atom(pattern, &g.name) && PL_get_arg(2, guard, specs);
+            while (ok && PL_get_list(specs, spec, specs)) {
+                FrameGuard::Argument a;
+                ok = guard_argument(spec, &a);
+                g.arguments.push_back(std::move(a));
+            }
+            found.guards.push_back(std::move(g));
+        }
+        if (ok) *frame = std::move(found);
+    }
+    PL_close_foreign_frame(fid);  // keep a pending exception
+    return ok || PL_exception(0) == 0;  // an answer not understood: no frame
+}
 
 /// golem_native_root(+Module, -Root): the node of s0 for Module.
 foreign_t pl_root(term_t module, term_t root) {
@@ -653,6 +832,11 @@ foreign_t pl_root(term_t module, term_t root) {
                 fresh->index.emplace(PL_new_functor(n, static_cast<size_t>(a)), fresh->fluents.size());
                 fresh->fluents.push_back(PL_new_functor(n, static_cast<size_t>(a)));
                 fresh->axioms.push_back(PL_pred(PL_new_functor(n, static_cast<size_t>(a) + 1), PL_new_module(m)));
+            }
+            for (std::size_t f = 0; ok && f < fresh->fluents.size(); ++f) {
+                std::optional<FrameAxiom> frame;
+                ok = frame_axiom_of(m, fresh->fluents[f], &frame);
+                fresh->frames.push_back(std::move(frame));
             }
         }
         PL_close_foreign_frame(fid);
@@ -852,6 +1036,7 @@ NativeStoreStatistics statistics() {
     s.probed_atoms = store().probed_atoms.load();
     s.unmade_failures = store().unmade_failures.load();
     s.remembered_atoms = store().remembered_atoms.load();
+    s.framed_lists = store().framed_lists.load();
     std::lock_guard<std::mutex> lock(store().mutex);
     for (const auto& entry : store().lists)
         if (!entry.second.expired()) ++s.live_lists;

@@ -116,10 +116,33 @@ struct Node {
     std::atomic<std::uint32_t> probes{0};  // ground atoms answered by their axioms alone (ground_holds)
 };
 
+/// A test A \= P of an axiom's frame (prolog/golem/frame_axioms.pl): P's
+/// name and, per argument, the fluent's argument it is, a variable of P
+/// alone, or a constant.
+struct FrameGuard {
+    struct Argument {
+        enum class Kind : std::uint8_t { Head, Fresh, Constant };
+        Kind kind = Kind::Constant;
+        std::uint32_t index = 0;  // Head: the fluent's argument; Fresh: P's variable
+        Value constant;           // an atom (registered) or an integer
+    };
+    atom_t name = 0;
+    std::vector<Argument> arguments;
+};
+
+/// The frame of a fluent's successor-state axiom: at do(A, S), the atoms
+/// of S that no guard rules out, after the solutions of `effects` (the
+/// axiom's other clauses and disjuncts; null when there are none).
+struct FrameAxiom {
+    predicate_t effects = nullptr;
+    std::vector<FrameGuard> guards;
+};
+
 struct DomainStore {
     atom_t module = 0;
     std::vector<functor_t> fluents;  // F/N without the situation
     std::vector<predicate_t> axioms;  // F/N+1, the fluent with its situation, in the domain's module
+    std::vector<std::optional<FrameAxiom>> frames;  // per fluent, when its axiom ends in a frame
     std::unordered_map<functor_t, std::size_t> index;
     Node* root = nullptr;
 };

@@ -1,0 +1,168 @@
+/*  golem_frame_axioms: the frame part of a successor-state axiom.
+
+    Section 2's successor-state axioms, in Reiter's form
+        F(x, do(a, s)) == gamma_F+(x, a, s) v F(x, s) & -gamma_F-(x, a, s),
+    are mostly written as one clause whose last disjunct is the frame:
+        on(X, Y, do(A, S)) :-
+            A = move(X, Y)
+        ;   on(X, Y, S), A \= moveToTable(X), A \= move(X, _).
+    Run at do(A, S) with X and Y unbound, the frame gives the atoms of S,
+    in S's order, that no test A \= P rules out; the native store
+    (cpp/src/native/store.cpp, frame_list) does that in C++ instead of
+    running the clause atom by atom, and runs only the rest of the
+    axiom (the effects) in Prolog.  The atoms and their order are those
+    the clause gives.
+
+    A fluent's axiom has such a frame when the last of its clauses that
+    can apply to do(A, S) is F(X1, ..., Xn, do(A, S)) :- [Effects ;]
+    Frame, with X1, ..., Xn, A and S distinct variables and Frame the
+    conjunction F(X1, ..., Xn, S), A \= P1, ..., A \= Pk (or \+ A = Pi,
+    not(A = Pi)), each Pi an action whose arguments are X's, variables
+    of Pi alone, atoms or integers.  The effects are the clauses before
+    it and Effects, asserted as the predicate '$golem_effects_F_n'.  The
+    guard golem_observation puts on every such clause (\+ A = sensed(_,
+    _)) is left out: the store runs the whole axiom for sensed actions.
+*/
+:- module(golem_frame_axioms,
+          [ frame_axiom/3             % +Module, +Name/Arity, -Frame
+          ]).
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+%!  frame_axiom(+Module, +Name/Arity, -Frame) is det.
+%
+%   Frame is frame(Effects, Guards) when the axiom of the primitive
+%   fluent Name/Arity (Arity without the situation) of Module ends in a
+%   frame, and none otherwise.  Effects is the name of the predicate
+%   (Arity + 1 arguments, in Module) of the axiom's other clauses, or
+%   none when there are none; Guards is a list of guard(Name, Args), one
+%   for each test A \= P, Name being P's and Args P's arguments as
+%   head(I) (the fluent's I-th argument), fresh(K) (the K-th variable of
+%   P alone) or value(C) (an atom or integer).
+frame_axiom(Module, Name/Arity, Frame) :-
+    Arity1 is Arity + 1,
+    functor(Head, Name, Arity1),
+    findall(Head-Body, clause(Module:Head, Body), Clauses0),
+    include(may_apply_to_successor(Arity1), Clauses0, Clauses),
+    (   append(EffectClauses0, [Last], Clauses),
+        frame_clause(Last, Arity, EffectBody, Guards)
+    ->  (   EffectBody == none
+        ->  EffectClauses = EffectClauses0
+        ;   Last = LastHead-_,
+            append(EffectClauses0, [LastHead-EffectBody], EffectClauses)
+        ),
+        effects_predicate(Module, Name, Arity1, EffectClauses, Effects),
+        Frame = frame(Effects, Guards)
+    ;   Frame = none
+    ).
+
+%   A clause whose situation argument can be do(A, S) for an action of
+%   the domain (not s0, a native situation or a sensed action).
+may_apply_to_successor(Arity1, Head-_) :-
+    arg(Arity1, Head, Situation),
+    (   var(Situation)
+    ->  true
+    ;   Situation = do(Action, _),
+        \+ ( nonvar(Action), Action = sensed(_, _) )
+    ).
+
+%   F(X1, ..., Xn, do(A, S)) :- [Effects ;] Frame.
+frame_clause(Head-Body0, Arity, EffectBody, Guards) :-
+    Head =.. [Name|HeadArgs],
+    append(Xs, [Situation], HeadArgs),
+    nonvar(Situation),
+    Situation = do(A, S),
+    append(Xs, [A, S], Vars),
+    maplist(var, Vars),
+    sort(Vars, Distinct),
+    length(Vars, N),
+    length(Distinct, N),
+    without_sensing_guard(Body0, A, Body),
+    (   Body = (Effects ; FrameBody),
+        \+ Effects = (_ -> _),
+        \+ Effects = (_ *-> _)
+    ->  EffectBody = Effects
+    ;   FrameBody = Body,
+        EffectBody = none
+    ),
+    conjuncts(FrameBody, [Persist|Tests]),
+    append(Xs, [S0], PersistArgs),
+    Persist =.. [Name|PersistArgs],
+    S0 == S,
+    length(Xs, Arity),
+    maplist(guard(A, S, Xs), Tests, Guards).
+
+%   golem_observation guards each clause of a fluent against sensed
+%   actions; the store never takes the frame for those.
+without_sensing_guard(Body0, A, Body) :-
+    (   Body0 = (\+ A1 = Sensed, Body),
+        A1 == A,
+        subsumes_term(sensed(_, _), Sensed),
+        Sensed = sensed(V1, V2), var(V1), var(V2)
+    ->  true
+    ;   Body = Body0
+    ).
+
+conjuncts(Goal, Goals) :-
+    phrase(conjuncts(Goal), Goals).
+
+conjuncts(Goal) -->
+    (   { nonvar(Goal), Goal = (G1, G2) }
+    ->  conjuncts(G1),
+        conjuncts(G2)
+    ;   [Goal]
+    ).
+
+%   A \= P, \+ A = P or not(A = P): the guard(Name, Args) of P.
+guard(A, S, Xs, Test, guard(Name, Args)) :-
+    nonvar(Test),
+    tested_pattern(Test, A1, P),
+    A1 == A,
+    callable(P),
+    \+ occurs_in(A, P),
+    \+ occurs_in(S, P),
+    P =.. [Name|PArgs],
+    term_variables(P, PVars),
+    exclude(is_head_variable(Xs), PVars, Fresh),
+    maplist(guard_argument(Xs, Fresh), PArgs, Args).
+
+tested_pattern(A \= P, A, P).
+tested_pattern(\+ Unification, A, P) :- nonvar(Unification), Unification = (A = P).
+tested_pattern(not(Unification), A, P) :- nonvar(Unification), Unification = (A = P).
+
+occurs_in(V, Term) :-
+    term_variables(Term, Vars),
+    member(W, Vars),
+    W == V,
+    !.
+
+is_head_variable(Xs, V) :-
+    member(X, Xs),
+    X == V,
+    !.
+
+guard_argument(Xs, Fresh, Arg, Spec) :-
+    (   var(Arg)
+    ->  (   nth1(I, Xs, X), X == Arg
+        ->  Spec = head(I)
+        ;   nth1(K, Fresh, F), F == Arg
+        ->  Spec = fresh(K)
+        )
+    ;   ( atom(Arg) ; integer(Arg) )
+    ->  Spec = value(Arg)
+    ).
+
+%   The effects, asserted once into Module (their clauses in order).
+effects_predicate(_, _, _, [], none) :- !.
+effects_predicate(Module, Name, Arity1, Clauses, Effects) :-
+    format(atom(Effects), "$golem_effects_~w_~d", [Name, Arity1]),
+    with_mutex(golem_frame_axioms,              % threads may start the store of one domain together
+               (   current_predicate(Module:Effects/Arity1)
+               ->  true
+               ;   forall(member(Head-Body, Clauses),
+                          (   Head =.. [_|Args],
+                              EffectHead =.. [Effects|Args],
+                              assertz(Module:(EffectHead :- Body))
+                          ))
+               )).

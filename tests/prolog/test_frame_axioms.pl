@@ -1,0 +1,66 @@
+/*  golem_frame_axioms: which successor-state axioms end in a frame the
+    native store carries over in C++, with which guards and effects.
+    (That the store's lists are the axioms' is the differential test in
+    tests/test_native_evaluator.cpp, on the same domain.)
+
+        swipl --on-error=status -g run_tests -t halt tests/prolog/test_frame_axioms.pl
+*/
+:- use_module(library(plunit)).
+:- use_module('../../prolog/golem/domain').
+:- use_module('../../prolog/golem/frame_axioms').
+
+:- prolog_load_context(directory, Dir),
+   directory_file_path(Dir, '../domains/frames/frames.pl', Frames),
+   load_domain(Frames, frame_axioms_test, _),
+   directory_file_path(Dir, '../../domains/blocks/blocks.pl', Blocks),
+   load_domain(Blocks, frame_axioms_blocks, _).
+
+frame(Fluent, Frame) :-
+    frame_axiom(frame_axioms_test, Fluent, Frame).
+
+%   The solutions Template of the effects predicate of Fluent, called
+%   with Args.
+effects(Fluent, Args, Template, Solutions) :-
+    frame(Fluent, frame(Effects, _)),
+    Goal =.. [Effects|Args],
+    findall(Template, frame_axioms_test:Goal, Solutions).
+
+:- begin_tests(frame_axioms).
+
+test(the_blocks_world_axioms_all_end_in_frames) :-
+    frame_axiom(frame_axioms_blocks, on/2, On),
+    On == frame('$golem_effects_on_3', [guard(moveToTable, [head(1)]), guard(move, [head(1), fresh(1)])]),
+    frame_axiom(frame_axioms_blocks, clear/1, Clear),
+    Clear == frame('$golem_effects_clear_2', [guard(move, [fresh(1), head(1)])]).
+test(guards_by_constants_repeated_variables_negation_and_not) :-
+    frame(painted/2, Frame),
+    Frame == frame('$golem_effects_painted_3',
+                   [ guard(paint, [head(1), fresh(1)]),
+                     guard(swap, [fresh(1), fresh(1)]),
+                     guard(touch, [value(c)]) ]).
+test(no_guards_and_no_arguments) :-
+    frame(touched/1, Touched),
+    Touched == frame('$golem_effects_touched_2', []),
+    frame(light/0, Light),
+    Light == frame('$golem_effects_light_1', [guard(toggle, [])]).
+test(the_effects_are_the_other_clauses_and_the_first_disjunct_in_order) :-
+    effects(lifted/1, [N, do(A, s0)], N-A, Lifted),
+    Lifted = [N0-A0],
+    A0 == lift(N0),
+    effects(painted/2, [X, C, do(paint(b, blue), s0)], X-C, Painted),
+    Painted == [b-blue],
+    effects(light/0, [do(toggle, s0)], toggled, Light),
+    Light == [].                                     % the light is on in s0
+test(the_effects_are_asserted_once) :-
+    frame(touched/1, frame(Touched, _)),
+    frame(touched/1, _),
+    functor(Head, Touched, 2),
+    aggregate_all(count, clause(frame_axioms_test:Head, _), Clauses),
+    Clauses == 1.
+test(no_frame_when_a_clause_for_do_follows_it_or_a_test_is_not_of_the_action) :-
+    frame(paired/1, Paired),
+    Paired == none,
+    frame(last_swap/2, LastSwap),
+    LastSwap == none.
+
+:- end_tests(frame_axioms).
