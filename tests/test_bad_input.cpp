@@ -182,7 +182,13 @@ TEST_CASE("SIGINT stops the CLI promptly with the trace complete and exit status
     const std::string trace = std::string(GOLEM_TEST_WORK_DIR) + "/interrupted.jsonl";
     const std::string command = std::string(GOLEM_CLI) + " run " + golem_test::source_path("tests/domains/toy.pl") +
                                 " --program 'while(true, a)' --trace jsonl --recovery-nodes 0"
-                                " --lookahead-inferences 1000000000 > " + trace + " 2>/dev/null & pid=$!; sleep 1;"
+                                " --lookahead-inferences 1000000000 > " + trace + " 2>/dev/null & pid=$!;"
+                                // once the run has begun (its first step's lookahead never ends; a
+                                // signal while the domain loads ends golem with no trace: another
+                                // test), which a sanitized build on a busy machine may take more
+                                // than a second to reach
+                                " for i in $(seq 600); do grep -q '\"event\":\"start\"' " + trace +
+                                " && break; sleep 0.1; done; sleep 0.2;"
                                 " start=$(date +%s%N); kill -INT $pid; wait $pid; status=$?;"
                                 " echo $status $(( ($(date +%s%N) - start) / 1000000 ))";
     const auto r = golem_test::run_command(command);
