@@ -336,14 +336,15 @@ struct RecoveryTime {
 };
 
 RecoveryTime time_recovery(const golem::Domain& d, std::size_t k, const char* how) {
-    static const char* tower[] = {"move(a1,o2)", "move(r1,a1)", "move(r2,r1)", "move(i1,r2)", "move(i2,i1)"};
+    static const char* tower[] = {"move(a1,o2)", "move(r1,a1)", "move(r2,r1)",
+                                  "move(i1,r2)", "move(i2,i1)", "move(s1,i2)"};
     std::string disturbance = "[";
     for (std::size_t i = 0; i < k; ++i) disturbance += (i ? "," : "") + std::string(tower[i]);
     disturbance += "]";
     const auto before = golem::native_store_statistics(true);
     const Call timed("bench_recovery",
                      {In::atom(d.module()), In::text(disturbance), In::text("move(o2,m2) : pi(b3, ?(r(b3)) : move(b3, o2))"),
-                      In::atom(how), In::integer(5)},
+                      In::atom(how), In::integer(static_cast<long long>(std::max<std::size_t>(5, k)))},
                      2, Determinism::Det, kBench);
     RecoveryTime r;
     r.seconds = seconds_of(timed.out(0));
@@ -383,8 +384,9 @@ void recoveries(bool smoke) {
               << "situations" << std::setw(10) << "unmade" << std::setw(14) << "reference ms" << std::setw(12)
               << "situations" << std::setw(10) << "ratio" << "  plan\n";
     const std::vector<std::size_t> sizes = smoke ? std::vector<std::size_t>{14} : std::vector<std::size_t>{14, 30, 60};
-    const std::size_t deepest = smoke ? 2 : 5;
     for (std::size_t n : sizes) {
+        // depth 6 with 30 blocks too: issue 13's target (the listing is not run there)
+        const std::size_t deepest = smoke ? 2 : n == 30 ? 6 : 5;
         const golem::Domain d = blocks_with(n);
         bool reference_too_slow = false;
         bool fast_too_slow = false;
