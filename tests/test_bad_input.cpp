@@ -53,6 +53,15 @@ TEST_CASE("a clause that calls an undefined predicate is refused when the domain
     CHECK(e.problem().find("not defined") != std::string::npos);
 }
 
+TEST_CASE("a clause the sandbox cannot finish proving safe is refused, naming it, in seconds", "[bad-input][domain]") {
+    // at/3 calls itself with an ever larger argument: the sandbox's proof
+    // never ended (found by the domain fuzzer; the load hung with 1.2 GB)
+    const auto e = golem_test::load_error("tests/domains/bad/growing_recursion.pl");
+    CHECK(e.line() == 5);
+    CHECK(e.problem().find("at/3 could not be shown safe") != std::string::npos);
+    CHECK(e.problem().find("did not end within 200,000 inferences") != std::string::npos);
+}
+
 TEST_CASE("a fluent declared by a rule is refused when the domain loads, naming the clause", "[bad-input][domain]") {
     // (it used to pass the load's checks and then raise an instantiation
     // error naming no file when golem listed the domain's fluents)

@@ -290,7 +290,15 @@ conjunction([Goal|Goals], (Goal, Conjunction)) :-
 %   empty one and the check goes on, so that nothing after it in the body
 %   goes unchecked.  One of another module runs nothing: it cannot exist.
 unsafe_body(Scratch:Goal, Culprit) :-
-    catch(( safe_goal(Scratch:Goal) -> Result = safe ; Result = unsafe(unknown) ), E, Result = raised(E)),
+    sandbox_inferences(Limit),
+    catch(( call_with_inference_limit(safe_goal(Scratch:Goal), Limit, Proof)
+          ->  (   Proof == inference_limit_exceeded
+              ->  Result = unsafe(proof_budget(Limit))
+              ;   Result = safe
+              )
+          ;   Result = unsafe(unknown)
+          ),
+          E, Result = raised(E)),
     (   Result == safe
     ->  fail
     ;   Result = raised(error(existence_error(procedure, Scratch:Missing), _)),
@@ -305,6 +313,13 @@ unsafe_body(Scratch:Goal, Culprit) :-
     ->  culprit(E, Culprit)
     ;   Result = unsafe(Culprit)
     ).
+
+%   The sandbox's proof of a body walks the clauses it calls, and a
+%   clause that calls itself with a larger argument (p(X) :- p(m:X))
+%   makes it walk ever larger goals, each step costlier than the last (5 s
+%   for 10^6 inferences here): the proof gets a budget.  The shipped and
+%   test domains' proofs take at most 13,000 (all bodies at once).
+sandbox_inferences(200000).
 
 culprit(error(permission_error(_, _, Goal), _), Culprit) :- !,
     unqualified(Goal, Culprit).
@@ -324,6 +339,11 @@ calls_directly((_ :- Body), Culprit) :-
     functor(Inner, Name, Arity),
     !.
 
+unsafe_message((Head :- _), proof_budget(Limit), Message) :- !,
+    functor(Head, Name, Arity),
+    format(string(Message),
+           "~w/~d could not be shown safe: library(sandbox)'s proof did not end within ~D inferences (does a clause call itself with ever larger arguments?); use --trusted-domain for a domain you trust",
+           [Name, Arity, Limit]).
 unsafe_message((Head :- _), Culprit, Message) :-
     functor(Head, Name, Arity),
     (   callable(Culprit)
