@@ -29,6 +29,7 @@
 
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(occurs), [sub_var/2]).
 
 %!  frame_axiom(+Module, +Name/Arity, -Frame) is det.
 %
@@ -98,7 +99,7 @@ frame_clause(Head-Body0, Arity, EffectBody, Guards) :-
 without_sensing_guard(Body0, A, Body) :-
     (   Body0 = (\+ A1 = Sensed, Body),
         A1 == A,
-        subsumes_term(sensed(_, _), Sensed),
+        nonvar(Sensed),
         Sensed = sensed(V1, V2), var(V1), var(V2)
     ->  true
     ;   Body = Body0
@@ -120,8 +121,8 @@ guard(A, S, Xs, Test, guard(Name, Args)) :-
     tested_pattern(Test, A1, P),
     A1 == A,
     callable(P),
-    \+ occurs_in(A, P),
-    \+ occurs_in(S, P),
+    \+ sub_var(A, P),
+    \+ sub_var(S, P),
     P =.. [Name|PArgs],
     term_variables(P, PVars),
     exclude(is_head_variable(Xs), PVars, Fresh),
@@ -130,12 +131,6 @@ guard(A, S, Xs, Test, guard(Name, Args)) :-
 tested_pattern(A \= P, A, P).
 tested_pattern(\+ Unification, A, P) :- nonvar(Unification), Unification = (A = P).
 tested_pattern(not(Unification), A, P) :- nonvar(Unification), Unification = (A = P).
-
-occurs_in(V, Term) :-
-    term_variables(Term, Vars),
-    member(W, Vars),
-    W == V,
-    !.
 
 is_head_variable(Xs, V) :-
     member(X, Xs),
