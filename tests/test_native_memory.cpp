@@ -127,3 +127,33 @@ TEST_CASE("situations Prolog frees after main() has returned find the store stil
     REQUIRE(PL_chars_to_term("garbage_collect_atoms", goal));
     REQUIRE(PL_call(goal, nullptr));
 }
+
+TEST_CASE("the table that shares equal lists forgets the lists no situation holds any more", "[native][memory]") {
+    // Rounds of random walks through the blocks world: each walk makes
+    // lists no earlier one made, and is dropped before the next.  The table
+    // must follow the lists alive, not the lists ever made.
+    const auto blocks = golem_test::blocks();
+    golem::Monitor monitor(golem::Program::parse(blocks, "nil"));
+    const golem::Situation start = monitor.situation();
+    const auto before = golem::native_store_statistics(true);
+    std::size_t most_alive = before.live_lists;
+    unsigned seed = 2026;
+    for (int round = 0; round < 40; ++round) {
+        golem::Situation walk = start;
+        for (int step = 0; step < 150; ++step) {
+            const auto actions = walk.possible_actions(golem::Situation::Actor::Robot);
+            REQUIRE_FALSE(actions.empty());
+            seed = seed * 1103515245u + 12345u;
+            walk = *walk.after(actions[(seed >> 16) % actions.size()]);
+        }
+        most_alive = std::max(most_alive, golem::native_store_statistics(true).live_lists);
+    }
+    const auto after = golem::native_store_statistics(true);
+    const std::size_t computed = after.computed_lists - before.computed_lists;
+    INFO("computed " << computed << ", most alive at once " << most_alive << ", table entries "
+                     << after.list_table_entries);
+    // the walks made many more lists than the table may keep ...
+    REQUIRE(computed > 10 * (2 * most_alive + 1024));
+    // ... and the table kept about the lists alive at most at once
+    CHECK(after.list_table_entries <= 2 * most_alive + 1024);
+}

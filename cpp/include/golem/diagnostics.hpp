@@ -12,6 +12,7 @@ struct NativeStoreStatistics {
     std::size_t created_nodes = 0;   ///< situations ever made
     std::size_t live_lists = 0;      ///< distinct fluent atom lists alive (shared between situations)
     std::size_t computed_lists = 0;  ///< atom lists computed by running a domain's axioms
+    std::size_t list_table_entries = 0; ///< entries of the table that shares equal lists: the live lists and dead ones not yet swept (at most about twice the most lists alive at once, plus 1,024)
     std::size_t probed_atoms = 0;    ///< ground atoms answered by running their axioms for that atom alone
     std::size_t unmade_failures = 0; ///< worlds a recovery search tested and the memo of failed checks failed without making their situations
     std::size_t remembered_atoms = 0; ///< ground atoms of such worlds answered by what their axioms answered for worlds that read alike

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -31,6 +32,7 @@ struct Store {
     std::mutex mutex;  // guards everything below
     std::unordered_map<atom_t, std::unique_ptr<DomainStore>> domains;
     std::unordered_multimap<std::size_t, std::weak_ptr<const AtomList>> lists;
+    std::size_t lists_after_sweep = 0;  // lists' size when its dead entries were last swept
     std::vector<Node*> released;  // nodes whose last reference went away
     std::atomic<std::uint64_t> next_id{1};
     std::atomic<std::size_t> live_nodes{0};
@@ -311,6 +313,20 @@ bool to_value(term_t arg, Value* v) {
     return true;
 }
 
+/// Erases the entries of lists that are gone once the table has doubled
+/// since the last sweep.  A dead entry was otherwise erased only when a list
+/// of its hash came again, so the table kept one for every distinct list ever
+/// made: in a long run, or a process making many searches, it grew with all
+/// of them instead of with the lists alive.  Amortized, one sweep step per
+/// entry added.
+void sweep_dead_lists(std::unordered_multimap<std::size_t, std::weak_ptr<const AtomList>>& table,
+                      std::size_t& size_after_sweep) {
+    constexpr std::size_t smallest_sweep = 1024;
+    if (table.size() < std::max(smallest_sweep, 2 * size_after_sweep)) return;
+    for (auto it = table.begin(); it != table.end();) it = it->second.expired() ? table.erase(it) : std::next(it);
+    size_after_sweep = table.size();
+}
+
 ListPtr intern(std::unique_ptr<AtomList> fresh) {
     std::lock_guard<std::mutex> lock(store().mutex);
     auto& table = store().lists;
@@ -325,6 +341,7 @@ ListPtr intern(std::unique_ptr<AtomList> fresh) {
     }
     ListPtr shared(fresh.release());
     table.emplace(shared->hash(), shared);
+    sweep_dead_lists(table, store().lists_after_sweep);
     return shared;
 }
 
@@ -1040,6 +1057,7 @@ NativeStoreStatistics statistics() {
     std::lock_guard<std::mutex> lock(store().mutex);
     for (const auto& entry : store().lists)
         if (!entry.second.expired()) ++s.live_lists;
+    s.list_table_entries = store().lists.size();
     return s;
 }
 
