@@ -169,6 +169,31 @@ public:
 
     std::vector<Action> actions;
     std::unordered_map<ActionKey, std::size_t, ActionKeyHash> ranks;
+
+    /// How a world's interchangeable members fall in groups (in class order).
+    using Grouping = std::vector<std::vector<atom_t>>;
+    using Ranks = std::shared_ptr<const std::vector<std::uint32_t>>;
+    /// The ranks of the actions no earlier action dominates under a
+    /// grouping (SearchTable::undominated), when worked out before by any
+    /// search sharing the table: they depend on the table and the grouping
+    /// alone, and working them out goes through every action.  Null if not.
+    Ranks undominated(const Grouping& grouping) const {
+        std::lock_guard<std::mutex> lock(undominated_mutex_);
+        const auto known = undominated_.find(grouping);
+        return known == undominated_.end() ? nullptr : known->second;
+    }
+    void keep_undominated(const Grouping& grouping, Ranks ranks) const {
+        std::lock_guard<std::mutex> lock(undominated_mutex_);
+        if (undominated_.size() >= kMaxGroupings) undominated_.clear();
+        undominated_.emplace(grouping, std::move(ranks));
+    }
+
+private:
+    /// Groupings kept, at most (the atoms in them are the classes', which
+    /// the table's entry in ActionTables keeps registered).
+    static constexpr std::size_t kMaxGroupings = 4096;
+    mutable std::mutex undominated_mutex_;  // searches on several threads share a table
+    mutable std::map<Grouping, Ranks> undominated_;
 };
 
 /// The action tables built so far, by domain module and classes.  A few
@@ -336,8 +361,9 @@ public:
             sweep_node_ = n->id;
         }
         const auto& actions = actions_->actions;
-        for (std::size_t i = from; i < sweep_ranks_.size(); ++i) {
-            const std::uint32_t rank = sweep_ranks_[i];
+        const std::vector<std::uint32_t>& ranks = *sweep_ranks_;
+        for (std::size_t i = from; i < ranks.size(); ++i) {
+            const std::uint32_t rank = ranks[i];
             fid_t fid = PL_open_foreign_frame();
             const auto failed = [fid] {  // an exception is pending
                 PL_close_foreign_frame(fid);
@@ -385,11 +411,11 @@ public:
 
     /// The ranks of the actions no earlier action dominates when the
     /// world's members fall in groups `found`, ascending.  Which actions
-    /// those are depends on the groups alone, and the worlds of a search
-    /// share a few groupings: each is worked out once.
-    const std::vector<std::uint32_t>& undominated(const std::vector<std::vector<atom_t>>& found) {
-        const auto known = undominated_.find(found);
-        if (known != undominated_.end()) return known->second;
+    /// those are depends on the groups alone, and the worlds of the
+    /// searches sharing an action table share a few groupings: each is
+    /// worked out once per table.
+    ActionTable::Ranks undominated(const ActionTable::Grouping& found) {
+        if (ActionTable::Ranks known = actions_->undominated(found)) return known;
         // member code -> the codes of its group
         std::unordered_map<std::uint64_t, const std::vector<std::uint64_t>*> group_of;
         std::vector<std::vector<std::uint64_t>> codes(found.size());
@@ -404,8 +430,9 @@ public:
         const auto& actions = actions_->actions;
         for (std::size_t i = 0; i < actions.size(); ++i)
             if (group_of.empty() || !dominated(actions[i], i, group_of)) ranks.push_back(static_cast<std::uint32_t>(i));
-        if (undominated_.size() >= kMaxGroupings) undominated_.clear();
-        return undominated_.emplace(found, std::move(ranks)).first->second;
+        auto worked_out = std::make_shared<const std::vector<std::uint32_t>>(std::move(ranks));
+        actions_->keep_undominated(found, worked_out);
+        return worked_out;
     }
 
     /// The class members that are interchangeable in n's world itself:
@@ -542,8 +569,8 @@ private:
     static bool not_an_entry() { return internal::raise("not an expanded world and an action of this search"); }
     /// What was kept by action rank, when the actions change.
     void forget_by_rank() {
-        undominated_.clear();
         sweep_node_ = 0;
+        sweep_ranks_.reset();
         number_of_rank_.clear();
     }
     bool recorded_action(std::uint32_t number, term_t action) const {
@@ -714,7 +741,7 @@ private:
 
     Seen seen_;
     std::uint64_t sweep_node_ = 0;  // the node sweep_ranks_ are the candidates of
-    std::vector<std::uint32_t> sweep_ranks_;
+    ActionTable::Ranks sweep_ranks_;
     std::vector<std::vector<atom_t>> classes_;
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::unordered_map<std::string, std::uint64_t> compounds_;
@@ -745,9 +772,6 @@ private:
     std::unordered_set<std::string> keyed_;  // key, '\0', world number
     std::size_t ticks_ = 0;
     std::shared_ptr<const ActionTable> actions_;
-    /// undominated() by grouping, for actions_; at most kMaxGroupings kept.
-    static constexpr std::size_t kMaxGroupings = 4096;
-    std::map<std::vector<std::vector<atom_t>>, std::vector<std::uint32_t>> undominated_;
     SearchProgress::Search kind_;
     std::chrono::steady_clock::time_point began_;
     std::chrono::steady_clock::time_point reported_;
