@@ -36,6 +36,14 @@ MemoReport compare(const golem::Domain& domain, const std::string& program, int 
     return r;
 }
 
+/// MemoReport from the text of one ok(...) or mismatch report.
+MemoReport parse(const std::string& text) {
+    MemoReport r;
+    r.text = text;
+    std::sscanf(r.text.c_str(), "ok(%ld,%ld,%ld,%ld,%ld)", &r.worlds, &r.answered, &r.failed, &r.unmade, &r.possible);
+    return r;
+}
+
 golem::Domain load(const std::string& relative) { return golem::Domain::load(golem_test::source_path(relative)); }
 
 }  // namespace
@@ -113,4 +121,32 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     CHECK(styled.answered == 0);
     CHECK(styled.unmade == 0);
     CHECK(styled.possible == 0);
+}
+
+TEST_CASE("what preconditions and axioms answered for one search answers for the next search of the domain as running them does",
+          "[recovery][check_memo]") {
+    // Two searches sharing an action table, with two programs: the second
+    // memo starts with the first one's answers (kept by rank), which must
+    // still agree with running the preconditions and checks
+    const auto blocks = golem_test::blocks();
+    const std::string goal =
+        "shared_memo_differential(" + blocks.module() +
+        ", [\"tower : ?(goal)\", \"move(m2, e1) : pi(b2, ?(o(b2)) : move(b2, m2)) : ?(goal)\"], 1, 300, 6, "
+        "[R1, R2], Known)";
+    const auto found = golem_test::solutions(blocks, "R1-R2-Known", goal);
+    REQUIRE(found.size() == 1);
+    INFO(found[0]);
+    long known = -1;
+    const std::size_t dash = found[0].rfind('-');
+    std::sscanf(found[0].c_str() + dash + 1, "%ld", &known);
+    const std::size_t middle = found[0].find(")-");
+    const MemoReport first = parse(found[0].substr(0, middle + 1));
+    const MemoReport second = parse(found[0].substr(middle + 2, dash - middle - 2));
+    CHECK(first.worlds == 300);
+    CHECK(second.worlds == 300);
+    // the second memo knew preconditions in s0 before it ran any ...
+    CHECK(known > 10);
+    // ... and answered many more than it had learnt itself
+    CHECK(second.possible > first.possible);
+    CHECK(second.unmade > 50);
 }

@@ -18,10 +18,13 @@
     and what a ground atom's axioms answer at do(A, S) (by what they read
     of S), so that a tested world can be failed before its situation is
     made (remembered_failure_after/3; docs/design.md, "Failed checks
-    remembered").
+    remembered").  Those two depend on the domain alone, not on the
+    remaining program: a search's memo (with_search_check_memo/3) starts
+    with what earlier searches sharing its action table learnt of them.
 */
 :- module(golem_check_memo,
           [ with_check_memo/2,        % -Memo, :Goal
+            with_search_check_memo/3, % +Search, -Memo, :Goal
             remembered_check/3,       % +Memo, +S, :Check
             remembered_failure_after/3, % +Memo, +S, +A
             remembered_possible/4     % +Memo, +Rank, +S, :Possible
@@ -29,6 +32,7 @@
 
 :- meta_predicate
     with_check_memo(-, 0),
+    with_search_check_memo(+, -, 0),
     remembered_check(+, +, 0),
     remembered_possible(+, +, +, 0).
 
@@ -38,6 +42,19 @@
 with_check_memo(Memo, Goal) :-
     setup_call_cleanup(
         golem_native:golem_native_memo_begin(Memo),
+        Goal,
+        golem_native:golem_native_memo_end(Memo)).
+
+%!  with_search_check_memo(+Search, -Memo, :Goal) is semidet.
+%
+%   As with_check_memo/2, for the search table Search: Memo starts with
+%   what the preconditions and axioms of the search's actions answered in
+%   earlier searches that shared its action table (they depend on the
+%   domain alone, unlike failed checks, which are the remaining
+%   program's), and keeps what it learns for later ones.
+with_search_check_memo(Search, Memo, Goal) :-
+    setup_call_cleanup(
+        golem_native:golem_native_memo_begin(Search, Memo),
         Goal,
         golem_native:golem_native_memo_end(Memo)).
 

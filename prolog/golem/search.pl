@@ -77,9 +77,9 @@ breadth_first_plan(Prog, S1, Result, Ctx) :-
     get_time(Start),
     with_search_table(recovery, Classes, Search,
                       (   search_actions(Classes, D, Search, Symmetric),
-                          with_check_memo(Memo,
-                                          levels(1, Bound, S1, Prog, limits(Nodes, Seconds, Start),
-                                                 search(Search, Symmetric, Memo), Ctx, Result))
+                          with_search_check_memo(Search, Memo,
+                                                 levels(1, Bound, S1, Prog, limits(Nodes, Seconds, Start),
+                                                        search(Search, Symmetric, Memo), Ctx, Result))
                       )).
 
 %   With interchangeable objects, and only ground primitive actions, the

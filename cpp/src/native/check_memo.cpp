@@ -194,13 +194,84 @@ private:
     bool inconsistent_ = false;
 };
 
+/// A ground atom (atoms and numbers) and an action's rank: what a probe
+/// tree is for.
+struct ProbeKey {
+    std::uint32_t rank = 0;
+    std::uint32_t fluent = 0;
+    std::uint8_t arity = 0;
+    std::array<std::uint8_t, internal::kMaxFluentArity> kinds{};
+    std::array<std::uintptr_t, internal::kMaxFluentArity> words{};
+    bool operator==(const ProbeKey& o) const {
+        return rank == o.rank && fluent == o.fluent && arity == o.arity && kinds == o.kinds && words == o.words;
+    }
+};
+struct ProbeKeyHash {
+    std::size_t operator()(const ProbeKey& k) const {
+        std::size_t h = internal::combine(k.rank, k.fluent);
+        for (std::size_t a = 0; a < k.arity; ++a) h = internal::combine(internal::combine(h, k.kinds[a]), k.words[a]);
+        return h;
+    }
+};
+
 }  // namespace
 
+/// What the preconditions and the axioms of an action table's actions
+/// answered, by what they read: whether the action of a rank is
+/// possible, and what a ground atom's axioms answer after it (probe
+/// trees).  Unlike failed checks, these depend on the domain alone, not on
+/// the remaining program, so every search that shares the action table
+/// (search.cpp) may use them.
+struct ActionAnswers {
+    /// The probe trees kept, at most.
+    static constexpr std::size_t kMaxProbeTrees = 100'000;
+    std::unordered_map<std::uint32_t, DecisionTree> possible;
+    std::unordered_map<ProbeKey, DecisionTree, ProbeKeyHash> probes;
+};
+
+/// Where an action table keeps its ActionAnswers between searches.  A
+/// search borrows them whole and gives them back at its end, so that it
+/// reads and adds to them with no lock; a search that runs while another
+/// has them borrowed gets fresh ones.
+class ActionAnswersShelf {
+public:
+    /// The answers kept, unless they are full: a long run's later searches
+    /// must be able to learn too, so full ones are dropped for fresh ones.
+    std::unique_ptr<ActionAnswers> borrow() {
+        std::unique_ptr<ActionAnswers> answers;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            answers = std::move(kept_);
+        }
+        if (!answers || answers->probes.size() >= ActionAnswers::kMaxProbeTrees) return std::make_unique<ActionAnswers>();
+        return answers;
+    }
+    /// Keeps answers given back, unless other answers were given back first.
+    void give_back(std::unique_ptr<ActionAnswers> answers) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!kept_) kept_ = std::move(answers);
+    }
+
+private:
+    std::mutex mutex_;
+    std::unique_ptr<ActionAnswers> kept_;
+};
+
+std::shared_ptr<ActionAnswersShelf> new_action_answers_shelf() { return std::make_shared<ActionAnswersShelf>(); }
+
 /// The failed checks of one search (one remaining program, one context),
-/// and whether the search's candidate actions are possible, by rank
-/// (golem_search_table), by what they read of the world.
+/// and what its candidate actions' preconditions and axioms answer, by
+/// rank: borrowed from the action table's shelf when the search has one.
 class CheckMemo {
 public:
+    explicit CheckMemo(std::shared_ptr<ActionAnswersShelf> shelf)
+        : shelf_(std::move(shelf)), answers_(shelf_ ? shelf_->borrow() : std::make_unique<ActionAnswers>()) {}
+    ~CheckMemo() {
+        if (shelf_) shelf_->give_back(std::move(answers_));
+    }
+    CheckMemo(const CheckMemo&) = delete;
+    CheckMemo& operator=(const CheckMemo&) = delete;
+
     /// Whether the world answers as the world of a failed check did.
     template <typename World>
     bool fails(World& world) const {
@@ -212,12 +283,12 @@ public:
     /// answers as a world where that was found did.
     template <typename World>
     std::optional<bool> possible(std::uint32_t rank, World& world) const {
-        const auto tree = possible_.find(rank);
-        if (tree == possible_.end()) return std::nullopt;
+        const auto tree = answers_->possible.find(rank);
+        if (tree == answers_->possible.end()) return std::nullopt;
         return tree->second.outcome(world);
     }
     void add_possible(std::uint32_t rank, const std::vector<Read>& reads, bool possible) {
-        possible_[rank].add(reads, possible);
+        answers_->possible[rank].add(reads, possible);
     }
 
     /// What a ground atom's axioms answer at do(A, W) for the action A of
@@ -231,37 +302,17 @@ public:
             key.kinds[a] = static_cast<std::uint8_t>(query[a].kind);
             key.words[a] = query[a].word;
         }
-        const auto found = probes_.find(key);
-        if (found != probes_.end()) return &found->second;
-        if (probes_.size() >= kMaxProbeTrees) return nullptr;
-        return &probes_.emplace(key, DecisionTree{}).first->second;
+        auto& probes = answers_->probes;
+        const auto found = probes.find(key);
+        if (found != probes.end()) return &found->second;
+        if (probes.size() >= ActionAnswers::kMaxProbeTrees) return nullptr;
+        return &probes.emplace(key, DecisionTree{}).first->second;
     }
 
 private:
-    /// A ground atom (atoms and numbers) and an action's rank.
-    struct ProbeKey {
-        std::uint32_t rank = 0;
-        std::uint32_t fluent = 0;
-        std::uint8_t arity = 0;
-        std::array<std::uint8_t, internal::kMaxFluentArity> kinds{};
-        std::array<std::uintptr_t, internal::kMaxFluentArity> words{};
-        bool operator==(const ProbeKey& o) const {
-            return rank == o.rank && fluent == o.fluent && arity == o.arity && kinds == o.kinds && words == o.words;
-        }
-    };
-    struct ProbeKeyHash {
-        std::size_t operator()(const ProbeKey& k) const {
-            std::size_t h = internal::combine(k.rank, k.fluent);
-            for (std::size_t a = 0; a < k.arity; ++a) h = internal::combine(internal::combine(h, k.kinds[a]), k.words[a]);
-            return h;
-        }
-    };
-    /// The probe trees kept, at most.
-    static constexpr std::size_t kMaxProbeTrees = 100'000;
-
     DecisionTree checks_;
-    std::unordered_map<std::uint32_t, DecisionTree> possible_;
-    std::unordered_map<ProbeKey, DecisionTree, ProbeKeyHash> probes_;
+    std::shared_ptr<ActionAnswersShelf> shelf_;  // null: the answers are this search's own
+    std::unique_ptr<ActionAnswers> answers_;
 };
 
 namespace {
@@ -358,15 +409,26 @@ ThreadRecording& thread_recording() {
     return t;
 }
 
-/// golem_native_memo_begin(-Memo): a new, empty memo of failed checks.
-foreign_t pl_memo_begin(term_t handle) {
+foreign_t begin_memo(std::shared_ptr<ActionAnswersShelf> shelf, term_t handle) {
     std::int64_t id = 0;
     {
         std::lock_guard<std::mutex> lock(memos().mutex);
         id = memos().next++;
-        memos().open.emplace(id, std::make_unique<CheckMemo>());
+        memos().open.emplace(id, std::make_unique<CheckMemo>(std::move(shelf)));
     }
     return PL_unify_int64(handle, id);
+}
+
+/// golem_native_memo_begin(-Memo): a new, empty memo of failed checks.
+foreign_t pl_memo_begin(term_t handle) { return begin_memo(nullptr, handle); }
+
+/// golem_native_memo_begin(+Search, -Memo): a new memo of failed checks
+/// for the search table Search, with what the preconditions and axioms of
+/// its actions answered in earlier searches sharing its action table.
+foreign_t pl_memo_begin_for(term_t search, term_t handle) {
+    std::shared_ptr<ActionAnswersShelf> shelf;
+    if (!action_answers_shelf(search, &shelf)) return FALSE;
+    return begin_memo(std::move(shelf), handle);
 }
 
 /// golem_native_memo_end(+Memo): forgets the memo.
@@ -509,6 +571,8 @@ std::optional<bool> known_possible(const CheckMemo& m, std::uint32_t rank, Node*
 void register_predicates_of_check_memo() {
     PL_register_foreign_in_module("golem_native", "golem_native_memo_begin", 1,
                                   reinterpret_cast<pl_function_t>(pl_memo_begin), 0);
+    PL_register_foreign_in_module("golem_native", "golem_native_memo_begin", 2,
+                                  reinterpret_cast<pl_function_t>(pl_memo_begin_for), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_memo_end", 1,
                                   reinterpret_cast<pl_function_t>(pl_memo_end), 0);
     PL_register_foreign_in_module("golem_native", "golem_native_memo_fails", 2,

@@ -5,6 +5,7 @@
 #include <SWI-Prolog.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "native/store_internal.hpp"
@@ -15,7 +16,17 @@ namespace golem::native {
 /// remembered by what they read of their worlds.
 class CheckMemo;
 
-/// The memo a Prolog handle names (golem_native_memo_begin/1), or null.
+/// Where an action table (search.cpp) keeps what its actions'
+/// preconditions and axioms answered between the searches sharing it.
+class ActionAnswersShelf;
+std::shared_ptr<ActionAnswersShelf> new_action_answers_shelf();
+
+/// The shelf of the action table of the search a Prolog handle names
+/// (null when the search has no action table): false with an exception
+/// pending when the handle names no search.  In search.cpp.
+bool action_answers_shelf(term_t search, std::shared_ptr<ActionAnswersShelf>* shelf);
+
+/// The memo a Prolog handle names (golem_native_memo_begin/1,2), or null.
 CheckMemo* find_check_memo(term_t handle);
 
 /// Whether the world of do(action, parent), a situation not made, answers

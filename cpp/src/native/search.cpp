@@ -169,6 +169,9 @@ public:
 
     std::vector<Action> actions;
     std::unordered_map<ActionKey, std::size_t, ActionKeyHash> ranks;
+    /// What the actions' preconditions and axioms answered, by rank, kept
+    /// between the searches (check_memo.cpp).
+    std::shared_ptr<ActionAnswersShelf> answers = new_action_answers_shelf();
 
     /// How a world's interchangeable members fall in groups (in class order).
     using Grouping = std::vector<std::vector<atom_t>>;
@@ -290,6 +293,9 @@ public:
     }
     /// The plan length the search is trying now.
     void set_depth(std::size_t depth) { depth_ = depth; }
+
+    /// Where the action table keeps its actions' answers (null: no table).
+    std::shared_ptr<ActionAnswersShelf> action_answers() const { return actions_ ? actions_->answers : nullptr; }
 
     /// Uses the action table built earlier for this domain and these
     /// classes, if there is one.
@@ -858,6 +864,17 @@ foreign_t pl_search_begin(term_t kind_term, term_t classes, term_t search) {
     }
     return PL_unify_int64(search, id);
 }
+
+}  // namespace
+
+bool action_answers_shelf(term_t search, std::shared_ptr<ActionAnswersShelf>* shelf) {
+    const SearchTable* t = table(search);
+    if (t == nullptr) return internal::raise("no such search");
+    *shelf = t->action_answers();
+    return true;
+}
+
+namespace {
 
 /// The search a handle names, and the node a situation term names: false
 /// with an exception pending when either is not what it should be.
