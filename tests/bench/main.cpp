@@ -228,6 +228,8 @@ void paper_trace(const golem::Domain& blocks, bool smoke) {
     std::cout << "\n1. The Section 5.2 trace in-process (median of " << runs << " runs)\n"
               << std::fixed << std::setprecision(2)
               << "   native evaluator, fast recovery and complete lookahead (the defaults): " << f * 1e3 << " ms\n"
+              << "     (its first run, before earlier searches of the domain had left their action table and what\n"
+              << "      its actions' preconditions and axioms answered for later ones: " << fast.front() * 1e3 << " ms)\n"
               << "   native evaluator, the listing's searches (--recovery/--lookahead reference): " << n * 1e3
               << " ms\n"
               << "   regression evaluator, the listing's searches (the paper's implementation): " << r * 1e3 << " ms\n"
