@@ -225,7 +225,7 @@ struct ProbeKeyHash {
 struct ActionAnswers {
     /// The probe trees kept, at most.
     static constexpr std::size_t kMaxProbeTrees = 100'000;
-    std::unordered_map<std::uint32_t, DecisionTree> possible;
+    std::vector<std::unique_ptr<DecisionTree>> possible;  // by rank: asked for every candidate action
     std::unordered_map<ProbeKey, DecisionTree, ProbeKeyHash> probes;
 };
 
@@ -283,12 +283,17 @@ public:
     /// answers as a world where that was found did.
     template <typename World>
     std::optional<bool> possible(std::uint32_t rank, World& world) const {
-        const auto tree = answers_->possible.find(rank);
-        if (tree == answers_->possible.end()) return std::nullopt;
-        return tree->second.outcome(world);
+        const auto& trees = answers_->possible;
+        if (rank >= trees.size() || !trees[rank]) return std::nullopt;
+        return trees[rank]->outcome(world);
     }
     void add_possible(std::uint32_t rank, const std::vector<Read>& reads, bool possible) {
-        answers_->possible[rank].add(reads, possible);
+        constexpr std::uint32_t kMostRanks = 1u << 24;  // far more actions than any table has
+        auto& trees = answers_->possible;
+        if (rank >= kMostRanks) return;
+        if (rank >= trees.size()) trees.resize(rank + 1);
+        if (!trees[rank]) trees[rank] = std::make_unique<DecisionTree>();
+        trees[rank]->add(reads, possible);
     }
 
     /// What a ground atom's axioms answer at do(A, W) for the action A of
@@ -333,7 +338,7 @@ struct MadeWorld {
 /// not.
 struct UnmadeWorld {
     Node* parent;
-    term_t action;
+    ActionTerm* action;
     /// With the action's rank in the search, the memo's probe trees answer
     /// what the axioms answered for worlds that read alike, and learn.
     CheckMemo* memo = nullptr;
@@ -353,10 +358,12 @@ struct UnmadeWorld {
             }
             if (PL_exception(0) != 0) return std::nullopt;
         }
+        const term_t a = action->get();
+        if (a == 0) return std::nullopt;
         std::vector<Read> reads;
         bool tainted = false;
         const std::optional<bool> holds = internal::ground_holds_after(
-            parent, action, f, query, &probes, tree != nullptr ? &reads : nullptr, &tainted);
+            parent, a, f, query, &probes, tree != nullptr ? &reads : nullptr, &tainted);
         if (holds) {
             if (tree != nullptr && !tainted) tree->add(reads, *holds);
             return holds;
@@ -369,7 +376,9 @@ struct UnmadeWorld {
     }
     const AtomList* list(std::uint32_t f) {
         if (const auto known = lists.find(f); known != lists.end()) return known->second.get();
-        ListPtr computed = internal::list_after(parent, action, f);
+        const term_t a = action->get();
+        if (a == 0) return nullptr;
+        ListPtr computed = internal::list_after(parent, a, f);
         if (!computed) return nullptr;
         return lists.emplace(f, std::move(computed)).first->second.get();
     }
@@ -488,7 +497,8 @@ foreign_t pl_memo_fails_after(term_t handle, term_t node, term_t action, term_t 
         ranked = static_cast<std::uint32_t>(r);
     else if (!PL_is_atom(rank))
         return internal::raise("not an action's rank");
-    return fails_after(*m, n, action, ranked);
+    ActionTerm given(action);
+    return fails_after(*m, n, given, ranked);
 }
 
 /// Starts recording what the run about to start from node reads of its
@@ -556,8 +566,8 @@ foreign_t pl_memo_recorded(term_t handle, term_t outcome) {
 
 CheckMemo* find_check_memo(term_t handle) { return memo(handle); }
 
-bool fails_after(CheckMemo& m, Node* parent, term_t action, std::optional<std::uint32_t> rank) {
-    UnmadeWorld world{parent, action, &m, rank, 0, {}};
+bool fails_after(CheckMemo& m, Node* parent, ActionTerm& action, std::optional<std::uint32_t> rank) {
+    UnmadeWorld world{parent, &action, &m, rank, 0, {}};
     if (!m.fails(world)) return false;
     internal::note_unmade_failure();
     return true;

@@ -29,13 +29,35 @@ bool action_answers_shelf(term_t search, std::shared_ptr<ActionAnswersShelf>* sh
 /// The memo a Prolog handle names (golem_native_memo_begin/1,2), or null.
 CheckMemo* find_check_memo(term_t handle);
 
+/// An action's term, put on Prolog's stack only when first asked for: a
+/// sweep goes through thousands of candidate actions, and most are
+/// answered by the memo without their term.
+class ActionTerm {
+public:
+    explicit ActionTerm(term_t made) : term_(made) {}
+    explicit ActionTerm(record_t recorded) : record_(recorded) {}
+    /// The term; 0 with an exception pending when it cannot be made.
+    term_t get() {
+        if (term_ == 0) {
+            const term_t t = PL_new_term_ref();
+            if (t == 0 || !PL_recorded(record_, t)) return 0;
+            term_ = t;
+        }
+        return term_;
+    }
+
+private:
+    record_t record_ = nullptr;
+    term_t term_ = 0;
+};
+
 /// Whether the world of do(action, parent), a situation not made, answers
 /// as the world of a failed check did (false also when that cannot be
 /// told without making it, or with a Prolog exception pending).  With the
 /// action's rank in the search, what the axioms answer at do(action,
 /// parent) is remembered by what they read of the parent (and answered
 /// so for parents that read alike).
-bool fails_after(CheckMemo& memo, internal::Node* parent, term_t action, std::optional<std::uint32_t> rank);
+bool fails_after(CheckMemo& memo, internal::Node* parent, ActionTerm& action, std::optional<std::uint32_t> rank);
 
 /// Whether the action of rank `rank` (the search's action table) is
 /// possible in n's world, when n answers as a world where that was found

@@ -398,8 +398,7 @@ public:
             if (budgets.nodes != 0 && count > budgets.nodes) return stop_here(SweepStop::Kind::nodes);
             if (budgets.seconds > 0 && wall_seconds() - budgets.start > budgets.seconds)
                 return stop_here(SweepStop::Kind::seconds);
-            term_t a = PL_new_term_ref();
-            if (!PL_recorded(actions[rank].record, a)) return failed();
+            ActionTerm a(actions[rank].record);
             if (!fails_after(memo, n, a, rank)) {
                 if (PL_exception(0) != 0) return failed();
                 return stop_here(SweepStop::Kind::check);
@@ -501,10 +500,14 @@ public:
     }
     /// add_entry for the action of rank `rank` (term `action`), whose
     /// number is looked up once per search.
-    bool add_ranked_entry(std::int64_t expanded, std::uint32_t rank, term_t action) {
+    bool add_ranked_entry(std::int64_t expanded, std::uint32_t rank, ActionTerm& action) {
         if (number_of_rank_.size() <= rank) number_of_rank_.resize(actions_->actions.size(), kUnnumbered);
         std::uint32_t& number = number_of_rank_[rank];
-        if (number == kUnnumbered && !action_number(action, &number)) return not_an_entry();
+        if (number == kUnnumbered) {
+            const term_t a = action.get();
+            if (a == 0) return false;
+            if (!action_number(a, &number)) return not_an_entry();
+        }
         return push_entry(expanded, number);
     }
     /// The next level becomes the current one; how many entries it has.
