@@ -138,7 +138,7 @@ TEST_CASE("the table that shares equal lists forgets the lists no situation hold
     const auto before = golem::native_store_statistics(true);
     std::size_t most_alive = before.live_lists;
     unsigned seed = 2026;
-    for (int round = 0; round < 40; ++round) {
+    for (int round = 0; round < 80; ++round) {
         golem::Situation walk = start;
         for (int step = 0; step < 150; ++step) {
             const auto actions = walk.possible_actions(golem::Situation::Actor::Robot);

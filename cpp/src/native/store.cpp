@@ -327,6 +327,17 @@ void sweep_dead_lists(std::unordered_multimap<std::size_t, std::weak_ptr<const A
     size_after_sweep = table.size();
 }
 
+/// The list alive with exactly these atoms, if there is one.
+ListPtr find_interned(std::size_t arity, const std::vector<Value>& values, std::size_t zero_arity_count) {
+    const std::size_t hash = AtomList::hash_of(arity, values, zero_arity_count);
+    std::lock_guard<std::mutex> lock(store().mutex);
+    auto range = store().lists.equal_range(hash);
+    for (auto it = range.first; it != range.second; ++it)
+        if (auto existing = it->second.lock())
+            if (existing->same_as(arity, values, zero_arity_count)) return existing;
+    return ListPtr{};
+}
+
 ListPtr intern(std::unique_ptr<AtomList> fresh) {
     std::lock_guard<std::mutex> lock(store().mutex);
     auto& table = store().lists;
@@ -447,9 +458,36 @@ bool collect_solutions(DomainStore* d, std::size_t f, predicate_t predicate, ter
     return collected;
 }
 
+/// Gives back what the values from `from` on hold (their atoms'
+/// registrations, their records).
+void release_values(std::vector<Value>& values, std::size_t from) {
+    for (std::size_t i = from; i < values.size(); ++i) {
+        if (values[i].kind == Value::Kind::Atom) PL_unregister_atom(static_cast<atom_t>(values[i].word));
+        if (values[i].kind == Value::Kind::Compound) PL_erase(values[i].record);
+    }
+}
+
 /// The list of `count` atoms (flattened in `values`) of a fluent with
-/// `arity` arguments, shared with an equal one if there is one.
-ListPtr finish_list(std::size_t arity, std::vector<Value> values, std::size_t count) {
+/// `arity` arguments, shared with an equal one if there is one.  The
+/// values from `borrowed_from` on are another list's, not held yet
+/// (frame_list copies its parent's): they are made the new list's own
+/// only when no equal list is alive, as most often one is.
+ListPtr finish_list(std::size_t arity, std::vector<Value> values, std::size_t count,
+                    std::size_t borrowed_from = SIZE_MAX) {
+    borrowed_from = std::min(borrowed_from, values.size());
+    if (borrowed_from < values.size()) {
+        if (ListPtr known = find_interned(arity, values, arity == 0 ? count : 0)) {
+            values.resize(borrowed_from);
+            release_values(values, 0);
+            store().computed_lists.fetch_add(1, std::memory_order_relaxed);
+            return known;
+        }
+        for (std::size_t i = borrowed_from; i < values.size(); ++i) {
+            Value& v = values[i];
+            if (v.kind == Value::Kind::Atom) PL_register_atom(static_cast<atom_t>(v.word));
+            if (v.kind == Value::Kind::Compound) v.record = PL_duplicate_record(v.record);
+        }
+    }
     auto list = std::make_unique<AtomList>(arity, std::move(values));
     if (arity == 0) list->set_zero_arity_count(count);
     store().computed_lists.fetch_add(1, std::memory_order_relaxed);
@@ -535,22 +573,19 @@ std::optional<ListPtr> frame_list(DomainStore* d, std::size_t f, Node* parent, t
     };
     if (arity == 0) {
         if (!ruled_out(nullptr)) count += parents;
-    } else {
+    }
+    const std::size_t borrowed_from = values.size();  // the parent's atoms, held by it (retained) until finish_list
+    if (arity != 0) {
         values.reserve(values.size() + parents * arity);
         for (std::size_t i = 0; i < parents; ++i) {
             const Value* tuple = before->tuple(i);
             if (ruled_out(tuple)) continue;
             ++count;
-            for (std::size_t a = 0; a < arity; ++a) {
-                Value v = tuple[a];
-                if (v.kind == Value::Kind::Atom) PL_register_atom(static_cast<atom_t>(v.word));
-                if (v.kind == Value::Kind::Compound) v.record = PL_duplicate_record(tuple[a].record);
-                values.push_back(std::move(v));
-            }
+            values.insert(values.end(), tuple, tuple + arity);
         }
     }
     store().framed_lists.fetch_add(1, std::memory_order_relaxed);
-    return finish_list(arity, std::move(values), count);
+    return finish_list(arity, std::move(values), count, borrowed_from);
 }
 
 /// run(situation) on the situation term put(situation) makes, in a

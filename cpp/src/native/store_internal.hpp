@@ -46,8 +46,7 @@ inline std::size_t combine(std::size_t h, std::size_t v) { return h ^ (v + 0x9e3
 class AtomList {
 public:
     AtomList(std::size_t arity, std::vector<Value> values) : arity_(arity), values_(std::move(values)) {
-        hash_ = combine(arity_, count());
-        for (const auto& v : values_) hash_ = combine(hash_, v.hash());
+        hash_ = hash_of(arity_, values_, 0);
         index_.reserve(count());
         for (std::size_t i = 0; i < count(); ++i) index_.emplace_back(tuple_hash(&values_[i * arity_]), i);
         std::sort(index_.begin(), index_.end());
@@ -77,7 +76,19 @@ public:
         return false;
     }
 
-    void set_zero_arity_count(std::size_t n) { zero_arity_count_ = n; hash_ = combine(hash_, n); }
+    void set_zero_arity_count(std::size_t n) { zero_arity_count_ = n; hash_ = hash_of(arity_, values_, n); }
+
+    /// The hash() of a list of these atoms (zero_arity_count: how often a
+    /// fluent without arguments holds), without making the list.
+    static std::size_t hash_of(std::size_t arity, const std::vector<Value>& values, std::size_t zero_arity_count) {
+        std::size_t h = combine(arity, arity == 0 ? 0 : values.size() / arity);
+        for (const auto& v : values) h = combine(h, v.hash());
+        return arity == 0 && zero_arity_count != 0 ? combine(h, zero_arity_count) : h;
+    }
+    /// Whether the list has exactly these atoms.
+    bool same_as(std::size_t arity, const std::vector<Value>& values, std::size_t zero_arity_count) const {
+        return arity_ == arity && values_ == values && (arity != 0 || zero_arity_count_ == zero_arity_count);
+    }
 
 private:
     std::size_t tuple_hash(const Value* t) const {
