@@ -11,6 +11,7 @@ add_library(golem ${golem_library_type}
   src/domain.cpp
   src/error.cpp
   src/exogenous.cpp
+  src/heap.cpp
   src/monitor.cpp
   src/native/check_memo.cpp
   src/native/search.cpp

@@ -14,6 +14,7 @@ add_executable(golem_tests
   test_domain_loading.cpp
   test_domain_sandbox.cpp
   test_errors.cpp
+  test_heap.cpp
   test_input_limits.cpp
   test_interactive_exogenous.cpp
   test_interpreters.cpp

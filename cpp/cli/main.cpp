@@ -90,6 +90,7 @@ void add_monitor_options(CLI::App& command, RunOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    golem::prefer_huge_pages();  // first: before threads start and the heap fills
     golem_cli::SignalWatcher::start();  // before any other thread starts, so that all inherit the mask
     CLI::App app{"golem: Golog programs on-line under an execution monitor (De Giacomo, Reiter & Soutchanski, KR'98)"};
     app.require_subcommand(1);

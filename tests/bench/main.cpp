@@ -140,12 +140,16 @@ long peak_resident_kib(pid_t pid) {
 /// With `watch_memory`, the peak is read every 10 ms while it runs (its
 /// rusage would not do: a spawned child's ru_maxrss starts at its
 /// parent's size, and this process grows past golem's).
+/// With `small_pages`, the CLI does not ask for huge pages
+/// (GOLEM_HUGE_PAGES=0; golem/heap.hpp).
 ProcessRun run_process(std::vector<std::string> argv, bool compile_sources, int ok_status = 0,
-                       bool watch_memory = false) {
+                       bool watch_memory = false, bool small_pages = false) {
     std::vector<std::string> env;
     for (char** e = environ; *e != nullptr; ++e)
-        if (std::strncmp(*e, "GOLEM_PROLOG_DIR=", 17) != 0) env.emplace_back(*e);
+        if (std::strncmp(*e, "GOLEM_PROLOG_DIR=", 17) != 0 && std::strncmp(*e, "GOLEM_HUGE_PAGES=", 17) != 0)
+            env.emplace_back(*e);
     if (compile_sources) env.emplace_back("GOLEM_PROLOG_DIR=" GOLEM_SOURCE_DIR "/prolog");
+    if (small_pages) env.emplace_back("GOLEM_HUGE_PAGES=0");
     std::vector<char*> args, envp;
     for (auto& a : argv) args.push_back(a.data());
     args.push_back(nullptr);
@@ -174,8 +178,8 @@ ProcessRun run_process(std::vector<std::string> argv, bool compile_sources, int 
     return run;
 }
 
-double process_seconds(std::vector<std::string> argv, bool compile_sources) {
-    return run_process(std::move(argv), compile_sources).seconds;
+double process_seconds(std::vector<std::string> argv, bool compile_sources, bool small_pages = false) {
+    return run_process(std::move(argv), compile_sources, 0, false, small_pages).seconds;
 }
 
 void whole_process(bool smoke) {
@@ -184,19 +188,22 @@ void whole_process(bool smoke) {
                                        GOLEM_SOURCE_DIR "/domains/blocks/paper-5.2.exo"};
     const std::vector<std::string> check_only{GOLEM_CLI, "check", GOLEM_SOURCE_DIR "/domains/blocks/blocks.pl"};
     const std::vector<std::string> swipl{GOLEM_SWIPL, "-q", "-g", "halt"};
-    std::vector<double> state, sources, checked, bare;
+    std::vector<double> state, small, sources, checked, bare;
     for (int i = 0; i < runs; ++i) {  // alternately, so that a slow spell hits all alike
         state.push_back(process_seconds(run, false));
+        small.push_back(process_seconds(run, false, true));
         sources.push_back(process_seconds(run, true));
         checked.push_back(process_seconds(check_only, false));
         bare.push_back(process_seconds(swipl, false));
     }
-    const double st = median(state), so = median(sources), ch = median(checked), sw = median(bare);
+    const double st = median(state), sm = median(small), so = median(sources), ch = median(checked),
+                 sw = median(bare);
     std::cout << "   whole process, wall clock (median of " << runs << ", alternately): golem run of the trace "
-              << std::setprecision(1) << st * 1e3 << " ms from the compiled state, " << so * 1e3
+              << std::setprecision(1) << st * 1e3 << " ms from the compiled state (" << sm * 1e3
+              << " ms with 4 KiB pages, GOLEM_HUGE_PAGES=0), " << so * 1e3
               << " ms compiling the sources; golem check " << ch * 1e3 << " ms; swipl -q -g halt " << sw * 1e3
-              << " ms\n   golem run / swipl: " << std::setprecision(2) << st / sw << "x (compiling the sources: "
-              << so / sw << "x)\n";
+              << " ms\n   golem run / swipl: " << std::setprecision(2) << st / sw << "x (4 KiB pages: " << sm / sw
+              << "x; compiling the sources: " << so / sw << "x)\n";
 }
 
 double paper_trace_seconds(const golem::Domain& blocks, golem::Evaluator evaluator, bool listing_search) {
@@ -608,10 +615,12 @@ void verification(bool smoke) {
               << " MiB (of the whole benchmark)\n";
 }
 
-int run(bool smoke, const std::string& only) {
+int run(bool smoke, const std::string& only, bool huge_pages) {
     try {
         golem_bench::print_machine(std::cout);
-        std::cout << "golem-bench" << (smoke ? " --smoke (tiny sizes; not for the record)" : "") << '\n';
+        std::cout << "golem-bench" << (smoke ? " --smoke (tiny sizes; not for the record)" : "") << '\n'
+                  << "heap in transparent huge pages, as the golem CLI's (golem::prefer_huge_pages): "
+                  << (huge_pages ? "yes" : "no") << '\n';
         const auto blocks = golem::Domain::load(GOLEM_SOURCE_DIR "/domains/blocks/blocks.pl");
         const auto cycles = golem::Domain::load(GOLEM_BENCH_DIR "/cycles.pl");
         load_helpers();
@@ -632,6 +641,9 @@ int run(bool smoke, const std::string& only) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // as the golem CLI does (golem/heap.hpp); the output says whether the
+    // in-process times had it
+    const bool huge_pages = golem::prefer_huge_pages();
     bool smoke = false;
     std::string only;
     for (int i = 1; i < argc; ++i) {
@@ -652,12 +664,13 @@ int main(int argc, char** argv) {
     struct Job {
         bool smoke;
         std::string only;
+        bool huge_pages;
         int status;
-    } job{smoke, only, 0};
+    } job{smoke, only, huge_pages, 0};
     pthread_t thread;
     if (pthread_create(&thread, &attr, [](void* p) -> void* {
             auto* j = static_cast<Job*>(p);
-            j->status = run(j->smoke, j->only);
+            j->status = run(j->smoke, j->only, j->huge_pages);
             return nullptr;
         }, &job) != 0)
         return 2;

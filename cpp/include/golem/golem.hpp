@@ -9,6 +9,7 @@
 #include "golem/action.hpp"
 #include "golem/executor.hpp"
 #include "golem/exogenous.hpp"
+#include "golem/heap.hpp"
 #include "golem/monitor.hpp"
 #include "golem/observed_fluents.hpp"
 #include "golem/observer.hpp"
