@@ -223,10 +223,36 @@ struct ProbeKeyHash {
 /// the remaining program, so every search that shares the action table
 /// (search.cpp) may use them.
 struct ActionAnswers {
+    ActionAnswers() = default;
+    ActionAnswers(const ActionAnswers&) = delete;
+    ActionAnswers& operator=(const ActionAnswers&) = delete;
+    ~ActionAnswers() {
+        for (const auto& entry : probes) release_key(entry.first);
+    }
+
+    /// The probe tree for key, made if need be (null: no more are kept).
+    DecisionTree* probe_tree(const ProbeKey& key) {
+        const auto found = probes.find(key);
+        if (found != probes.end()) return &found->second;
+        if (probes.size() >= kMaxProbeTrees) return nullptr;
+        // The key's atoms must outlive the searches it serves: an atom
+        // collected after one search and its handle reused would find
+        // another atom's tree in a later one.
+        for (std::size_t a = 0; a < key.arity; ++a)
+            if (key.kinds[a] == static_cast<std::uint8_t>(Value::Kind::Atom)) PL_register_atom(static_cast<atom_t>(key.words[a]));
+        return &probes.emplace(key, DecisionTree{}).first->second;
+    }
+
     /// The probe trees kept, at most.
     static constexpr std::size_t kMaxProbeTrees = 100'000;
     std::vector<std::unique_ptr<DecisionTree>> possible;  // by rank: asked for every candidate action
     std::unordered_map<ProbeKey, DecisionTree, ProbeKeyHash> probes;
+
+private:
+    static void release_key(const ProbeKey& key) {
+        for (std::size_t a = 0; a < key.arity; ++a)
+            if (key.kinds[a] == static_cast<std::uint8_t>(Value::Kind::Atom)) PL_unregister_atom(static_cast<atom_t>(key.words[a]));
+    }
 };
 
 /// Where an action table keeps its ActionAnswers between searches.  A
@@ -307,11 +333,7 @@ public:
             key.kinds[a] = static_cast<std::uint8_t>(query[a].kind);
             key.words[a] = query[a].word;
         }
-        auto& probes = answers_->probes;
-        const auto found = probes.find(key);
-        if (found != probes.end()) return &found->second;
-        if (probes.size() >= ActionAnswers::kMaxProbeTrees) return nullptr;
-        return &probes.emplace(key, DecisionTree{}).first->second;
+        return answers_->probe_tree(key);
     }
 
 private:
