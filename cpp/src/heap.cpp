@@ -25,6 +25,7 @@
 
 namespace golem {
 
+#if defined(GOLEM_GLIBC_HEAP) && !defined(GOLEM_SANITIZED_HEAP)
 namespace {
 
 /// Whether the kernel gives huge pages where asked (the setting is
@@ -36,6 +37,7 @@ bool huge_pages_on_request() {
 }
 
 }  // namespace
+#endif
 
 bool prefer_huge_pages(std::size_t reserve_mib) {
 #if defined(GOLEM_GLIBC_HEAP) && !defined(GOLEM_SANITIZED_HEAP)
