@@ -327,29 +327,34 @@ void sweep_dead_lists(std::unordered_multimap<std::size_t, std::weak_ptr<const A
     size_after_sweep = table.size();
 }
 
-/// The list alive with exactly these atoms, if there is one.
-ListPtr find_interned(std::size_t arity, const std::vector<Value>& values, std::size_t zero_arity_count) {
-    const std::size_t hash = AtomList::hash_of(arity, values, zero_arity_count);
-    std::lock_guard<std::mutex> lock(store().mutex);
-    auto range = store().lists.equal_range(hash);
-    for (auto it = range.first; it != range.second; ++it)
-        if (auto existing = it->second.lock())
-            if (existing->same_as(arity, values, zero_arity_count)) return existing;
-    return ListPtr{};
-}
-
-ListPtr intern(std::unique_ptr<AtomList> fresh) {
-    std::lock_guard<std::mutex> lock(store().mutex);
+/// The list alive in the table with these atoms (hash: their hash), if
+/// there is one; dead entries of that hash met on the way are erased.
+/// The store's mutex is held.
+ListPtr interned(std::size_t hash, std::size_t arity, const std::vector<Value>& values, std::size_t zero_arity_count) {
     auto& table = store().lists;
-    auto range = table.equal_range(fresh->hash());
+    auto range = table.equal_range(hash);
     for (auto it = range.first; it != range.second;) {
         if (auto existing = it->second.lock()) {
-            if (existing->same(*fresh)) return existing;
+            if (existing->same_as(arity, values, zero_arity_count)) return existing;
             ++it;
         } else {
             it = table.erase(it);
         }
     }
+    return ListPtr{};
+}
+
+/// The list alive with exactly these atoms, if there is one.
+ListPtr find_interned(std::size_t arity, const std::vector<Value>& values, std::size_t zero_arity_count) {
+    std::lock_guard<std::mutex> lock(store().mutex);
+    return interned(AtomList::hash_of(arity, values, zero_arity_count), arity, values, zero_arity_count);
+}
+
+ListPtr intern(std::unique_ptr<AtomList> fresh) {
+    std::lock_guard<std::mutex> lock(store().mutex);
+    auto& table = store().lists;
+    if (ListPtr existing = interned(fresh->hash(), fresh->arity(), fresh->values(), fresh->zero_arity_count()))
+        return existing;
     ListPtr shared(fresh.release());
     table.emplace(shared->hash(), shared);
     sweep_dead_lists(table, store().lists_after_sweep);
@@ -571,11 +576,10 @@ std::optional<ListPtr> frame_list(DomainStore* d, std::size_t f, Node* parent, t
         return std::any_of(frame->guards.begin(), frame->guards.end(),
                            [&](const FrameGuard& g) { return guard_matches(g, name, action_arity, args, tuple); });
     };
+    const std::size_t borrowed_from = values.size();  // the parent's atoms, held by it (retained) until finish_list
     if (arity == 0) {
         if (!ruled_out(nullptr)) count += parents;
-    }
-    const std::size_t borrowed_from = values.size();  // the parent's atoms, held by it (retained) until finish_list
-    if (arity != 0) {
+    } else {
         values.reserve(values.size() + parents * arity);
         for (std::size_t i = 0; i < parents; ++i) {
             const Value* tuple = before->tuple(i);

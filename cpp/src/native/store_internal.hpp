@@ -64,7 +64,8 @@ public:
     std::size_t count() const { return arity_ == 0 ? (values_.empty() ? zero_arity_count_ : 0) : values_.size() / arity_; }
     const Value* tuple(std::size_t i) const { return &values_[i * arity_]; }
     std::size_t hash() const { return hash_; }
-    bool same(const AtomList& o) const { return arity_ == o.arity_ && count() == o.count() && values_ == o.values_; }
+    const std::vector<Value>& values() const { return values_; }
+    std::size_t zero_arity_count() const { return zero_arity_count_; }
 
     /// Whether the ground tuple is in the list.
     bool contains(const Value* tuple) const {
