@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "golem/golem.hpp"
 #include "support/prolog_test.hpp"
@@ -149,4 +150,44 @@ TEST_CASE("what preconditions and axioms answered for one search answers for the
     // ... and answered many more than it had learnt itself
     CHECK(second.possible > first.possible);
     CHECK(second.unmade > 50);
+}
+
+TEST_CASE("answers kept between searches agree with running them on domains of other styles", "[recovery][check_memo]") {
+    // the computed-letters blocks world, the coffee robot, the toy domain,
+    // Knowledge in Action style with not/1, and frames.pl (do(A, S) in
+    // heads, compound action arguments)
+    struct Case {
+        const char* file;
+        std::string first, second;
+        int max_length;
+    };
+    const std::vector<Case> cases = {
+        {"tests/domains/spellings/computed_letters.pl", "tower : ?(goal)", "move(m2, e1) : ?(goal)", 6},
+        {"examples/04_your_domain/coffee.pl", "", "", 5},
+        {"tests/domains/toy.pl", "put_two(x1, x2) : put(x3) : ?(all_down)", "put(x3) : ?(all_down)", 4},
+        {"tests/domains/book/lamps.pl", "pi(n, ?(on(n)) : down(n)) : ?(dark)", "?(dark)", 4},
+        {"tests/domains/frames/frames.pl", "", "", 5},
+    };
+    for (const Case& c : cases) {
+        const auto domain = load(c.file);
+        const std::string first = c.first.empty() ? domain.default_program()->to_string() : c.first;
+        const std::string second = c.second.empty() ? first : c.second;
+        const std::string goal = "shared_memo_differential(" + domain.module() + ", [\"" + first + "\", \"" + second +
+                                 "\"], 1, 200, " + std::to_string(c.max_length) + ", [R1, R2], Known)";
+        const auto found = golem_test::solutions(domain, "R1-R2-Known", goal);
+        REQUIRE(found.size() == 1);
+        INFO(c.file << ": " << found[0]);
+        const std::size_t middle = found[0].find(")-");
+        const std::size_t dash = found[0].rfind('-');
+        const MemoReport a = parse(found[0].substr(0, middle + 1));
+        const MemoReport b = parse(found[0].substr(middle + 2, dash - middle - 2));
+        long known = -1;
+        std::sscanf(found[0].c_str() + dash + 1, "%ld", &known);
+        // both reports ok: every precondition and check the memos answered
+        // agreed with running it
+        CHECK(a.worlds == 200);
+        CHECK(b.worlds == 200);
+        // and the second memo started with the first one's answers
+        CHECK(known > 0);
+    }
 }
