@@ -10,18 +10,13 @@
 #include <string>
 
 #include "golem/heap.hpp"
+#include "sanitized_build.hpp"
 
 namespace {
 
 bool sanitized() {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if defined(GOLEM_ASAN) || defined(GOLEM_TSAN)
     return true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-    return true;
-#else
-    return false;
-#endif
 #else
     return false;
 #endif

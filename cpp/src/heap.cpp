@@ -15,12 +15,9 @@
 #define GOLEM_GLIBC_HEAP 1
 #endif
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define GOLEM_SANITIZED_HEAP 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define GOLEM_SANITIZED_HEAP 1
-#endif
+#include "sanitized_build.hpp"
+#if defined(GOLEM_ASAN) || defined(GOLEM_TSAN)
+#define GOLEM_SANITIZED_HEAP 1  // a sanitizer's allocator, not glibc's
 #endif
 
 namespace golem {

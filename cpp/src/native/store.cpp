@@ -1,5 +1,6 @@
 #include "native/store.hpp"
 #include "native/store_internal.hpp"
+#include "sanitized_build.hpp"
 
 #include <SWI-Stream.h>
 #include <SWI-Prolog.h>
@@ -17,13 +18,6 @@
 #include <unordered_set>
 #include <vector>
 
-#if defined(__SANITIZE_THREAD__)
-#define GOLEM_TSAN 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define GOLEM_TSAN 1
-#endif
-#endif
 
 namespace golem::native {
 namespace internal {
