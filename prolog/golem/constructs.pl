@@ -23,10 +23,12 @@
             program_instance/4,       % +Name, +Value, +Prog, -Prog1
             substitute/4,             % +Name, +Value, +Term, -Term1
             binds/2,                  % +Term, -Name
-            straight_line/2           % +Prog, -Actions
+            straight_line/2,          % +Prog, -Actions
+            table_generation/1        % -Generation
           ]).
 
 :- use_module(library(lists)).
+:- use_module(ground_memo).
 
 % Rows may come from other modules (a construct family of its own), as
 % multifile clauses.
@@ -58,6 +60,14 @@ construct(prioritized_interrupts(_), [programs]).
 construct(search(_), [program]).
 construct('$program_variable'(_, _), [name, value]).
 
+%!  table_generation(-Generation) is det.
+%
+%   The generation at which the table last changed (rows come from other
+%   modules too): what is kept of a walk that reads the table
+%   (golem_ground_memo) is kept under it.
+table_generation(Generation) :-
+    predicate_property(construct(_, _), last_modified_generation(Generation)).
+
 %!  internal_construct(?Prog) is semidet.
 %
 %   Prog is a construct golem makes while running, never written in a
@@ -79,6 +89,21 @@ program_construct(Prog) :-
 %   '$program_variable'(Name, Value).  An inner binder of the same Name
 %   shadows it.
 program_instance(Name, Value, Prog, Prog1) :-
+    (   var(Value),                       % Trans and Final of pi: a fresh variable
+        atom(Name)
+    ->  table_generation(Rows),
+        memo_answer(program_instance, instance(Rows, Name, Prog), X-Instance,
+                    instance_of_program(Name, X, Prog, Instance)),
+        Value = X,
+        Prog1 = Instance
+    ;   instance_of_program(Name, Value, Prog, Prog1)
+    ).
+
+%   program_instance/4 worked out, over the whole of Prog: the search's
+%   Trans and Final of one pi meet it again and again, so
+%   program_instance/4 keeps what it answers for a ground Prog
+%   (golem_ground_memo), with the construct table's generation in the key.
+instance_of_program(Name, Value, Prog, Prog1) :-
     (   Prog == Name
     ->  Prog1 = '$program_variable'(Name, Value)
     ;   var(Prog)
@@ -102,7 +127,7 @@ arguments_instance([Kind|Kinds], [Arg|Args], Name, Value, [Arg1|Args1]) :-
     arguments_instance(Kinds, Args, Name, Value, Args1).
 
 argument_instance(Name, Value, program, Arg, Arg1) :- !,
-    program_instance(Name, Value, Arg, Arg1).
+    instance_of_program(Name, Value, Arg, Arg1).
 argument_instance(Name, Value, programs, Args, Args1) :-
     is_list(Args),
     !,
@@ -114,7 +139,7 @@ argument_instance(Name, Value, _, Arg, Arg1) :-
 
 programs_instance([], _, _, []).
 programs_instance([P|Ps], Name, Value, [P1|Ps1]) :-
-    program_instance(Name, Value, P, P1),
+    instance_of_program(Name, Value, P, P1),
     programs_instance(Ps, Name, Value, Ps1).
 
 %!  substitute(+Name, +Value, +Term, -Term1) is det.

@@ -44,6 +44,7 @@
 
 :- use_module(context).
 :- use_module(constructs).
+:- use_module(ground_memo).
 :- use_module(declarations, [check_inferences/1]).
 :- use_module(lookahead, [terminates/3, bounded_final/3]).
 :- use_module(library(lists)).
@@ -107,13 +108,15 @@ interrupts(prioritized_interrupts(_)).
 %   The domain's proc/2 is asked within the context's inference budget,
 %   as a Trans step asks it.  When no procedure of the domain reaches
 %   Kind (noted as it loaded: procedure_constructs/2), Prog alone is
-%   looked into: the monitor asks this at every step.
+%   looked into: the monitor asks this at every step, more than once of
+%   one remaining program, so the answer is kept (golem_ground_memo).
 reaches(Kind, Prog, Ctx) :-
     ctx_domain(Ctx, D),
     catch(D:'$golem_procedure_constructs'(Kinds), _, fail),
     \+ memberchk(Kind, Kinds),
     !,
-    reachable(Kind, [Prog], no_procedures, []).
+    table_generation(Rows),
+    memo_answer(reaches, reaches(Rows, Kind, Prog), true, reachable(Kind, [Prog], no_procedures, [])).
 reaches(Kind, Prog, Ctx) :-
     ctx_domain(Ctx, D),
     ctx_budget(Ctx, budget(_, _, Inferences)),

@@ -13,6 +13,7 @@
 :- use_module('../../prolog/golem/interpreters').
 :- use_module('../../prolog/golem/monitor').
 :- use_module('../../prolog/golem/guards').
+:- use_module('../../prolog/golem/ground_memo').
 :- use_module('../../prolog/golem/programs').
 :- use_module('../../prolog/golem/conditions').
 
@@ -231,6 +232,17 @@ test(where_no_procedure_has_a_search_block_the_program_alone_is_looked_into) :-
     \+ has_search_block(a : conc(b, put(x1)), C),
     has_interrupts(a : prioritized_interrupts([interrupt(true, a)]), C),
     \+ has_interrupts(a : b, C).
+test(the_kept_answers_of_the_program_walk_are_the_walks) :-
+    % golem_ground_memo keeps them; asked twice, from a table emptied
+    ctx(C),
+    forget_memo_answers,
+    forall(( member(Prog, [a : conc(b, search(a)), while(true, search(a)), a : conc(b, put(x1)),
+                           pi(x, put(x) : search(put(x))), conc(search(?(has(_))), a), star(put(_))]),
+             member(Kind, [search_block, interrupts]) ),
+           ( (   golem_guards:reachable(Kind, [Prog], no_procedures, []) -> Walk = true ; Walk = false ),
+             (   golem_guards:reaches(Kind, Prog, C) -> First = true ; First = false ),
+             (   golem_guards:reaches(Kind, Prog, C) -> Second = true ; Second = false ),
+             Walk-First == First-Second )).
 test(a_disturbance_is_judged_and_repaired_inside_its_search_block, [nondet]) :-
     ctx([mode(brave)], C),
     Prog = conc(search(?(has(x1))), a),

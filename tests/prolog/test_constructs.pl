@@ -8,6 +8,7 @@
 :- use_module('../../prolog/golem/programs').
 :- use_module('../../prolog/golem/domain').
 :- use_module('../../prolog/golem/syntax').
+:- use_module('../../prolog/golem/ground_memo').
 
 % The toy domain of the C++ tests, loaded once into a module of its own.
 :- prolog_load_context(directory, Dir),
@@ -62,3 +63,77 @@ test(its_binder_shadows) :-
     T == (each(x, put(x)) : put(v)).
 
 :- end_tests(added_construct).
+
+% program_instance/4 keeps what it answers for ground programs
+% (golem_ground_memo).  Each random program is instantiated twice, the
+% second time from what was kept, and both must be what the walk itself
+% (instance_of_program/4) gives, with variables of their own.
+:- begin_tests(kept_instances).
+
+random_program(0, P) :- !,
+    random_member(P, [nil, put(x), put(y), a, x, ?(has(x)), ?(some(x, has(x))), ?(has(y))]).
+random_program(D, P) :-
+    D1 is D - 1,
+    random_between(1, 9, K),
+    random_construct(K, D1, P).
+
+random_construct(1, D, P1 : P2) :- random_program(D, P1), random_program(D, P2).
+random_construct(2, D, (P1 | P2)) :- random_program(D, P1), random_program(D, P2).
+random_construct(3, D, pi(V, P)) :- random_member(V, [x, y]), random_program(D, P).
+random_construct(4, D, star(P)) :- random_program(D, P).
+random_construct(5, D, if(has(x), P1, P2)) :- random_program(D, P1), random_program(D, P2).
+random_construct(6, D, while(has(y), P)) :- random_program(D, P).
+random_construct(7, D, conc(P1, P2)) :- random_program(D, P1), random_program(D, P2).
+random_construct(8, D, twice(P)) :- random_program(D, P).
+random_construct(9, D, prioritized_interrupts([interrupt(has(x), P), interrupt(z, has(z), put(z))])) :-
+    random_program(D, P).
+
+same_instance(Name, Prog) :-
+    golem_constructs:instance_of_program(Name, V0, Prog, Expected),
+    program_instance(Name, V1, Prog, P1),
+    program_instance(Name, V2, Prog, P2),
+    V0-Expected =@= V1-P1,
+    V0-Expected =@= V2-P2,
+    term_variables(V1-P1, Vars1),
+    term_variables(V2-P2, Vars2),
+    \+ ( member(A, Vars1), member(B, Vars2), A == B ).
+
+test(kept_instances_are_the_walks, [true(Agree == 600)]) :-
+    set_random(seed(13)),
+    forget_memo_answers,
+    findall(x, ( between(1, 300, _),
+                 random_between(0, 5, D),
+                 random_program(D, Prog),
+                 member(Name, [x, y]),
+                 same_instance(Name, Prog) ),
+            Agreed),
+    length(Agreed, Agree).
+test(a_kept_instance_is_its_own_term) :-
+    forget_memo_answers,
+    Prog = (put(x) : pi(y, put(x) : put(y))),
+    program_instance(x, V1, Prog, P1),
+    V1 = b1,                              % binding one answer ...
+    program_instance(x, V2, Prog, P2),    % ... leaves the kept one as it was
+    var(V2),
+    P1 == (put(b1) : pi(y, put(b1) : put(y))),
+    P2 = (put(W) : pi(y, put(W2) : put(y))),
+    W == V2, W2 == V2.
+test(a_program_with_variables_is_walked_each_time) :-
+    forget_memo_answers,
+    program_instance(x, V, put(x) : put(Free), P),
+    P = (put(V1) : put(Free1)),
+    V1 == V, Free1 == Free.
+test(new_rows_of_the_table_are_seen) :-
+    % thrice/1 is an action until a module adds its row: what was kept
+    % for it before must not answer after
+    forget_memo_answers,
+    program_instance(x, V1, thrice(x), P1),
+    P1 = thrice(A1), A1 == V1,
+    open_string(":- multifile golem_constructs:construct/2.
+                 golem_constructs:construct(thrice(_), [program]).", Row),
+    load_files(thrice_row, [stream(Row)]),
+    close(Row),
+    program_instance(x, V2, thrice(x), P2),
+    P2 == thrice('$program_variable'(x, V2)).
+
+:- end_tests(kept_instances).
