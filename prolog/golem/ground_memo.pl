@@ -11,22 +11,25 @@
     of an answer is a fresh one at each use.
 
     The table is thread-local (no thread waits for another's) and holds
-    at most max_kept/1 answers; past that it starts again empty.  It is a
+    at most max_kept_cells/1 cells of terms; past that it starts again
+    empty.  It is a
     cache, never a source of answers of its own: with it emptied at any
     point, every answer is the same.
 */
 :- module(golem_ground_memo,
           [ memo_answer/4,            % +Table, +Key, ?Answer, :Goal
-            forget_memo_answers/0
+            forget_memo_answers/0,
+            kept_memo_cells/1         % -Cells
           ]).
 
 :- meta_predicate memo_answer(+, +, ?, 0).
 
 :- thread_local kept_answer/4.          % Hash, Table, Key, yes(Answer) or no
 
-%   The answers a thread keeps, at most: a long run meets ever new
-%   remaining programs, and the old ones are seldom met again.
-max_kept(20000).
+%   The cells (term_size/2) of the answers and keys a thread keeps, at
+%   most: a long run meets ever new remaining programs, and the old ones
+%   are seldom met again.  About 16 MiB of terms.
+max_kept_cells(2_000_000).
 
 %!  memo_answer(+Table, +Key, ?Answer, :Goal) is semidet.
 %
@@ -51,16 +54,32 @@ memo_answer(Table, Key, Answer, Goal) :-
     ).
 
 keep(Hash, Table, Key, Outcome) :-
-    max_kept(Most),
-    (   predicate_property(kept_answer(_, _, _, _), number_of_clauses(N)),
-        N >= Most
-    ->  forget_memo_answers
-    ;   true
+    term_size(Key-Outcome, Cells),
+    kept_cells(Kept0),
+    max_kept_cells(Most),
+    (   Kept0 + Cells > Most
+    ->  forget_memo_answers,
+        Kept = Cells
+    ;   Kept is Kept0 + Cells
     ),
+    nb_setval(golem_ground_memo_cells, Kept),
     assertz(kept_answer(Hash, Table, Key, Outcome)).
+
+%!  kept_memo_cells(-Cells) is det.
+%
+%   The cells the calling thread's table holds.
+kept_memo_cells(Cells) :-
+    kept_cells(Cells).
+
+kept_cells(Cells) :-
+    (   nb_current(golem_ground_memo_cells, Cells)
+    ->  true
+    ;   Cells = 0
+    ).
 
 %!  forget_memo_answers is det.
 %
 %   Empties the calling thread's table.
 forget_memo_answers :-
-    retractall(kept_answer(_, _, _, _)).
+    retractall(kept_answer(_, _, _, _)),
+    nb_setval(golem_ground_memo_cells, 0).

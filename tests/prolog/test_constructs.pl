@@ -136,4 +136,18 @@ test(new_rows_of_the_table_are_seen) :-
     program_instance(x, V2, thrice(x), P2),
     P2 == thrice('$program_variable'(x, V2)).
 
+test(what_is_kept_stays_bounded) :-
+    % 3,000 programs of some 1,100 cells each: more than the table keeps
+    forget_memo_answers,
+    golem_ground_memo:max_kept_cells(Most),
+    numlist(1, 100, Ns),
+    forall(between(1, 3000, I),
+           ( foldl([N, P0, (put(x, I, N) : P0)]>>true, Ns, nil, Prog),
+             program_instance(x, _, Prog, _),
+             kept_memo_cells(Cells),
+             assertion(Cells =< Most) )),
+    predicate_property(golem_ground_memo:kept_answer(_, _, _, _), number_of_clauses(Kept)),
+    assertion(Kept < 3000),
+    assertion(Kept > 0).
+
 :- end_tests(kept_instances).
