@@ -22,6 +22,8 @@
             kept_memo_cells/1         % -Cells
           ]).
 
+:- use_module(library(terms), [term_size/2]).   % in the saved state, not autoloaded at a run's first use
+
 :- meta_predicate memo_answer(+, +, ?, 0).
 
 :- thread_local kept_answer/4.          % Hash, Table, Key, yes(Answer) or no

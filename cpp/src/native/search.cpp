@@ -450,6 +450,8 @@ public:
         if (seen == nullptr) return false;
         const std::vector<Fact>& facts = seen->facts;
         const Signatures& signatures = seen->signatures;
+        FactsNaming naming;
+        bool naming_made = false;
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
             // members with equal signatures, in class order
             std::vector<std::vector<std::uint32_t>> by_signature;
@@ -468,8 +470,13 @@ public:
                 if (candidates.size() < 2) continue;
                 // keep the members whose swap with the first leaves the world as it is
                 std::vector<atom_t> group{classes_[c][candidates[0]]};
+                if (!naming_made) {
+                    naming.index(facts);
+                    naming_made = true;
+                }
                 for (std::size_t i = 1; i < candidates.size(); ++i)
-                    if (swap_invariant(facts, c, candidates[0], candidates[i])) group.push_back(classes_[c][candidates[i]]);
+                    if (swap_invariant(facts, naming, c, candidates[0], candidates[i]))
+                        group.push_back(classes_[c][candidates[i]]);
                 if (group.size() >= 2) out->push_back(std::move(group));
             }
         }
@@ -611,25 +618,50 @@ private:
         return false;
     }
 
+    /// Which facts name each member: (member code, fact index), sorted,
+    /// so that a swap is checked on the few facts it moves rather than on
+    /// the whole world (a world of 30 blocks has some 90 facts, and a
+    /// block of the table's 16 clear ones is in two of them).
+    struct FactsNaming {
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
+        void index(const std::vector<Fact>& facts) {
+            entries.clear();
+            for (std::uint32_t i = 0; i < facts.size(); ++i)
+                for (const Code& code : facts[i].args)
+                    if (code.kind == Code::Member) entries.emplace_back(code.payload, i);
+            std::sort(entries.begin(), entries.end());
+        }
+        /// The indices of the facts naming the member (one per time it is named).
+        template <typename Each>
+        bool all_of(std::uint64_t member, Each each) const {
+            auto it = std::lower_bound(entries.begin(), entries.end(), std::make_pair(member, std::uint32_t{0}));
+            for (; it != entries.end() && it->first == member; ++it)
+                if (!each(it->second)) return false;
+            return true;
+        }
+    };
+
     /// Whether swapping members a and b of class c maps the (sorted,
     /// unique) facts onto themselves.  The swap is its own inverse and
     /// leaves the facts naming neither member as they are, so it does
-    /// when it maps each fact naming a or b to one of the facts.
-    static bool swap_invariant(const std::vector<Fact>& facts, std::uint32_t c, std::uint32_t a, std::uint32_t b) {
+    /// when it maps each fact naming a or b (`naming` tells which) to one
+    /// of the facts.
+    static bool swap_invariant(const std::vector<Fact>& facts, const FactsNaming& naming, std::uint32_t c,
+                               std::uint32_t a, std::uint32_t b) {
         const std::uint64_t x = (std::uint64_t{c} << 32) | a, y = (std::uint64_t{c} << 32) | b;
         const auto named = [x, y](const Code& code) {
             return code.kind == Code::Member && (code.payload == x || code.payload == y);
         };
         Fact swapped;
-        for (const Fact& f : facts) {
-            if (std::none_of(f.args.begin(), f.args.end(), named)) continue;
+        const auto maps_to_a_fact = [&](std::uint32_t i) {
+            const Fact& f = facts[i];
             swapped.fluent = f.fluent;
             swapped.args = f.args;
             for (Code& code : swapped.args)
                 if (named(code)) code.payload = code.payload == x ? y : x;
-            if (!std::binary_search(facts.begin(), facts.end(), swapped)) return false;
-        }
-        return true;
+            return std::binary_search(facts.begin(), facts.end(), swapped);
+        };
+        return naming.all_of(x, maps_to_a_fact) && naming.all_of(y, maps_to_a_fact);
     }
 
     /// Each member's signature: the facts it is in, itself and other
