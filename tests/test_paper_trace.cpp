@@ -135,6 +135,21 @@ TEST_CASE("Section 5.2 trace through the C++ API", "[paper]") {
     CHECK(outcome.situation.holds("ontable(e1) & on(m2,e1) & on(o2,m2) & on(r1,o2) & clear(r1)"));
 }
 
+// A library predicate golem calls is autoloaded at its first call,
+// compiled from source, unless a module imports it: then it is in the
+// saved state the runtime starts from.  One such call cost a run several
+// milliseconds of reading library(terms).
+TEST_CASE("the Section 5.2 trace loads no Prolog file after its domain", "[paper][start-up]") {
+    const auto blocks = golem_test::blocks();
+    const auto loaded = [&] { return golem_test::solutions(blocks, "F", "source_file(F)"); };
+    const std::vector<std::string> before = loaded();
+    golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"));
+    monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(
+        golem::ScriptedExogenous::from_file(blocks, golem_test::source_path(kExoFile))));
+    REQUIRE(monitor.run().status == golem::Status::Completed);
+    CHECK(loaded() == before);
+}
+
 TEST_CASE("Section 5.2 trace through the CLI's JSONL output", "[paper][cli]") {
     const auto blocks = golem_test::blocks();
     const auto result = golem_test::run_command(std::string(GOLEM_CLI) + " run " +
