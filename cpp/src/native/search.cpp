@@ -107,6 +107,13 @@ public:
                    std::equal(first, last, o.first, [](const Entry& a, const Entry& b) { return a.fact == b.fact; });
         }
         bool operator!=(const Span& o) const { return !(*this == o); }
+        /// Whether no fact of the member's names another member.
+        bool alone() const {
+            return std::none_of(first, last, [](const Entry& e) {
+                return std::any_of(e.fact.args.begin(), e.fact.args.end(),
+                                   [](const Code& c) { return c.kind == Code::Class; });
+            });
+        }
         bool operator<(const Span& o) const {
             return std::lexicographical_compare(first, last, o.first, o.last,
                                                 [](const Entry& a, const Entry& b) { return a.fact < b.fact; });
@@ -466,10 +473,18 @@ public:
                 }
                 by_signature[g].push_back(r);
             }
-            for (const auto& candidates : by_signature) {
+            for (std::size_t g = 0; g < by_signature.size(); ++g) {
+                const auto& candidates = by_signature[g];
                 if (candidates.size() < 2) continue;
                 // keep the members whose swap with the first leaves the world as it is
                 std::vector<atom_t> group{classes_[c][candidates[0]]};
+                if (keys[g].alone()) {
+                    // Facts naming no other member, alike but for the member: a swap
+                    // of two maps the one's facts onto the other's, and no fact names both.
+                    for (std::size_t i = 1; i < candidates.size(); ++i) group.push_back(classes_[c][candidates[i]]);
+                    out->push_back(std::move(group));
+                    continue;
+                }
                 if (!naming_made) {
                     naming.index(facts);
                     naming_made = true;
