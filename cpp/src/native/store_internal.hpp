@@ -47,9 +47,17 @@ class AtomList {
 public:
     AtomList(std::size_t arity, std::vector<Value> values) : arity_(arity), values_(std::move(values)) {
         hash_ = hash_of(arity_, values_, 0);
-        index_.reserve(count());
-        for (std::size_t i = 0; i < count(); ++i) index_.emplace_back(tuple_hash(&values_[i * arity_]), i);
-        std::sort(index_.begin(), index_.end());
+        const std::size_t n = count();
+        if (n == 0) return;
+        std::size_t size = 4;
+        while (size < 2 * n) size <<= 1;
+        slots_.assign(size, 0);
+        mask_ = size - 1;
+        for (std::size_t i = 0; i < n; ++i) {
+            std::size_t j = slot_of(&values_[i * arity_]);
+            while (slots_[j] != 0) j = (j + 1) & mask_;
+            slots_[j] = static_cast<std::uint32_t>(i + 1);
+        }
     }
     ~AtomList() {
         for (auto& v : values_) {
@@ -69,11 +77,9 @@ public:
 
     /// Whether the ground tuple is in the list.
     bool contains(const Value* tuple) const {
-        const std::size_t h = tuple_hash(tuple);
-        auto it = std::lower_bound(index_.begin(), index_.end(), h,
-                                   [](const std::pair<std::size_t, std::size_t>& e, std::size_t key) { return e.first < key; });
-        for (; it != index_.end() && it->first == h; ++it)
-            if (std::equal(tuple, tuple + arity_, this->tuple(it->second))) return true;
+        if (slots_.empty()) return false;
+        for (std::size_t j = slot_of(tuple); slots_[j] != 0; j = (j + 1) & mask_)
+            if (std::equal(tuple, tuple + arity_, this->tuple(slots_[j] - 1))) return true;
         return false;
     }
 
@@ -92,18 +98,27 @@ public:
     }
 
 private:
-    std::size_t tuple_hash(const Value* t) const {
-        std::size_t h = 17;
+    /// Where a tuple's search starts in slots_: its hash, mixed (an atom's
+    /// handle has constant low bits, which the mask would keep).
+    std::size_t slot_of(const Value* t) const {
+        std::uint64_t h = 17;
         for (std::size_t a = 0; a < arity_; ++a) h = combine(h, t[a].hash());
-        return h;
+        h ^= h >> 33;
+        h *= 0xff51afd7ed558ccdULL;
+        h ^= h >> 33;
+        return static_cast<std::size_t>(h) & mask_;
     }
     std::size_t arity_;
     std::vector<Value> values_;
     std::size_t zero_arity_count_ = 0;  // for fluents without arguments: how often they hold
     std::size_t hash_ = 0;
-    // (tuple hash, tuple number), sorted: one allocation per list (a hash
-    // map allocated a node per tuple, and lists are made by the thousand)
-    std::vector<std::pair<std::size_t, std::size_t>> index_;
+    // An open-addressing set of the tuples: 1 + the tuple's number, or 0
+    // for an empty slot, at most half of them full.  One allocation per
+    // list (a hash map allocated a node per tuple, and lists are made by
+    // the thousand), and one probe for most lookups (a sorted array of
+    // hashes took a binary search).
+    std::vector<std::uint32_t> slots_;
+    std::size_t mask_ = 0;
 };
 
 using ListPtr = std::shared_ptr<const AtomList>;
