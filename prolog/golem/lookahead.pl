@@ -151,19 +151,33 @@ distinct_variables(Vars) :-
 %   Vars1 the variables of Prog1 when the search reached it.  Tick counts
 %   the steps (see tick/1).
 execution(Prog, S, Steps, Tick, Ctx) :-
-    bounded_final(Prog, S, Ctx), Steps = []
-    ;   bounded_trans(Prog, S, Prog1, S1, Ctx),
+    search_final(Tick, Prog, S, Ctx), Steps = []
+    ;   search_trans(Tick, Prog, S, Prog1, S1, Ctx),
         tick(Tick),
         term_variables(Prog1, Vars1),
         Steps = [step(Prog1, S1, Vars1)|Rest],
         execution(Prog1, S1, Rest, Tick, Ctx).
+
+%   A step of the listing's search.  Each is bounded (bounded_trans/5),
+%   except within answer/4's limit on the whole search (Tick
+%   within_limit): that limit, as large and started before, is always
+%   reached first, so a step's own would only cost its setting up.
+search_final(within_limit, Prog, S, Ctx) :- !,
+    final(Prog, S, Ctx).
+search_final(_, Prog, S, Ctx) :-
+    bounded_final(Prog, S, Ctx).
+
+search_trans(within_limit, Prog, S, Prog1, S1, Ctx) :- !,
+    trans(Prog, S, Prog1, S1, Ctx).
+search_trans(_, Prog, S, Prog1, S1, Ctx) :-
+    bounded_trans(Prog, S, Prog1, S1, Ctx).
 
 %   The listing's search for a question, and what it answers.
 listing(exists(Prog, S), Tick, witness(Prog, S, Vars, Steps), Ctx) :-
     term_variables(Prog, Vars),
     once(execution(Prog, S, Steps, Tick, Ctx)).
 listing(step(Prog, S), Tick, step(Prog1, S1, witness(Prog1, S1, Vars1, Steps)), Ctx) :-
-    once(( bounded_trans(Prog, S, Prog1, S1, Ctx),
+    once(( search_trans(Tick, Prog, S, Prog1, S1, Ctx),
            tick(Tick),
            term_variables(Prog1, Vars1),
            execution(Prog1, S1, Steps, Tick, Ctx)
@@ -180,7 +194,7 @@ answer(reference, step(Prog, S), step(Prog1, S1, none), Ctx) :-
          )).
 answer(complete, Question, Answer, Ctx) :-
     ctx_budget(Ctx, budget(_, _, Inferences)),
-    call_with_inference_limit(listing(Question, none, Answer0, Ctx), Inferences, Result),
+    call_with_inference_limit(listing(Question, within_limit, Answer0, Ctx), Inferences, Result),
     (   Result == inference_limit_exceeded
     ->  side_by_side(Question, Answer, Ctx)
     ;   Answer = Answer0
@@ -193,7 +207,11 @@ answer(complete, Question, Answer, Ctx) :-
 listing_slice(4096).
 breadth_first_slice(256).
 
+%   tick(+Tick): a step made.  none and within_limit (the listing's search
+%   alone, on its own or under answer/4's limit) count nothing; a slice
+%   yields to the other engine after Size steps.
 tick(none).
+tick(within_limit).
 tick(slice(Counter, Size)) :-
     arg(1, Counter, N0),
     N is N0 + 1,
