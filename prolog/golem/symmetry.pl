@@ -52,6 +52,7 @@
 :- use_module(library(ordsets)).
 :- use_module(declarations, [declaration/2]).
 :- use_module(clause_goals, [body_goal/2]).
+:- use_module(ground_memo).
 
 %!  static_classes(+Module, -Classes) is det.
 %
@@ -70,6 +71,11 @@ program_classes(Module, Prog, Classes) :-
     ->  true
     ;   theory_classes(Module, Static, Internal)
     ),
+    % each recovery asks it; kept for a ground program (golem_ground_memo)
+    memo_answer(program_classes, classes(Static, Internal, Prog), Classes,
+                classes_not_named(Static, Internal, Prog, Classes)).
+
+classes_not_named(Static, Internal, Prog, Classes) :-
     (   (   order_comparison_in(Prog)
         ;   member(Name/Arity, Internal), mentions(Prog, Name/Arity)
         )

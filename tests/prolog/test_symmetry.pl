@@ -9,6 +9,7 @@
 :- use_module(library(lists)).
 :- use_module('../../prolog/golem/domain').
 :- use_module('../../prolog/golem/symmetry').
+:- use_module('../../prolog/golem/ground_memo').
 :- use_module('../../prolog/golem/syntax').
 
 %   A small domain: things that can be picked while free.  Objects is
@@ -107,6 +108,21 @@ test(program_asks_an_internal_predicate, [true(C == [])]) :-
     domain_text('things([a, b, c]). thing(X) :- things(L), member(X, L).', 'poss(pick(X), S) :- free(X, S).', Text),
     loaded(Text, M),
     program_classes(M, (?(things([a, b, c])) : pick(a)), C).
+
+test(kept_classes_are_the_walks) :-
+    % program_classes/3 keeps its answers for ground programs
+    % (golem_ground_memo); asked twice, from an emptied table, they are
+    % what the walk gives
+    domain_text('things([a, b, c]). thing(X) :- things(L), member(X, L).', 'poss(pick(X), S) :- free(X, S).', Text),
+    loaded(Text, M),
+    M:'$golem_symmetry'(Static, Internal),
+    forget_memo_answers,
+    forall(member(Prog, [pick(a), pick(b) : pick(c), ?(things([a, b, c])) : pick(a), pi(x, ?(thing(x) & x @< b) : pick(x)),
+                         pi(x, pick(x)), pick(_)]),
+           ( golem_symmetry:classes_not_named(Static, Internal, Prog, Walk),
+             program_classes(M, Prog, First),
+             program_classes(M, Prog, Second),
+             Walk-First == First-Second )).
 
 :- end_tests(symmetry_refused).
 
