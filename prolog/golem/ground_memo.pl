@@ -12,9 +12,8 @@
 
     The table is thread-local (no thread waits for another's) and holds
     at most max_kept_cells/1 cells of terms; past that it starts again
-    empty.  It is a
-    cache, never a source of answers of its own: with it emptied at any
-    point, every answer is the same.
+    empty.  It is a cache, never a source of answers of its own: with it
+    emptied at any point, every answer is the same.
 */
 :- module(golem_ground_memo,
           [ memo_answer/4,            % +Table, +Key, ?Answer, :Goal
