@@ -123,12 +123,21 @@ public:
     void clear() { entries_.clear(); }
     void add(std::uint64_t member, Fact fact) { entries_.push_back({member, std::move(fact)}); }
     void sort() { std::sort(entries_.begin(), entries_.end()); }
-    Span of(std::uint64_t member) const {
+    /// The signatures of members 0 .. count-1 of class c, in order: one
+    /// search for the class's first, then a walk (the entries are sorted
+    /// by member, and a search per member cost as much as the walk).
+    void of_class(std::uint32_t c, std::size_t count, std::vector<Span>* out) const {
+        out->clear();
         const auto by_member = [](const Entry& e, std::uint64_t m) { return e.member < m; };
-        const Entry* first = std::lower_bound(entries_.data(), entries_.data() + entries_.size(), member, by_member);
-        const Entry* last = first;
-        while (last != entries_.data() + entries_.size() && last->member == member) ++last;
-        return {first, last};
+        const Entry* end = entries_.data() + entries_.size();
+        const Entry* at = std::lower_bound(entries_.data(), end, std::uint64_t{c} << 32, by_member);
+        for (std::size_t r = 0; r < count; ++r) {
+            const std::uint64_t member = (std::uint64_t{c} << 32) | r;
+            while (at != end && at->member < member) ++at;  // members of the class beyond count
+            const Entry* first = at;
+            while (at != end && at->member == member) ++at;
+            out->push_back({first, at});
+        }
     }
 
 private:
@@ -463,8 +472,9 @@ public:
             // members with equal signatures, in class order
             std::vector<std::vector<std::uint32_t>> by_signature;
             std::vector<Signatures::Span> keys;
+            signatures.of_class(c, classes_[c].size(), &spans_);
             for (std::uint32_t r = 0; r < classes_[c].size(); ++r) {
-                const Signatures::Span sig = signatures.of((std::uint64_t{c} << 32) | r);
+                const Signatures::Span sig = spans_[r];
                 std::size_t g = 0;
                 while (g < keys.size() && keys[g] != sig) ++g;
                 if (g == keys.size()) {
@@ -770,8 +780,8 @@ private:
         renamed_.resize(classes_.size());
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
             order_.clear();
-            for (std::uint32_t r = 0; r < classes_[c].size(); ++r)
-                order_.emplace_back(signatures.of((std::uint64_t{c} << 32) | r), r);
+            signatures.of_class(c, classes_[c].size(), &spans_);
+            for (std::uint32_t r = 0; r < classes_[c].size(); ++r) order_.emplace_back(spans_[r], r);
             std::stable_sort(order_.begin(), order_.end(), [](const auto& x, const auto& y) {
                 if (x.first != y.first) return x.first < y.first;
                 return x.second < y.second;
@@ -794,6 +804,7 @@ private:
     std::vector<std::pair<Signatures::Span, std::uint32_t>> order_;
     std::vector<std::vector<std::uint32_t>> renamed_;
     std::vector<std::uint64_t> flat_;
+    std::vector<Signatures::Span> spans_;
 
     Seen seen_;
     std::uint64_t sweep_node_ = 0;  // the node sweep_ranks_ are the candidates of
