@@ -773,11 +773,22 @@ private:
         return &seen_;
     }
 
-    /// Renames class members by their signatures in this world.
+    /// Renames class members by their signatures in this world, and
+    /// leaves out the facts of the members no fact of which names another
+    /// member (alone: the bench's clear blocks on the table), which
+    /// summary_ stands for instead: per class, each run of alone members
+    /// of one signature, by its place in the order, its length and the
+    /// signature.  The facts and the summary are equal for two worlds
+    /// exactly when the renamed facts are: a member's signature is read off
+    /// the renamed facts it is in, and the alone members' facts off their
+    /// signatures; the ranks follow from the signatures' order.  A world
+    /// of 60 blocks has some 190 facts, 92 of them of its 46 clear blocks.
     void canonicalize(const Signatures& signatures, std::vector<Fact>* facts) {
+        summary_.clear();
         if (classes_.empty()) return;
         // new index of each member within its class: renamed_[c][r]
         renamed_.resize(classes_.size());
+        alone_.resize(classes_.size());
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
             order_.clear();
             signatures.of_class(c, classes_[c].size(), &spans_);
@@ -788,13 +799,38 @@ private:
             });
             renamed_[c].resize(order_.size());
             for (std::uint32_t i = 0; i < order_.size(); ++i) renamed_[c][order_[i].second] = i;
+            alone_[c].assign(order_.size(), 0);
+            for (std::size_t i = 0; i < order_.size();) {
+                const Signatures::Span& sig = order_[i].first;
+                std::size_t j = i + 1;
+                while (j < order_.size() && order_[j].first == sig) ++j;
+                if (sig.alone()) {
+                    for (std::size_t k = i; k < j; ++k) alone_[c][order_[k].second] = 1;
+                    summary_.insert(summary_.end(), {c, i, j - i, static_cast<std::uint64_t>(sig.last - sig.first)});
+                    for (const Signatures::Entry* e = sig.first; e != sig.last; ++e) {
+                        summary_.push_back(e->fact.fluent);
+                        for (const Code& code : e->fact.args) summary_.insert(summary_.end(), {code.kind, code.payload});
+                    }
+                }
+                i = j;
+            }
         }
-        for (Fact& f : *facts)
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < facts->size(); ++i) {
+            Fact& f = (*facts)[i];
+            bool names_alone = false;
             for (Code& c : f.args)
                 if (c.kind == Code::Member) {
                     const auto cls = static_cast<std::uint32_t>(c.payload >> 32);
-                    c.payload = (std::uint64_t{cls} << 32) | renamed_.at(cls).at(c.payload & 0xffffffffULL);
+                    const auto r = static_cast<std::uint32_t>(c.payload & 0xffffffffULL);
+                    names_alone = names_alone || alone_.at(cls).at(r) != 0;
+                    c.payload = (std::uint64_t{cls} << 32) | renamed_.at(cls).at(r);
                 }
+            if (names_alone) continue;
+            if (kept != i) (*facts)[kept] = std::move(f);
+            ++kept;
+        }
+        facts->erase(facts->begin() + static_cast<std::ptrdiff_t>(kept), facts->end());
         std::sort(facts->begin(), facts->end());
     }
 
@@ -805,6 +841,8 @@ private:
     std::vector<std::vector<std::uint32_t>> renamed_;
     std::vector<std::uint64_t> flat_;
     std::vector<Signatures::Span> spans_;
+    std::vector<std::vector<std::uint8_t>> alone_;  // by class and member: alone (canonicalize)
+    std::vector<std::uint64_t> summary_;             // the alone members' runs (canonicalize)
 
     Seen seen_;
     std::uint64_t sweep_node_ = 0;  // the node sweep_ranks_ are the candidates of
@@ -812,11 +850,14 @@ private:
     std::vector<std::vector<atom_t>> classes_;
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::unordered_map<std::string, std::uint64_t> compounds_;
-    /// The number of a world (its facts, canonical), new or met before.
+    /// The number of a world (its facts, canonical, and canonicalize's
+    /// summary of the rest), new or met before.
     std::uint32_t world_number(const std::vector<Fact>& facts) {
         std::vector<std::uint64_t>& flat = flat_;
         flat.clear();
         std::size_t h = 1469598103934665603ULL;
+        flat.push_back(summary_.size());
+        flat.insert(flat.end(), summary_.begin(), summary_.end());
         for (const Fact& f : facts) {
             flat.push_back(0xffffffff00000000ULL | f.fluent);
             for (const Code& c : f.args) {
