@@ -133,7 +133,6 @@ public:
         const Entry* at = std::lower_bound(entries_.data(), end, std::uint64_t{c} << 32, by_member);
         for (std::size_t r = 0; r < count; ++r) {
             const std::uint64_t member = (std::uint64_t{c} << 32) | r;
-            while (at != end && at->member < member) ++at;  // members of the class beyond count
             const Entry* first = at;
             while (at != end && at->member == member) ++at;
             out->push_back({first, at});
