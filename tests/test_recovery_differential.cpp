@@ -242,6 +242,20 @@ TEST_CASE("fast recovery and the complete lookahead equal the listing on situati
     }
 }
 
+// Another style (tests/domains/wires/wires.pl): lamps in a list, axioms
+// with do(A, S) in their heads and not/1, a fluent of one lamp and one of
+// two; l3 to l7 interchangeable.
+TEST_CASE("fast recovery equals the listing on lamps in a list, with not/1 and do(A, S) in the heads",
+          "[recovery][differential][symmetry]") {
+    const auto wires = golem::Domain::load(golem_test::source_path("tests/domains/wires/wires.pl"));
+    CHECK(golem_test::solutions(wires, "C", "golem_symmetry:static_classes(" + wires.module() + ", C)") ==
+          std::vector<std::string>{"[[l3,l4,l5,l6,l7]]"});
+    std::map<std::size_t, std::size_t> lengths;
+    same_runs(*wires.default_program(), 1, 60, 0.5, 3, lengths);
+    CHECK(lengths[1] > 0);
+    CHECK(lengths[2] > 0);
+}
+
 // The blocks world spelled otherwise (tests/domains/spellings/): its
 // letters computed from the blocks' names, or its blocks in a list.
 // Which blocks are interchangeable must come from what the static
