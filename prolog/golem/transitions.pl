@@ -109,11 +109,20 @@ trans('$program_variable'(Name, A), S, nil, S1, Ctx) :-
     variable_action(Name, A, Ctx),
     possible(A, S, Ctx),
     successor(A, S, S1, Ctx).
-trans(Call, S, P1, S1, Ctx) :-
-    procedure_body(Call, Body, Ctx),
+trans(Prog, S, P1, S1, Ctx) :-         % tried for every construct too: first-argument
+    \+ program_construct(Prog),         % indexing cannot leave it out, so it asks once
+    trans_call_or_action(Prog, S, P1, S1, Ctx).
+
+%!  trans_call_or_action(+Prog, +S, -Prog1, -S1, +Ctx) is nondet.
+%
+%   One step of Prog, which is no construct: a procedure call steps as
+%   its body does, an action is done.
+trans_call_or_action(Call, S, P1, S1, Ctx) :-
+    ctx_domain(Ctx, D),
+    D:proc(Call, Body),
     trans(Body, S, P1, S1, Ctx).
-trans(A, S, nil, S1, Ctx) :-
-    action(A, Ctx),
+trans_call_or_action(A, S, nil, S1, Ctx) :-
+    declared_action(A, Ctx),
     possible(A, S, Ctx),
     successor(A, S, S1, Ctx).
 
@@ -240,6 +249,12 @@ procedure_body(Call, Body, Ctx) :-
 %   (golem_programs), not here.
 action(A, Ctx) :-
     \+ program_construct(A),
+    declared_action(A, Ctx).
+
+%!  declared_action(?A, +Ctx) is nondet.
+%
+%   As action/2, for an A known to be no construct.
+declared_action(A, Ctx) :-
     (   sensed_action(A)
     ->  ground(A)
     ;   ctx_domain(Ctx, D),
