@@ -118,11 +118,45 @@ public:
             return std::lexicographical_compare(first, last, o.first, o.last,
                                                 [](const Entry& a, const Entry& b) { return a.fact < b.fact; });
         }
+        /// A hash of the facts (equal spans have equal ones).
+        std::size_t hash() const {
+            std::size_t h = internal::combine(0, static_cast<std::size_t>(last - first));
+            for (const Entry* e = first; e != last; ++e) {
+                h = internal::combine(h, e->fact.fluent);
+                for (const Code& c : e->fact.args) h = internal::combine(internal::combine(h, c.kind), c.payload);
+            }
+            return h;
+        }
     };
 
     void clear() { entries_.clear(); }
     void add(std::uint64_t member, Fact fact) { entries_.push_back({member, std::move(fact)}); }
-    void sort() { std::sort(entries_.begin(), entries_.end()); }
+    /// Sorts the entries by member, then fact.  Members are numbered
+    /// (class, rank), first[c] being class c's first place in that order
+    /// and first.back() the number of members: a count per member places
+    /// the entries, and each member's few facts are sorted alone.  (A sort
+    /// of the whole array compared hundred-byte entries n log n times, and
+    /// the entries grow with the objects.)
+    void sort(const std::vector<std::size_t>& first) {
+        const auto place = [&first](const Entry& e) {
+            return first[e.member >> 32] + static_cast<std::size_t>(e.member & 0xffffffffULL);
+        };
+        starts_.assign(first.back() + 1, 0);
+        for (const Entry& e : entries_) ++starts_[place(e) + 1];
+        for (std::size_t m = 1; m < starts_.size(); ++m) starts_[m] += starts_[m - 1];
+        sorted_.resize(entries_.size());
+        for (Entry& e : entries_) sorted_[starts_[place(e)]++] = std::move(e);
+        // starts_[m] is now where member m's entries end
+        std::size_t begin = 0;
+        for (std::size_t end : starts_) {
+            if (end - begin > 1)
+                std::sort(sorted_.begin() + static_cast<std::ptrdiff_t>(begin),
+                          sorted_.begin() + static_cast<std::ptrdiff_t>(end),
+                          [](const Entry& a, const Entry& b) { return a.fact < b.fact; });
+            begin = std::max(begin, end);
+        }
+        entries_.swap(sorted_);
+    }
     /// The signatures of members 0 .. count-1 of class c, in order: one
     /// search for the class's first, then a walk (the entries are sorted
     /// by member, and a search per member cost as much as the walk).
@@ -141,6 +175,8 @@ public:
 
 private:
     std::vector<Entry> entries_;
+    std::vector<Entry> sorted_;       // sort()'s buffers, kept from world to world
+    std::vector<std::size_t> starts_;
 };
 
 /// An action's name and encoded arguments, as a hash key (at most
@@ -259,11 +295,16 @@ class SearchTable {
 public:
     SearchTable(SearchProgress::Search kind, std::vector<std::vector<atom_t>> classes)
         : classes_(std::move(classes)), kind_(kind), began_(std::chrono::steady_clock::now()), reported_(began_) {
-        for (std::uint32_t c = 0; c < classes_.size(); ++c)
+        std::size_t members = 0;
+        for (std::uint32_t c = 0; c < classes_.size(); ++c) {
+            class_first_.push_back(members);
+            members += classes_[c].size();
             for (std::uint32_t r = 0; r < classes_[c].size(); ++r) {
                 PL_register_atom(classes_[c][r]);
                 member_of_.emplace(classes_[c][r], std::make_pair(c, r));
             }
+        }
+        class_first_.push_back(members);
     }
     ~SearchTable() {
         for (auto& c : classes_)
@@ -690,7 +731,7 @@ private:
 
     /// Each member's signature: the facts it is in, itself and other
     /// members blanked (sorted).
-    static void member_signatures(const std::vector<Fact>& facts, Signatures* signatures) {
+    void member_signatures(const std::vector<Fact>& facts, Signatures* signatures) const {
         signatures->clear();
         for (const Fact& f : facts)
             for (const Code& c : f.args) {
@@ -702,7 +743,7 @@ private:
                 }
                 signatures->add(c.payload, std::move(blanked));
             }
-        signatures->sort();
+        signatures->sort(class_first_);
     }
 
     Code encode(const Value& v) {
@@ -719,6 +760,31 @@ private:
             }
         }
         return {Code::Atom, 0};
+    }
+
+    /// Sorts facts that come fluent by fluent, each fluent's in its
+    /// list's order.  A list is mostly in order already: a successor's is
+    /// the parent's, less what the action ended, after what it began
+    /// (frame_list), and in s0 the domain's objects come in the classes'
+    /// order.  So each fluent's facts out of place are moved into the
+    /// sorted rest, one by one; a list with many out of place is sorted.
+    static void sort_by_fluent(std::vector<Fact>* facts) {
+        constexpr std::size_t kFewOutOfPlace = 4;
+        const auto begin = facts->begin();
+        for (std::size_t b = 0, e = 0; b < facts->size(); b = e) {
+            e = b + 1;
+            std::size_t descents = 0;
+            for (; e < facts->size() && (*facts)[e].fluent == (*facts)[b].fluent; ++e)
+                descents += (*facts)[e] < (*facts)[e - 1] ? 1 : 0;
+            if (descents == 0) continue;
+            const auto first = begin + static_cast<std::ptrdiff_t>(b), last = begin + static_cast<std::ptrdiff_t>(e);
+            if (descents > kFewOutOfPlace) {
+                std::sort(first, last);
+                continue;
+            }
+            for (auto it = first + 1; it != last; ++it)
+                if (*it < *(it - 1)) std::rotate(std::upper_bound(first, it, *it), it, it + 1);
+        }
     }
 
     /// Every true atom of every primitive fluent at n, each once, sorted.
@@ -746,7 +812,7 @@ private:
                 facts->push_back(std::move(fact));
             }
         }
-        std::sort(facts->begin(), facts->end());
+        sort_by_fluent(facts);
         facts->erase(std::unique(facts->begin(), facts->end()), facts->end());
         return true;
     }
@@ -772,6 +838,37 @@ private:
         return &seen_;
     }
 
+    /// A class member (its rank in the class) and its signature in a world.
+    struct Ranked {
+        std::size_t hash;  // the signature's
+        Signatures::Span signature;
+        std::uint32_t member;
+    };
+
+    /// Orders a class's members by signature, then rank: by the
+    /// signatures' hashes, which sorts integers rather than walking facts
+    /// (at 60 blocks, 46 members of a class share one signature), and
+    /// lexicographically in the rare world where two different signatures
+    /// of the class share a hash.  Either order is a function of the
+    /// world's signatures alone, which renaming members leaves as they are,
+    /// so symmetric worlds take the same one.
+    static void order_by_signature(std::vector<Ranked>* order) {
+        std::sort(order->begin(), order->end(), [](const Ranked& x, const Ranked& y) {
+            return x.hash != y.hash ? x.hash < y.hash : x.member < y.member;
+        });
+        for (std::size_t i = 1; i < order->size(); ++i) {
+            const Ranked& x = (*order)[i - 1];
+            const Ranked& y = (*order)[i];
+            if (x.hash == y.hash && x.signature != y.signature) {
+                std::sort(order->begin(), order->end(), [](const Ranked& a, const Ranked& b) {
+                    if (a.signature != b.signature) return a.signature < b.signature;
+                    return a.member < b.member;
+                });
+                return;
+            }
+        }
+    }
+
     /// Renames class members by their signatures in this world, and
     /// leaves out the facts of the members no fact of which names another
     /// member (alone: the bench's clear blocks on the table), which
@@ -791,20 +888,17 @@ private:
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
             order_.clear();
             signatures.of_class(c, classes_[c].size(), &spans_);
-            for (std::uint32_t r = 0; r < classes_[c].size(); ++r) order_.emplace_back(spans_[r], r);
-            std::stable_sort(order_.begin(), order_.end(), [](const auto& x, const auto& y) {
-                if (x.first != y.first) return x.first < y.first;
-                return x.second < y.second;
-            });
+            for (std::uint32_t r = 0; r < classes_[c].size(); ++r) order_.push_back({spans_[r].hash(), spans_[r], r});
+            order_by_signature(&order_);
             renamed_[c].resize(order_.size());
-            for (std::uint32_t i = 0; i < order_.size(); ++i) renamed_[c][order_[i].second] = i;
+            for (std::uint32_t i = 0; i < order_.size(); ++i) renamed_[c][order_[i].member] = i;
             alone_[c].assign(order_.size(), 0);
             for (std::size_t i = 0; i < order_.size();) {
-                const Signatures::Span& sig = order_[i].first;
+                const Signatures::Span& sig = order_[i].signature;
                 std::size_t j = i + 1;
-                while (j < order_.size() && order_[j].first == sig) ++j;
+                while (j < order_.size() && order_[j].signature == sig) ++j;
                 if (sig.alone()) {
-                    for (std::size_t k = i; k < j; ++k) alone_[c][order_[k].second] = 1;
+                    for (std::size_t k = i; k < j; ++k) alone_[c][order_[k].member] = 1;
                     summary_.insert(summary_.end(), {c, i, j - i, static_cast<std::uint64_t>(sig.last - sig.first)});
                     for (const Signatures::Entry* e = sig.first; e != sig.last; ++e) {
                         summary_.push_back(e->fact.fluent);
@@ -830,13 +924,13 @@ private:
             ++kept;
         }
         facts->erase(facts->begin() + static_cast<std::ptrdiff_t>(kept), facts->end());
-        std::sort(facts->begin(), facts->end());
+        sort_by_fluent(facts);
     }
 
     // Buffers kept from world to world (identifying one allocated several).
     std::vector<const AtomList*> lists_;
     std::vector<Fact> canonical_;
-    std::vector<std::pair<Signatures::Span, std::uint32_t>> order_;
+    std::vector<Ranked> order_;
     std::vector<std::vector<std::uint32_t>> renamed_;
     std::vector<std::uint64_t> flat_;
     std::vector<Signatures::Span> spans_;
@@ -848,6 +942,7 @@ private:
     ActionTable::Ranks sweep_ranks_;
     std::vector<std::vector<atom_t>> classes_;
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
+    std::vector<std::size_t> class_first_;  // by class: its first member's place among all members; then their number
     std::unordered_map<std::string, std::uint64_t> compounds_;
     /// The number of a world (its facts, canonical, and canonicalize's
     /// summary of the rest), new or met before.
