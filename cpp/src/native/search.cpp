@@ -424,13 +424,16 @@ public:
         }
         const auto& actions = actions_->actions;
         const std::vector<std::uint32_t>& ranks = *sweep_ranks_;
-        for (std::size_t i = from; i < ranks.size(); ++i) {
+        // One frame for the sweep, rewound after each candidate (a frame per
+        // candidate cost a twentieth of a search's instructions); what the
+        // stopping candidate made is kept, as the caller reads it.
+        fid_t fid = PL_open_foreign_frame();
+        const auto failed = [fid] {  // an exception is pending
+            PL_close_foreign_frame(fid);
+            return false;
+        };
+        for (std::size_t i = from; i < ranks.size(); ++i, PL_rewind_foreign_frame(fid)) {
             const std::uint32_t rank = ranks[i];
-            fid_t fid = PL_open_foreign_frame();
-            const auto failed = [fid] {  // an exception is pending
-                PL_close_foreign_frame(fid);
-                return false;
-            };
             const auto stop_here = [&](SweepStop::Kind kind) {
                 stop->kind = kind;
                 stop->index = i;
@@ -445,10 +448,7 @@ public:
                     if (PL_exception(0) != 0) return failed();
                     return stop_here(SweepStop::Kind::ask_possible);
                 }
-                if (!*possible) {
-                    PL_discard_foreign_frame(fid);
-                    continue;
-                }
+                if (!*possible) continue;
             }
             const std::size_t count = tick();
             if (budgets.nodes != 0 && count > budgets.nodes) return stop_here(SweepStop::Kind::nodes);
@@ -460,8 +460,8 @@ public:
                 return stop_here(SweepStop::Kind::check);
             }
             if (!last_level && !add_ranked_entry(expanded, rank, a)) return failed();
-            PL_discard_foreign_frame(fid);
         }
+        PL_discard_foreign_frame(fid);
         stop->kind = SweepStop::Kind::done;
         return true;
     }
