@@ -384,11 +384,78 @@ void recovery_memory() {
               << " s)\n";
 }
 
+/// The standard output of `argv`, run to its end (it must exit 0).
+std::string output_of(std::vector<std::string> argv) {
+    int pipe_ends[2];
+    check(pipe(pipe_ends) == 0, "a pipe");
+    std::vector<char*> args;
+    for (auto& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, pipe_ends[1], 1);
+    posix_spawn_file_actions_addclose(&actions, pipe_ends[0]);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    pid_t pid = 0;
+    check(posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ) == 0, "starting a process");
+    posix_spawn_file_actions_destroy(&actions);
+    close(pipe_ends[1]);
+    std::string out;
+    char buffer[4096];
+    for (ssize_t n; (n = read(pipe_ends[0], buffer, sizeof buffer)) > 0;) out.append(buffer, static_cast<std::size_t>(n));
+    close(pipe_ends[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    check(WIFEXITED(status) && WEXITSTATUS(status) == 0, "a benchmark row's process");
+    return out;
+}
+
+/// This program's own path, to run a row of section 4 in a process of its own.
+std::string own_path() {
+    char path[4096];
+    const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
+    check(n > 0, "finding golem-bench's own path");
+    return std::string(path, static_cast<std::size_t>(n));
+}
+
+/// The hidden --recovery-row mode: one row's search of section 4 (the
+/// median of `runs`), printed on one line for the process that runs the
+/// section.  A search of depth 1 first, untimed, so that the row is not
+/// timed cold (the domain's first queries, its first action table), as
+/// no row was when the rows shared one process.
+void recovery_row(std::size_t n, std::size_t k, const char* how, int runs) {
+    const golem::Domain d = blocks_with(n);
+    time_recovery(d, 1, how);
+    std::vector<double> times;
+    RecoveryTime r;
+    for (int i = 0; i < runs; ++i) {
+        r = time_recovery(d, k, how);
+        times.push_back(r.seconds);
+    }
+    std::cout << std::setprecision(17) << median(times) << ' ' << r.situations << ' ' << r.unmade << ' ' << r.plan
+              << '\n';
+}
+
+/// Row (n, k) of section 4 searched `how`, in a process of its own:
+/// a search leaves the process slower for the next ones (at the same
+/// instruction counts: docs/performance.md), which would tell on each
+/// row what the rows before it did.
+RecoveryTime recovery_in_own_process(std::size_t n, std::size_t k, const char* how, int runs) {
+    std::istringstream line(output_of({own_path(), "--recovery-row", std::to_string(n), std::to_string(k), how,
+                                       std::to_string(runs)}));
+    RecoveryTime r;
+    line >> r.seconds >> r.situations >> r.unmade;
+    std::getline(line >> std::ws, r.plan);
+    check(!line.fail() || !r.plan.empty(), "a benchmark row's output");
+    return r;
+}
+
 void recoveries(bool smoke) {
     std::cout << "\n4. Recovery: a tower of k blocks put on o2, which the program needs clear\n"
               << "   (N blocks: the paper's 14 and clear distractors on the table; fast: median of 3 runs, or one\n"
               << "    where a run takes seconds; both stopped at 60 s; situations: how many the search made;\n"
-              << "    unmade: worlds fast recovery tested and failed without making their situations)\n"
+              << "    unmade: worlds fast recovery tested and failed without making their situations;\n"
+              << "    each row's fast and reference searches in a process of their own)\n"
               << std::setw(4) << "N" << std::setw(3) << "k" << std::setw(12) << "fast ms" << std::setw(12)
               << "situations" << std::setw(10) << "unmade" << std::setw(14) << "reference ms" << std::setw(12)
               << "situations" << std::setw(10) << "ratio" << "  plan\n";
@@ -396,17 +463,11 @@ void recoveries(bool smoke) {
     for (std::size_t n : sizes) {
         // depth 6 with 30 blocks too: issue 13's target (the listing is not run there)
         const std::size_t deepest = smoke ? 2 : n == 30 ? 6 : 5;
-        const golem::Domain d = blocks_with(n);
         bool reference_too_slow = false;
         bool fast_too_slow = false;
         for (std::size_t k = 1; k <= deepest && !fast_too_slow; ++k) {
-            std::vector<double> fast_times;
-            RecoveryTime fast;
-            for (int i = 0; i < (k >= 4 ? 1 : 3); ++i) {  // one run where a run takes seconds
-                fast = time_recovery(d, k, "fast");
-                fast_times.push_back(fast.seconds);
-            }
-            fast.seconds = median(fast_times);
+            // one run where a run takes seconds
+            const RecoveryTime fast = recovery_in_own_process(n, k, "fast", k >= 4 ? 1 : 3);
             fast_too_slow = fast.plan == "timeout";
             std::cout << std::fixed << std::setw(4) << n << std::setw(3) << k << std::setprecision(2) << std::setw(12);
             if (fast_too_slow)
@@ -417,7 +478,7 @@ void recoveries(bool smoke) {
             if (reference_too_slow) {
                 std::cout << std::setw(14) << "(> 60 s)" << std::setw(12) << "" << std::setw(10) << "";
             } else {
-                const RecoveryTime ref = time_recovery(d, k, "reference");
+                const RecoveryTime ref = recovery_in_own_process(n, k, "reference", 1);
                 if (ref.plan == "timeout") {
                     reference_too_slow = true;
                     std::cout << std::setw(14) << "> 60000" << std::setw(12) << ref.situations << std::setw(9)
@@ -615,6 +676,20 @@ void verification(bool smoke) {
               << " MiB (of the whole benchmark)\n";
 }
 
+int run_recovery_row(const std::vector<std::string>& row) {
+    try {
+        load_helpers();
+        recovery_row(std::stoul(row[0]), std::stoul(row[1]), row[2].c_str(), std::stoi(row[3]));
+        return 0;
+    } catch (const golem::Error& e) {
+        std::cerr << "golem-bench: " << e.what() << '\n';
+        return 2;
+    } catch (const std::logic_error& e) {  // std::stoul's
+        std::cerr << "golem-bench: --recovery-row N K HOW RUNS: " << e.what() << '\n';
+        return 2;
+    }
+}
+
 int run(bool smoke, const std::string& only, bool huge_pages) {
     try {
         golem_bench::print_machine(std::cout);
@@ -646,11 +721,15 @@ int main(int argc, char** argv) {
     const bool huge_pages = golem::prefer_huge_pages();
     bool smoke = false;
     std::string only;
+    std::vector<std::string> row;  // --recovery-row N K HOW RUNS (section 4 runs itself so, row by row)
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--smoke") == 0) {
             smoke = true;
         } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
             only = argv[++i];
+        } else if (std::strcmp(argv[i], "--recovery-row") == 0 && i + 4 < argc) {
+            row.assign(argv + i + 1, argv + i + 5);
+            i += 4;
         } else {
             std::cerr << "usage: golem-bench [--smoke] [--only paper|queries|long|recovery|planner|congolog|verify]\n";
             return 2;
@@ -665,12 +744,13 @@ int main(int argc, char** argv) {
         bool smoke;
         std::string only;
         bool huge_pages;
+        std::vector<std::string> row;
         int status;
-    } job{smoke, only, huge_pages, 0};
+    } job{smoke, only, huge_pages, row, 0};
     pthread_t thread;
     if (pthread_create(&thread, &attr, [](void* p) -> void* {
             auto* j = static_cast<Job*>(p);
-            j->status = run(j->smoke, j->only, j->huge_pages);
+            j->status = j->row.empty() ? run(j->smoke, j->only, j->huge_pages) : run_recovery_row(j->row);
             return nullptr;
         }, &job) != 0)
         return 2;

@@ -762,12 +762,13 @@ private:
         return {Code::Atom, 0};
     }
 
-    /// Sorts facts that come fluent by fluent, each fluent's in its
-    /// list's order.  A list is mostly in order already: a successor's is
-    /// the parent's, less what the action ended, after what it began
+    /// Sorts facts that come fluent by fluent, in ascending fluents (a
+    /// world's, each fluent's in its list's order; or a sorted world's,
+    /// renamed).  A list is mostly in order already: a successor's is the
+    /// parent's, less what the action ended, after what it began
     /// (frame_list), and in s0 the domain's objects come in the classes'
-    /// order.  So each fluent's facts out of place are moved into the
-    /// sorted rest, one by one; a list with many out of place is sorted.
+    /// order.  So a fluent's few facts out of place are moved into the
+    /// sorted rest one by one, and only a fluent's with many is sorted.
     static void sort_by_fluent(std::vector<Fact>* facts) {
         constexpr std::size_t kFewOutOfPlace = 4;
         const auto begin = facts->begin();
