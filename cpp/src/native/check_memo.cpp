@@ -366,9 +366,16 @@ struct UnmadeWorld {
     CheckMemo* memo = nullptr;
     std::optional<std::uint32_t> rank;
     std::uint32_t probes = 0;
-    std::unordered_map<std::uint32_t, ListPtr> lists;
+    /// The fluents' atoms computed so far, by fluent: a few at most (a
+    /// hash map cost more to make and ask than the rest of most walks).
+    std::vector<std::pair<std::uint32_t, ListPtr>> lists;
+    const AtomList* computed(std::uint32_t f) const {
+        for (const auto& [fluent, atoms] : lists)
+            if (fluent == f) return atoms.get();
+        return nullptr;
+    }
     std::optional<bool> ground(std::uint32_t f, const Value* query) {
-        if (const auto known = lists.find(f); known != lists.end()) return known->second->contains(query);
+        if (const AtomList* known = computed(f)) return known->contains(query);
         DecisionTree* tree = rank && internal::may_probe_after(parent, f, query)
                                  ? memo->probe_tree(*rank, f, PL_functor_arity(parent->domain->fluents[f]), query)
                                  : nullptr;
@@ -397,12 +404,13 @@ struct UnmadeWorld {
         return atoms->contains(query);
     }
     const AtomList* list(std::uint32_t f) {
-        if (const auto known = lists.find(f); known != lists.end()) return known->second.get();
+        if (const AtomList* known = computed(f)) return known;
         const term_t a = action->get();
         if (a == 0) return nullptr;
-        ListPtr computed = internal::list_after(parent, a, f);
-        if (!computed) return nullptr;
-        return lists.emplace(f, std::move(computed)).first->second.get();
+        ListPtr atoms = internal::list_after(parent, a, f);
+        if (!atoms) return nullptr;
+        lists.emplace_back(f, std::move(atoms));
+        return lists.back().second.get();
     }
 };
 

@@ -424,15 +424,18 @@ public:
         }
         const auto& actions = actions_->actions;
         const std::vector<std::uint32_t>& ranks = *sweep_ranks_;
-        // One frame for the sweep, rewound after each candidate (a frame per
-        // candidate cost a twentieth of a search's instructions); what the
-        // stopping candidate made is kept, as the caller reads it.
+        // One frame for the sweep, rewound every few candidates: a frame per
+        // candidate cost a twentieth of a search's instructions, and a rewind
+        // after each a twentieth of the rest (most candidates make nothing).
+        // What the stopping candidate made is kept, as the caller reads it.
+        constexpr std::size_t kRewindEvery = 32;
         fid_t fid = PL_open_foreign_frame();
         const auto failed = [fid] {  // an exception is pending
             PL_close_foreign_frame(fid);
             return false;
         };
-        for (std::size_t i = from; i < ranks.size(); ++i, PL_rewind_foreign_frame(fid)) {
+        for (std::size_t i = from; i < ranks.size(); ++i) {
+            if ((i - from) % kRewindEvery == kRewindEvery - 1) PL_rewind_foreign_frame(fid);
             const std::uint32_t rank = ranks[i];
             const auto stop_here = [&](SweepStop::Kind kind) {
                 stop->kind = kind;
