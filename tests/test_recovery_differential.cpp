@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "golem/golem.hpp"
+#include "native/store.hpp"
 #include "support/prolog_test.hpp"
 
 namespace {
@@ -271,4 +272,53 @@ TEST_CASE("fast recovery equals the listing on blocks worlds whose letters are c
         CHECK(lengths[1] > 0);
         CHECK(lengths[2] > 0);
     }
+}
+
+// A world's members are ordered by their signatures' hashes, and by the
+// signatures themselves where two different ones share a hash: a path
+// that 64-bit hashes almost never take.  Here every hash is the same, so
+// every world with two different signatures in a class takes it.
+TEST_CASE("fast recovery equals the listing when every two signatures share a hash",
+          "[recovery][differential][symmetry]") {
+    const golem::native::SignatureHashesCollide collide;
+    const std::size_t before = golem::native_store_statistics().signature_collisions;
+    std::map<std::size_t, std::size_t> lengths;
+    same_runs(golem::Program::parse(golem_test::blocks(), "tower : ?(goal)"), 1, 125, 0.45, 3, lengths);
+    const auto wires = golem::Domain::load(golem_test::source_path("tests/domains/wires/wires.pl"));
+    same_runs(*wires.default_program(), 1, 30, 0.5, 3, lengths);
+    CHECK(lengths[1] > 0);
+    CHECK(lengths[2] > 0);
+    CHECK(lengths[3] > 0);
+    CHECK(golem::native_store_statistics().signature_collisions > before);
+}
+
+// Ordered either way, a world's members are named alike in worlds that
+// differ by a swap, so a search meets as many worlds.
+TEST_CASE("a recovery meets as many worlds when every two signatures share a hash", "[recovery][symmetry]") {
+    const golem::Domain& blocks = golem_test::blocks();
+    const auto program = golem::Program::parse(blocks, "?(true) : move(o2,m2) : pi(b3, ?(r(b3)) : move(b3, o2))");
+    const auto tower = golem::Program::parse(blocks, "move(a1,o2) : move(r1,a1) : move(r2,r1) : move(i1,r2)");
+    const auto worlds_met = [&] {
+        const auto before = golem::native_store_statistics(true);
+        golem::MonitorOptions options;
+        options.max_recovery = 4;
+        golem::Monitor monitor(program, options);
+        monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(std::vector<golem::Program>{tower}));
+        CHECK(monitor.run().status == golem::Status::Completed);
+        const auto after = golem::native_store_statistics(true);
+        return std::make_pair(after.created_nodes - before.created_nodes, after.unmade_failures - before.unmade_failures);
+    };
+    worlds_met();  // the first search of the domain leaves what its actions' preconditions answered for later ones
+    const auto by_hashes = worlds_met();
+    INFO("situations made and worlds failed unmade: " << by_hashes.first << ", " << by_hashes.second);
+    const std::size_t collisions = golem::native_store_statistics().signature_collisions;
+    std::pair<std::size_t, std::size_t> by_signatures;
+    {
+        const golem::native::SignatureHashesCollide collide;
+        by_signatures = worlds_met();
+    }
+    CHECK(golem::native_store_statistics().signature_collisions > collisions);
+    CHECK(by_hashes.second > 1000);  // the depth-4 search tested many worlds
+    INFO("with every hash the same: " << by_signatures.first << ", " << by_signatures.second);
+    CHECK(by_signatures == by_hashes);
 }

@@ -17,6 +17,7 @@ struct NativeStoreStatistics {
     std::size_t unmade_failures = 0; ///< worlds a recovery search tested and the memo of failed checks failed without making their situations
     std::size_t remembered_atoms = 0; ///< ground atoms of such worlds answered by what their axioms answered for worlds that read alike
     std::size_t framed_lists = 0;     ///< atom lists whose successor-state axiom's frame (the parent's atoms its tests A \= P keep) was carried over in C++, its effects alone run in Prolog
+    std::size_t signature_collisions = 0; ///< times a search ordered a class's members in a world by comparing their signatures, because two different ones had one hash
 };
 
 /// The store's counts.  With collect_garbage, Prolog's atom garbage

@@ -290,11 +290,18 @@ ActionTables& action_tables() {
 
 /// Where the searches on this thread report progress (ProgressScope).
 thread_local const std::function<void(const SearchProgress&)>* progress_sink = nullptr;
+/// Whether the searches begun on this thread take all signature hashes to
+/// be equal (SignatureHashesCollide).
+thread_local bool signature_hashes_collide = false;
 
 class SearchTable {
 public:
     SearchTable(SearchProgress::Search kind, std::vector<std::vector<atom_t>> classes)
-        : classes_(std::move(classes)), kind_(kind), began_(std::chrono::steady_clock::now()), reported_(began_) {
+        : classes_(std::move(classes)),
+          hashes_collide_(signature_hashes_collide),
+          kind_(kind),
+          began_(std::chrono::steady_clock::now()),
+          reported_(began_) {
         std::size_t members = 0;
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
             class_first_.push_back(members);
@@ -868,6 +875,7 @@ private:
                     if (a.signature != b.signature) return a.signature < b.signature;
                     return a.member < b.member;
                 });
+                internal::note_signature_collision();
                 return;
             }
         }
@@ -892,7 +900,8 @@ private:
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
             order_.clear();
             signatures.of_class(c, classes_[c].size(), &spans_);
-            for (std::uint32_t r = 0; r < classes_[c].size(); ++r) order_.push_back({spans_[r].hash(), spans_[r], r});
+            for (std::uint32_t r = 0; r < classes_[c].size(); ++r)
+                order_.push_back({hashes_collide_ ? 0 : spans_[r].hash(), spans_[r], r});
             order_by_signature(&order_);
             renamed_[c].resize(order_.size());
             for (std::uint32_t i = 0; i < order_.size(); ++i) renamed_[c][order_[i].member] = i;
@@ -945,6 +954,7 @@ private:
     std::uint64_t sweep_node_ = 0;  // the node sweep_ranks_ are the candidates of
     ActionTable::Ranks sweep_ranks_;
     std::vector<std::vector<atom_t>> classes_;
+    bool hashes_collide_;  // SignatureHashesCollide, when the search began
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::vector<std::size_t> class_first_;  // by class: its first member's place among all members; then their number
     std::unordered_map<std::string, std::uint64_t> compounds_;
@@ -1014,6 +1024,12 @@ ProgressScope::ProgressScope(std::function<void(const SearchProgress&)> sink)
 }
 
 ProgressScope::~ProgressScope() { progress_sink = previous_; }
+
+SignatureHashesCollide::SignatureHashesCollide() : previous_(signature_hashes_collide) {
+    signature_hashes_collide = true;
+}
+
+SignatureHashesCollide::~SignatureHashesCollide() { signature_hashes_collide = previous_; }
 
 namespace {
 

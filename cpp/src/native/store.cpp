@@ -34,6 +34,7 @@ struct Store {
     std::atomic<std::size_t> computed_lists{0};
     std::atomic<std::size_t> probed_atoms{0};
     std::atomic<std::size_t> unmade_failures{0};
+    std::atomic<std::size_t> signature_collisions{0};
     std::atomic<std::size_t> remembered_atoms{0};
     std::atomic<std::size_t> framed_lists{0};
 };
@@ -731,6 +732,7 @@ bool put_unmade_situation(term_t t, Node* parent, term_t action) {
 }
 
 void note_unmade_failure() { store().unmade_failures.fetch_add(1, std::memory_order_relaxed); }
+void note_signature_collision() { store().signature_collisions.fetch_add(1, std::memory_order_relaxed); }
 void note_remembered_atom() { store().remembered_atoms.fetch_add(1, std::memory_order_relaxed); }
 
 /// While alive, the thread records into `recording` (when not null).
@@ -1085,6 +1087,7 @@ NativeStoreStatistics statistics() {
     s.computed_lists = store().computed_lists.load();
     s.probed_atoms = store().probed_atoms.load();
     s.unmade_failures = store().unmade_failures.load();
+    s.signature_collisions = store().signature_collisions.load();
     s.remembered_atoms = store().remembered_atoms.load();
     s.framed_lists = store().framed_lists.load();
     std::lock_guard<std::mutex> lock(store().mutex);

@@ -32,6 +32,21 @@ private:
     const std::function<void(const SearchProgress&)>* previous_;
 };
 
+/// While one is alive on a thread, the searches begun on that thread take
+/// every member signature's hash to be the same, so that each world's
+/// members are ordered by the comparison of their signatures that a
+/// collision of two hashes needs: for the test of that order.
+class SignatureHashesCollide {
+public:
+    SignatureHashesCollide();
+    ~SignatureHashesCollide();
+    SignatureHashesCollide(const SignatureHashesCollide&) = delete;
+    SignatureHashesCollide& operator=(const SignatureHashesCollide&) = delete;
+
+private:
+    bool previous_;
+};
+
 /// Registers the foreign predicates; called once, before golem's Prolog
 /// sources are loaded.
 void register_predicates();

@@ -264,6 +264,10 @@ ListPtr list_after(Node* parent, term_t action, std::size_t f);
 /// Counts a world the memo of failed checks failed without its situation
 /// being made (NativeStoreStatistics::unmade_failures).
 void note_unmade_failure();
+/// Counts a class of a world whose members were ordered by comparing
+/// their signatures, two different ones sharing a hash
+/// (NativeStoreStatistics::signature_collisions).
+void note_signature_collision();
 /// Counts a ground atom of a situation not made that a probe tree
 /// answered (NativeStoreStatistics::remembered_atoms).
 void note_remembered_atom();
