@@ -88,7 +88,8 @@ TEST_CASE("an axiom's frame carried over in C++ gives what regression answers, i
     // tests/domains/frames/frames.pl: guards with constants and with a
     // variable twice, \+ and not/1, no guard, integers, no arguments,
     // compound atoms and actions (these run the whole axiom), effects in
-    // a clause of their own, and two axioms without a frame
+    // a clause of their own, effects run only for the actions they test
+    // first and effects run for any action, and two axioms without a frame
     const auto frames = golem::Domain::load(golem_test::source_path("tests/domains/frames/frames.pl"));
     REQUIRE_FALSE(frames.native_problem());
     const auto before = golem::native_store_statistics();

@@ -33,14 +33,16 @@
 
 %!  frame_axiom(+Module, +Name/Arity, -Frame) is det.
 %
-%   Frame is frame(Effects, Guards) when the axiom of the primitive
-%   fluent Name/Arity (Arity without the situation) of Module ends in a
-%   frame, and none otherwise.  Effects is the name of the predicate
-%   (Arity + 1 arguments, in Module) of the axiom's other clauses, or
-%   none when there are none; Guards is a list of guard(Name, Args), one
-%   for each test A \= P, Name being P's and Args P's arguments as
-%   head(I) (the fluent's I-th argument), fresh(K) (the K-th variable of
-%   P alone) or value(C) (an atom or integer).
+%   Frame is frame(Effects, Guards, Actions) when the axiom of the
+%   primitive fluent Name/Arity (Arity without the situation) of Module
+%   ends in a frame, and none otherwise.  Effects is the name of the
+%   predicate (Arity + 1 arguments, in Module) of the axiom's other
+%   clauses, or none when there are none; Guards is a list of
+%   guard(Name, Args), one for each test A \= P, Name being P's and Args
+%   P's arguments as head(I) (the fluent's I-th argument), fresh(K) (the
+%   K-th variable of P alone) or value(C) (an atom or integer).  Actions
+%   is the sorted list of the Name/Arity of the actions for which the
+%   effects can have a solution, or any (see effect_actions/2).
 frame_axiom(Module, Name/Arity, Frame) :-
     Arity1 is Arity + 1,
     functor(Head, Name, Arity1),
@@ -54,8 +56,86 @@ frame_axiom(Module, Name/Arity, Frame) :-
             append(EffectClauses0, [LastHead-EffectBody], EffectClauses)
         ),
         effects_predicate(Module, Name, Arity1, EffectClauses, Effects),
-        Frame = frame(Effects, Guards)
+        effect_actions(EffectClauses, Actions),
+        Frame = frame(Effects, Guards, Actions)
     ;   Frame = none
+    ).
+
+%!  effect_actions(+Clauses, -Actions) is det.
+%
+%   Actions is the sorted list of the Name/Arity of the actions A for
+%   which the effect clauses (Head-Body pairs, Head's last argument the
+%   situation) can have a solution at do(A, S), or any.  A clause counts
+%   for the action in its head, do(P, _), or else for the action its body
+%   unifies A with first on every path (A = P, P = A; a disjunction
+%   counts for its branches', a conjunction for its first goal's, after
+%   the sensing guard): for any other action the clause fails there,
+%   having run nothing else.  Anything else counts for any action.  So the
+%   store need not run the effects for an action not in the list
+%   (cpp/src/native/store.cpp, frame_list).
+effect_actions(Clauses, Actions) :-
+    foldl(clause_actions, Clauses, [], Actions0),
+    (   Actions0 == any
+    ->  Actions = any
+    ;   sort(Actions0, Actions)
+    ).
+
+clause_actions(Head-Body, Actions0, Actions) :-
+    functor(Head, _, Arity1),
+    arg(Arity1, Head, Situation),
+    (   nonvar(Situation),
+        Situation = do(A, _)
+    ->  (   var(A)
+        ->  first_actions(Body, A, Found)
+        ;   callable(A)
+        ->  functor(A, Name, Arity),
+            Found = [Name/Arity]
+        ;   Found = any
+        )
+    ;   Found = any
+    ),
+    union_of_actions(Actions0, Found, Actions).
+
+%   The actions Body unifies A with before anything else, on every path.
+first_actions(Body, A, Actions) :-
+    (   var(Body)
+    ->  Actions = any
+    ;   Body = (B1 ; B2),
+        \+ B1 = (_ -> _),
+        \+ B1 = (_ *-> _)
+    ->  first_actions(B1, A, Actions1),
+        first_actions(B2, A, Actions2),
+        union_of_actions(Actions1, Actions2, Actions)
+    ;   Body = (Guard, Rest),
+        sensing_guard(Guard, A)
+    ->  first_actions(Rest, A, Actions)
+    ;   Body = (First, _)
+    ->  first_actions(First, A, Actions)
+    ;   ( Body = (A1 = P) ; Body = (P = A1) ),
+        A1 == A,
+        nonvar(P),
+        callable(P)
+    ->  functor(P, Name, Arity),
+        Actions = [Name/Arity]
+    ;   Actions = any
+    ).
+
+%   \+ A = sensed(_, _), which golem_observation puts on every clause.
+sensing_guard(Guard, A) :-
+    nonvar(Guard),
+    Guard = (\+ Unification),
+    nonvar(Unification),
+    Unification = (A1 = Sensed),
+    A1 == A,
+    nonvar(Sensed),
+    Sensed = sensed(V1, V2),
+    var(V1),
+    var(V2).
+
+union_of_actions(Actions1, Actions2, Actions) :-
+    (   ( Actions1 == any ; Actions2 == any )
+    ->  Actions = any
+    ;   append(Actions1, Actions2, Actions)
     ).
 
 %   A clause whose situation argument can be do(A, S) for an action of
@@ -97,10 +177,8 @@ frame_clause(Head-Body0, Arity, EffectBody, Guards) :-
 %   golem_observation guards each clause of a fluent against sensed
 %   actions; the store never takes the frame for those.
 without_sensing_guard(Body0, A, Body) :-
-    (   Body0 = (\+ A1 = Sensed, Body),
-        A1 == A,
-        nonvar(Sensed),
-        Sensed = sensed(V1, V2), var(V1), var(V2)
+    (   Body0 = (Guard, Body),
+        sensing_guard(Guard, A)
     ->  true
     ;   Body = Body0
     ).

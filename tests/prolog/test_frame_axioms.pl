@@ -21,7 +21,7 @@ frame(Fluent, Frame) :-
 %   The solutions Template of the effects predicate of Fluent, called
 %   with Args.
 effects(Fluent, Args, Template, Solutions) :-
-    frame(Fluent, frame(Effects, _)),
+    frame(Fluent, frame(Effects, _, _)),
     Goal =.. [Effects|Args],
     findall(Template, frame_axioms_test:Goal, Solutions).
 
@@ -29,20 +29,22 @@ effects(Fluent, Args, Template, Solutions) :-
 
 test(the_blocks_world_axioms_all_end_in_frames) :-
     frame_axiom(frame_axioms_blocks, on/2, On),
-    On == frame('$golem_effects_on_3', [guard(moveToTable, [head(1)]), guard(move, [head(1), fresh(1)])]),
+    On == frame('$golem_effects_on_3', [guard(moveToTable, [head(1)]), guard(move, [head(1), fresh(1)])],
+                [move/2]),
     frame_axiom(frame_axioms_blocks, clear/1, Clear),
-    Clear == frame('$golem_effects_clear_2', [guard(move, [fresh(1), head(1)])]).
+    Clear == frame('$golem_effects_clear_2', [guard(move, [fresh(1), head(1)])], [move/2, moveToTable/1]).
 test(guards_by_constants_repeated_variables_negation_and_not) :-
     frame(painted/2, Frame),
     Frame == frame('$golem_effects_painted_3',
                    [ guard(paint, [head(1), fresh(1)]),
                      guard(swap, [fresh(1), fresh(1)]),
-                     guard(touch, [value(c)]) ]).
+                     guard(touch, [value(c)]) ],
+                   [paint/2]).
 test(no_guards_and_no_arguments) :-
     frame(touched/1, Touched),
-    Touched == frame('$golem_effects_touched_2', []),
+    Touched == frame('$golem_effects_touched_2', [], [touch/1]),
     frame(light/0, Light),
-    Light == frame('$golem_effects_light_1', [guard(toggle, [])]).
+    Light == frame('$golem_effects_light_1', [guard(toggle, [])], [toggle/0]).
 test(the_effects_are_the_other_clauses_and_the_first_disjunct_in_order) :-
     effects(lifted/1, [N, do(A, s0)], N-A, Lifted),
     Lifted = [N0-A0],
@@ -51,8 +53,15 @@ test(the_effects_are_the_other_clauses_and_the_first_disjunct_in_order) :-
     Painted == [b-blue],
     effects(light/0, [do(toggle, s0)], toggled, Light),
     Light == [].                                     % the light is on in s0
+test(the_actions_the_effects_can_have_solutions_for) :-
+    frame(lifted/1, frame(_, _, Lifted)),            % the action in a clause's head
+    Lifted == [lift/1],
+    frame(seen/1, frame(_, _, Seen)),                % a disjunction, A = P and P = A, then a fluent
+    Seen == [swap/2, touch/1],
+    frame(counted/1, frame(_, _, Counted)),          % something read before the action
+    Counted == any.
 test(the_effects_are_asserted_once) :-
-    frame(touched/1, frame(Touched, _)),
+    frame(touched/1, frame(Touched, _, _)),
     frame(touched/1, _),
     functor(Head, Touched, 2),
     aggregate_all(count, clause(frame_axioms_test:Head, _), Clauses),

@@ -558,7 +558,8 @@ std::optional<ListPtr> frame_list(DomainStore* d, std::size_t f, Node* parent, t
     const std::size_t arity = PL_functor_arity(d->fluents[f]);
     std::vector<Value> values;
     std::size_t count = 0;
-    if (frame->effects != nullptr && !collect_solutions(d, f, frame->effects, situation, &values, &count))
+    if (frame->may_have_effects(name, action_arity) &&
+        !collect_solutions(d, f, frame->effects, situation, &values, &count))
         return ListPtr{};
     const AtomList* before = list_at(parent, f);
     if (before == nullptr && PL_exception(0) != 0) {
@@ -823,8 +824,25 @@ bool frame_axiom_of(atom_t module, functor_t fluent, std::optional<FrameAxiom>* 
         FrameAxiom found;
         term_t effects = PL_new_term_ref();
         term_t guards = PL_new_term_ref();
+        term_t actions = PL_new_term_ref();
         atom_t effects_name = 0;
-        ok = PL_get_arg(1, args + 2, effects) && PL_get_arg(2, args + 2, guards) && PL_get_atom(effects, &effects_name);
+        ok = PL_get_arg(1, args + 2, effects) && PL_get_arg(2, args + 2, guards) &&
+             PL_get_arg(3, args + 2, actions) && PL_get_atom(effects, &effects_name);
+        if (ok && !PL_is_atom(actions)) {  // a list of Name/Arity; any: no list
+            found.effect_actions.emplace();
+            term_t action = PL_new_term_ref();
+            term_t part = PL_new_term_ref();
+            while (ok && PL_get_list(actions, action, actions)) {
+                atom_t action_name = 0;
+                int64_t action_arity = 0;
+                ok = PL_get_arg(1, action, part) && PL_get_atom(part, &action_name) && PL_get_arg(2, action, part) &&
+                     PL_get_int64(part, &action_arity) && action_arity >= 0;
+                if (ok) {
+                    PL_register_atom(action_name);  // the store lives on
+                    found.effect_actions->emplace_back(action_name, static_cast<std::size_t>(action_arity));
+                }
+            }
+        }
         if (ok && std::string(PL_atom_chars(effects_name)) != "none")
             found.effects = PL_pred(PL_new_functor(effects_name, PL_functor_arity(fluent) + 1), PL_new_module(module));
         term_t guard = PL_new_term_ref();

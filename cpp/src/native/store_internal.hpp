@@ -163,6 +163,14 @@ struct FrameGuard {
 struct FrameAxiom {
     predicate_t effects = nullptr;
     std::vector<FrameGuard> guards;
+    /// The names and arities of the actions for which the effects can have
+    /// a solution (golem_frame_axioms:effect_actions/2); empty: any action.
+    std::optional<std::vector<std::pair<atom_t, std::size_t>>> effect_actions;
+    bool may_have_effects(atom_t name, std::size_t arity) const {
+        return effects != nullptr &&
+               (!effect_actions || std::find(effect_actions->begin(), effect_actions->end(),
+                                             std::make_pair(name, arity)) != effect_actions->end());
+    }
 };
 
 struct DomainStore {

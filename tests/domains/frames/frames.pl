@@ -33,6 +33,8 @@ fluent(light).
 fluent(tagged(_, _)).
 fluent(paired(_)).
 fluent(last_swap(_, _)).
+fluent(seen(_)).
+fluent(counted(_)).
 
 % a constant in a guard (touching c takes every paint off), and a guard's
 % variable used twice: a swap of a
@@ -64,5 +66,14 @@ paired(p(X, Y), do(swap(X, Y), _)).
 
 % a test that is not of A: no frame
 last_swap(X, Y, do(A, S)) :- A = swap(X, Y) ; last_swap(X, Y, S), \+ A = swap(_, _), X \= Y.
+
+% effects that test the action first, one way round or the other, then
+% read the situation: they can have solutions for touch/1 and swap/2
+% alone (the store runs them for no other action)
+seen(C, do(A, S)) :- ( A = touch(X) ; swap(X, _) = A ), painted(X, C, S) ; seen(C, S), A \= toggle.
+
+% effects that read something else before the action: they may have
+% solutions for any action
+counted(X, do(A, S)) :- thing(X), A = touch(X) ; counted(X, S), A \= drop.
 
 default_program(paint(b, blue) : swap(b, b) : touch(a) : lift(2) : toggle : tag(c, f(1)) : swap(a, c)).
