@@ -382,15 +382,20 @@ StepResult Monitor::Impl::take_step() {
     const auto parsed_outcome = from_string<ExogenousOutcome>(outcome_name);
     if (!parsed_outcome) throw PrologError("internal error: unknown monitor outcome " + outcome_name);
     const ExogenousOutcome outcome = *parsed_outcome;
-    ExogenousReport report{exogenous,
-                           outcome,
-                           detail::records(field(report_dict, "actions")),
-                           detail::records(field(report_dict, "plan")),
-                           detail::Access::program(domain, detail::record(field(report_dict, "program")), ProgramRole::Robot),
-                           detail::Access::situation(detail::record(field(report_dict, "situation")), context),
-                           detail::atom_of(field(report_dict, "shortest")) == "true",
-                           detail::text_of(field(report_dict, "reason"))};
-    witness = detail::record(field(report_dict, "witness"));
+    // When nothing happened the report gives back the configuration and
+    // witness it was given (golem_monitor/7): they are not copied again.
+    const bool nothing_happened = outcome == ExogenousOutcome::None && !out.failure;
+    ExogenousReport report{
+        exogenous,
+        outcome,
+        detail::records(field(report_dict, "actions")),
+        detail::records(field(report_dict, "plan")),
+        nothing_happened ? step.program
+                         : detail::Access::program(domain, detail::record(field(report_dict, "program")), ProgramRole::Robot),
+        nothing_happened ? at : detail::Access::situation(detail::record(field(report_dict, "situation")), context),
+        detail::atom_of(field(report_dict, "shortest")) == "true",
+        detail::text_of(field(report_dict, "reason"))};
+    witness = nothing_happened ? step_witness : detail::record(field(report_dict, "witness"));
     program = report.next_program;
     situation = report.next_situation;
     out.exogenous = report;

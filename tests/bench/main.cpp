@@ -15,7 +15,8 @@
 //    against a seeded adversary, for 10,000 steps: the step latency at the
 //    start and at the end, and memory.
 // 4. Recovery from a disturbance needing k = 1..5 actions, with N = 14, 30
-//    and 60 blocks: the fast search against the paper's listing.
+//    and 60 blocks: the fast search against the paper's listing, each
+//    row's searches in a process of their own (--recovery-row).
 // 5. The book-style planner (domains/planner/planner.pl, bfs(9): nine
 //    moves, ten blocks): a cautious run without disturbances against one
 //    off-line Do of the same program, in the same process.
@@ -446,8 +447,26 @@ RecoveryTime recovery_in_own_process(std::size_t n, std::size_t k, const char* h
     RecoveryTime r;
     line >> r.seconds >> r.situations >> r.unmade;
     std::getline(line >> std::ws, r.plan);
-    check(!line.fail() || !r.plan.empty(), "a benchmark row's output");
+    check(!r.plan.empty(), "a benchmark row's output");  // empty also when the numbers did not read
     return r;
+}
+
+/// Issue 13's fixed-k scaling: the fast search of each k with 30 and with
+/// 60 blocks, in processes of their own taken in turns, so that the
+/// machine's slow and fast spells (1.5x apart, minutes long) fall on both
+/// alike; medians.
+void scaling() {
+    std::cout << "   30 against 60 blocks, fast, the two rows' processes in turns (medians of 5 pairs, k = 5: 3):\n  ";
+    for (std::size_t k = 1; k <= 5; ++k) {
+        std::vector<double> thirty, sixty;
+        for (int pair = 0; pair < (k == 5 ? 3 : 5); ++pair) {
+            thirty.push_back(recovery_in_own_process(30, k, "fast", k >= 4 ? 1 : 3).seconds);
+            sixty.push_back(recovery_in_own_process(60, k, "fast", k >= 4 ? 1 : 3).seconds);
+        }
+        const double a = median(thirty), b = median(sixty);
+        std::cout << std::setprecision(2) << " k = " << k << ": " << a * 1e3 << " / " << b * 1e3 << " ms, "
+                  << b / a << "x" << (k < 5 ? ";" : "\n") << std::flush;
+    }
 }
 
 void recoveries(bool smoke) {
@@ -494,7 +513,10 @@ void recoveries(bool smoke) {
             std::cout << "  " << fast.plan << std::endl;
         }
     }
-    if (!smoke) recovery_memory();
+    if (!smoke) {
+        scaling();
+        recovery_memory();
+    }
 }
 
 /// One off-line Do of `program` (seconds, timed inside Prolog).
