@@ -64,9 +64,17 @@ construct('$program_variable'(_, _), [name, value]).
 %
 %   The generation at which the table last changed (rows come from other
 %   modules too): what is kept of a walk that reads the table
-%   (golem_ground_memo) is kept under it.
+%   (golem_ground_memo) is kept under it.  It is asked at every kept
+%   walk, and predicate_property/2 took 3% of the 5.2 trace's
+%   instructions to answer it; where SWI-Prolog has it, the attribute is
+%   read as predicate_property/2 reads it, without the property lookup.
+:- if(current_predicate(system:'$get_predicate_attribute'/3)).
+table_generation(Generation) :-
+    '$get_predicate_attribute'(golem_constructs:construct(_, _), last_modified_generation, Generation).
+:- else.
 table_generation(Generation) :-
     predicate_property(construct(_, _), last_modified_generation(Generation)).
+:- endif.
 
 %!  internal_construct(?Prog) is semidet.
 %
