@@ -467,6 +467,16 @@ void scaling() {
         std::cout << std::setprecision(2) << " k = " << k << ": " << a * 1e3 << " / " << b * 1e3 << " ms, "
                   << b / a << "x" << (k < 5 ? ";" : "\n") << std::flush;
     }
+    // and issue 13's depth-3 ratio so, the listing's search taking seconds
+    std::vector<double> fast, listing;
+    for (int pair = 0; pair < 3; ++pair) {
+        fast.push_back(recovery_in_own_process(30, 3, "fast", 3).seconds);
+        listing.push_back(recovery_in_own_process(30, 3, "reference", 1).seconds);
+    }
+    const double f = median(fast), l = median(listing);
+    std::cout << "   30 blocks, k = 3, fast against the listing, the processes in turns (medians of 3 pairs): "
+              << std::setprecision(2) << f * 1e3 << " / " << l * 1e3 << " ms, " << std::setprecision(0) << l / f
+              << "x\n";
 }
 
 void recoveries(bool smoke) {
