@@ -142,3 +142,21 @@ TEST_CASE("200 random adversary runs give the same trace under both evaluators: 
 TEST_CASE("200 random adversary runs give the same trace under both evaluators: seeds 151-200", "[native][adversary]") {
     check_adversary_runs(151, 200);
 }
+
+// The frames' effects run only for the actions they test first
+// (golem_frame_axioms:effect_actions/2), tried on domains of other
+// styles than the ones it was built with: Knowledge in Action's mail
+// robot (\+ A = P guards; letter_at's effects a disjunction of two
+// actions, then a fluent of the situation), and lamps in a list with
+// not/1 and do(A, S) in the heads.
+TEST_CASE("native and regression agree in other styles where a frame's effects run for some actions only",
+          "[native][differential][frames]") {
+    for (const char* file : {"tests/domains/mail/mail_delivery.pl", "tests/domains/wires/wires.pl"}) {
+        INFO(file);
+        const auto domain = golem::Domain::load(golem_test::source_path(file));
+        REQUIRE_FALSE(domain.native_problem());
+        const auto before = golem::native_store_statistics();
+        check_agreement(domain, 1, 400, 25);
+        CHECK(golem::native_store_statistics().framed_lists - before.framed_lists >= 400);  // the frames ran
+    }
+}
