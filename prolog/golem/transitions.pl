@@ -118,8 +118,7 @@ trans(Prog, S, P1, S1, Ctx) :-         % tried for every construct too: first-ar
 %   One step of Prog, which is no construct: a procedure call steps as
 %   its body does, an action is done.
 trans_call_or_action(Call, S, P1, S1, Ctx) :-
-    ctx_domain(Ctx, D),
-    D:proc(Call, Body),
+    declared_procedure_body(Call, Body, Ctx),
     trans(Body, S, P1, S1, Ctx).
 trans_call_or_action(A, S, nil, S1, Ctx) :-
     declared_action(A, Ctx),
@@ -234,6 +233,12 @@ variable_action(Name, Value, Ctx) :-
 %   actual parameters unified with the formal ones).
 procedure_body(Call, Body, Ctx) :-
     \+ program_construct(Call),
+    declared_procedure_body(Call, Body, Ctx).
+
+%!  declared_procedure_body(+Call, -Body, +Ctx) is semidet.
+%
+%   As procedure_body/3, for a Call known to be no construct.
+declared_procedure_body(Call, Body, Ctx) :-
     ctx_domain(Ctx, D),
     D:proc(Call, Body).
 

@@ -451,6 +451,10 @@ RecoveryTime recovery_in_own_process(std::size_t n, std::size_t k, const char* h
     return r;
 }
 
+/// How many runs a fast row of section 4 takes the median of: one where a
+/// run takes seconds.
+int fast_runs(std::size_t k) { return k >= 4 ? 1 : 3; }
+
 /// Issue 13's fixed-k scaling: the fast search of each k with 30 and with
 /// 60 blocks, in processes of their own taken in turns, so that the
 /// machine's slow and fast spells (1.5x apart, minutes long) fall on both
@@ -460,8 +464,8 @@ void scaling() {
     for (std::size_t k = 1; k <= 5; ++k) {
         std::vector<double> thirty, sixty;
         for (int pair = 0; pair < (k == 5 ? 3 : 5); ++pair) {
-            thirty.push_back(recovery_in_own_process(30, k, "fast", k >= 4 ? 1 : 3).seconds);
-            sixty.push_back(recovery_in_own_process(60, k, "fast", k >= 4 ? 1 : 3).seconds);
+            thirty.push_back(recovery_in_own_process(30, k, "fast", fast_runs(k)).seconds);
+            sixty.push_back(recovery_in_own_process(60, k, "fast", fast_runs(k)).seconds);
         }
         const double a = median(thirty), b = median(sixty);
         std::cout << std::setprecision(2) << " k = " << k << ": " << a * 1e3 << " / " << b * 1e3 << " ms, "
@@ -470,7 +474,7 @@ void scaling() {
     // and issue 13's depth-3 ratio so, the listing's search taking seconds
     std::vector<double> fast, listing;
     for (int pair = 0; pair < 3; ++pair) {
-        fast.push_back(recovery_in_own_process(30, 3, "fast", 3).seconds);
+        fast.push_back(recovery_in_own_process(30, 3, "fast", fast_runs(3)).seconds);
         listing.push_back(recovery_in_own_process(30, 3, "reference", 1).seconds);
     }
     const double f = median(fast), l = median(listing);
@@ -495,8 +499,7 @@ void recoveries(bool smoke) {
         bool reference_too_slow = false;
         bool fast_too_slow = false;
         for (std::size_t k = 1; k <= deepest && !fast_too_slow; ++k) {
-            // one run where a run takes seconds
-            const RecoveryTime fast = recovery_in_own_process(n, k, "fast", k >= 4 ? 1 : 3);
+            const RecoveryTime fast = recovery_in_own_process(n, k, "fast", fast_runs(k));
             fast_too_slow = fast.plan == "timeout";
             std::cout << std::fixed << std::setw(4) << n << std::setw(3) << k << std::setprecision(2) << std::setw(12);
             if (fast_too_slow)

@@ -141,14 +141,13 @@ public:
         const auto place = [&first](const Entry& e) {
             return first[e.member >> 32] + static_cast<std::size_t>(e.member & 0xffffffffULL);
         };
-        starts_.assign(first.back() + 1, 0);
-        for (const Entry& e : entries_) ++starts_[place(e) + 1];
-        for (std::size_t m = 1; m < starts_.size(); ++m) starts_[m] += starts_[m - 1];
+        ends_.assign(first.back() + 1, 0);
+        for (const Entry& e : entries_) ++ends_[place(e) + 1];
+        for (std::size_t m = 1; m < ends_.size(); ++m) ends_[m] += ends_[m - 1];  // where each member's start
         sorted_.resize(entries_.size());
-        for (Entry& e : entries_) sorted_[starts_[place(e)]++] = std::move(e);
-        // starts_[m] is now where member m's entries end
+        for (Entry& e : entries_) sorted_[ends_[place(e)]++] = std::move(e);  // ... and now end
         std::size_t begin = 0;
-        for (std::size_t end : starts_) {
+        for (std::size_t end : ends_) {
             if (end - begin > 1)
                 std::sort(sorted_.begin() + static_cast<std::ptrdiff_t>(begin),
                           sorted_.begin() + static_cast<std::ptrdiff_t>(end),
@@ -157,26 +156,18 @@ public:
         }
         entries_.swap(sorted_);
     }
-    /// The signatures of members 0 .. count-1 of class c, in order: one
-    /// search for the class's first, then a walk (the entries are sorted
-    /// by member, and a search per member cost as much as the walk).
-    void of_class(std::uint32_t c, std::size_t count, std::vector<Span>* out) const {
+    /// The signatures of class c's members, in order, after sort(first):
+    /// read off where each member's entries end.
+    void of_class(const std::vector<std::size_t>& first, std::uint32_t c, std::vector<Span>* out) const {
         out->clear();
-        const auto by_member = [](const Entry& e, std::uint64_t m) { return e.member < m; };
-        const Entry* end = entries_.data() + entries_.size();
-        const Entry* at = std::lower_bound(entries_.data(), end, std::uint64_t{c} << 32, by_member);
-        for (std::size_t r = 0; r < count; ++r) {
-            const std::uint64_t member = (std::uint64_t{c} << 32) | r;
-            const Entry* first = at;
-            while (at != end && at->member == member) ++at;
-            out->push_back({first, at});
-        }
+        for (std::size_t p = first[c]; p < first[c + 1]; ++p)
+            out->push_back({entries_.data() + (p == 0 ? 0 : ends_[p - 1]), entries_.data() + ends_[p]});
     }
 
 private:
     std::vector<Entry> entries_;
-    std::vector<Entry> sorted_;       // sort()'s buffers, kept from world to world
-    std::vector<std::size_t> starts_;
+    std::vector<Entry> sorted_;     // sort()'s buffer, kept from world to world
+    std::vector<std::size_t> ends_;  // by member's place: where its entries end (sort())
 };
 
 /// An action's name and encoded arguments, as a hash key (at most
@@ -522,7 +513,7 @@ public:
             // members with equal signatures, in class order
             std::vector<std::vector<std::uint32_t>> by_signature;
             std::vector<Signatures::Span> keys;
-            signatures.of_class(c, classes_[c].size(), &spans_);
+            signatures.of_class(class_first_, c, &spans_);
             for (std::uint32_t r = 0; r < classes_[c].size(); ++r) {
                 const Signatures::Span sig = spans_[r];
                 std::size_t g = 0;
@@ -899,7 +890,7 @@ private:
         alone_.resize(classes_.size());
         for (std::uint32_t c = 0; c < classes_.size(); ++c) {
             order_.clear();
-            signatures.of_class(c, classes_[c].size(), &spans_);
+            signatures.of_class(class_first_, c, &spans_);
             for (std::uint32_t r = 0; r < classes_[c].size(); ++r)
                 order_.push_back({hashes_collide_ ? 0 : spans_[r].hash(), spans_[r], r});
             order_by_signature(&order_);

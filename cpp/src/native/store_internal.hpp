@@ -164,7 +164,7 @@ struct FrameAxiom {
     predicate_t effects = nullptr;
     std::vector<FrameGuard> guards;
     /// The names and arities of the actions for which the effects can have
-    /// a solution (golem_frame_axioms:effect_actions/2); empty: any action.
+    /// a solution (golem_frame_axioms:effect_actions/2); unset: any action.
     std::optional<std::vector<std::pair<atom_t, std::size_t>>> effect_actions;
     bool may_have_effects(atom_t name, std::size_t arity) const {
         return effects != nullptr &&
