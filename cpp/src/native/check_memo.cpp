@@ -24,6 +24,7 @@
 // actions without Prolog while the trees answer.
 #include <SWI-Prolog.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -50,47 +51,16 @@ using internal::Value;
 /// The answers the tree keeps, at most (beyond, it stops growing).
 constexpr std::size_t kMaxKeptValues = 4'000'000;
 
-std::size_t answer_hash(const Read& r) {
-    std::size_t h = internal::combine(17, r.count);
-    for (const Value& v : r.answer) h = internal::combine(h, v.hash());
-    return h;
-}
-
-/// One node of a decision tree.
-struct Decision {
-    std::optional<bool> outcome;  // a leaf: how the runs that got here ended
-    bool asks = false;            // an inner node: question is what runs ask next here
-    Read question;
-    struct Edge {
-        std::size_t hash;
-        Read answer;
-        std::unique_ptr<Decision> next;
-    };
-    std::vector<Edge> edges;
-
-    Decision* follow(const Read& answer) const {
-        const std::size_t h = answer_hash(answer);
-        for (const Edge& e : edges)
-            if (e.hash == h && e.answer.same_answer(answer)) return e.next.get();
-        return nullptr;
-    }
-    /// follow() for the answer to a ground question (ground_read's),
-    /// without making it.
-    Decision* follow_ground(bool holds) const {
-        const std::size_t count = holds ? 1 : 0;
-        for (const Edge& e : edges)
-            if (e.answer.count == count && e.answer.answer.empty()) return e.next.get();
-        return nullptr;
-    }
-};
-
 /// The outcomes of one deterministic Prolog run (a check, a
 /// precondition) from many worlds, by the questions it asked of each and
 /// their answers: each inner node a question, each edge an answer, each
-/// leaf an outcome.
+/// leaf an outcome.  Its nodes lie in one array, each beside the answer
+/// that leads to it, and the values they keep in another: a walk down it
+/// reads a few cache lines per question, and most paths were laid down in
+/// one add(), one node after the other.
 class DecisionTree {
 public:
-    DecisionTree() = default;
+    DecisionTree() : nodes_(1) {}
     DecisionTree(const DecisionTree&) = delete;
     DecisionTree& operator=(const DecisionTree&) = delete;
     DecisionTree(DecisionTree&&) = default;
@@ -105,74 +75,199 @@ public:
     template <typename World>
     std::optional<bool> outcome(World& world) const {
         if (inconsistent_) return std::nullopt;
-        const Decision* d = &root_;
+        const Walking walking(&walks_);
+        std::uint32_t at = 0;
         for (;;) {
-            if (d->outcome) return d->outcome;
-            if (!d->asks) return std::nullopt;
-            const Read& q = d->question;
-            const std::size_t arity = q.bound.size();
-            if (arity > 0 && q.values.size() == arity) {  // a ground atom: no need for all of its fluent's
-                const std::optional<bool> holds = world.ground(q.fluent, q.values.data());
+            const Decision& d = nodes_[at];
+            if (d.outcome != Decision::kNoOutcome) return d.outcome == 1;
+            if (!d.asks) return std::nullopt;
+            const Value* bound_values = values_.data() + d.question_at;
+            if (d.ground) {  // a ground atom: no need for all of its fluent's
+                const std::optional<bool> holds = world.ground(d.fluent, bound_values);
                 if (!holds) return std::nullopt;
-                d = d->follow_ground(*holds);
-                if (d == nullptr) return std::nullopt;
-                continue;
+                at = d.ground_child[*holds ? 1 : 0];
+            } else {
+                const AtomList* list = world.list(d.fluent);
+                if (!list) return std::nullopt;
+                at = follow_list(d, *list, bound_values);
             }
-            const AtomList* list = world.list(q.fluent);
-            if (!list) return std::nullopt;
-            Value query[internal::kMaxFluentArity];
-            bool bound[internal::kMaxFluentArity] = {};
-            for (std::size_t a = 0, v = 0; a < arity; ++a)
-                if (q.bound[a] != 0) {
-                    bound[a] = true;
-                    query[a] = q.values[v++];
-                }
-            const Read answer = internal::read_of(*list, q.fluent, arity, query, bound);
-            d = d->follow(answer);
-            if (d == nullptr) return std::nullopt;
+            if (at == kNone) return std::nullopt;
         }
     }
 
     /// Remembers that a run whose world answered `reads` ended so.
     void add(const std::vector<Read>& reads, bool outcome) {
-        if (inconsistent_ || kept_ > kMaxKeptValues) return;
-        Decision* d = &root_;
+        // (an add while a walk asks the world would move the nodes and
+        // values under it; not remembering a run is always sound)
+        if (inconsistent_ || kept_ > kMaxKeptValues || walks_ > 0) return;
+        std::uint32_t at = 0;
         for (const Read& r : reads) {
-            if (d->outcome) {
-                if (*d->outcome != outcome) inconsistent_ = true;  // not deterministic
-                return;                                            // known already
+            if (nodes_[at].outcome != Decision::kNoOutcome) {
+                if (nodes_[at].outcome != static_cast<std::int8_t>(outcome)) inconsistent_ = true;  // not deterministic
+                return;                                                                              // known already
             }
-            if (!d->asks) {
-                d->asks = true;
-                d->question.fluent = r.fluent;
-                d->question.bound = r.bound;
-                d->question.values = keep(r.values);
-            } else if (!d->question.same_question(r)) {
+            if (!nodes_[at].asks) {
+                ask(at, r);
+            } else if (!same_question(nodes_[at], r)) {
                 inconsistent_ = true;  // two runs on equal answers asked apart: not deterministic
                 return;
             }
-            Decision* next = d->follow(r);
-            if (next == nullptr) {
-                Decision::Edge edge{answer_hash(r), Read{}, std::make_unique<Decision>()};
-                edge.answer.count = r.count;
-                edge.answer.answer = keep(r.answer);
-                next = edge.next.get();
-                d->edges.push_back(std::move(edge));
-            }
-            d = next;
+            const std::uint32_t h = answer_hash(r.answer.data(), r.answer.size(), r.count);
+            std::uint32_t next = nodes_[at].first_child;
+            while (next != kNone && !same_answer(nodes_[next], h, r)) next = nodes_[next].next_sibling;
+            if (next == kNone) next = add_child(at, h, r);
+            at = next;
         }
-        if (d->asks || (d->outcome && *d->outcome != outcome)) {
+        Decision& leaf = nodes_[at];
+        if (leaf.asks || (leaf.outcome != Decision::kNoOutcome && leaf.outcome != static_cast<std::int8_t>(outcome))) {
             inconsistent_ = true;  // another run on the same answers went on asking, or ended otherwise
             return;
         }
-        d->outcome = outcome;
+        leaf.outcome = static_cast<std::int8_t>(outcome);
     }
 
 private:
-    /// A copy of values that keeps their atoms alive as long as the tree.
-    std::vector<Value> keep(const std::vector<Value>& values) {
-        std::vector<Value> kept;
-        kept.reserve(values.size());
+    static constexpr std::uint32_t kNone = UINT32_MAX;
+
+    /// Counts a walk for as long as it lasts.
+    class Walking {
+    public:
+        explicit Walking(int* walks) : walks_(walks) { ++*walks_; }
+        ~Walking() { --*walks_; }
+        Walking(const Walking&) = delete;
+        Walking& operator=(const Walking&) = delete;
+
+    private:
+        int* walks_;
+    };
+
+    /// One node, with the answer on the edge from its parent (48 bytes).
+    struct Decision {
+        static constexpr std::int8_t kNoOutcome = -1;
+        // The answer that leads here: its hash (the low 32 bits), how
+        // many atoms matched, and their unbound arguments
+        // (values_[answer_at...]).
+        std::uint32_t answer_hash = 0;
+        std::uint32_t answer_count = 0;
+        std::uint32_t answer_at = 0;
+        std::uint32_t answer_size = 0;
+        std::uint32_t next_sibling = kNone;
+        std::uint32_t first_child = kNone;
+        // An inner node's question: fluent, which arguments are bound
+        // (bit a for argument a), and to what (values_[question_at...]).
+        std::uint32_t fluent = 0;
+        std::uint32_t question_at = 0;
+        // A ground question's children, for "does not hold" and "holds".
+        std::array<std::uint32_t, 2> ground_child{kNone, kNone};
+        std::uint16_t bound = 0;
+        std::uint8_t arity = 0;
+        bool ground = false;  // arity > 0 and every argument bound
+        bool asks = false;    // an inner node
+        std::int8_t outcome = kNoOutcome;  // a leaf: how the runs that got here ended (0, 1)
+    };
+    static_assert(sizeof(Decision) == 48, "a decision in less than a cache line");
+
+    /// The hash of an answer: `count` atoms matched, with these unbound
+    /// arguments (computed as they are met, in outcome()).
+    static std::uint32_t answer_hash(const Value* values, std::size_t size, std::size_t count) {
+        std::size_t h = 17;
+        for (std::size_t i = 0; i < size; ++i) h = internal::combine(h, values[i].hash());
+        return static_cast<std::uint32_t>(internal::combine(h, count));
+    }
+
+    /// The child for what `list` answers to d's question (bound_values its
+    /// bound arguments), matching as read_of() reads.
+    std::uint32_t follow_list(const Decision& d, const AtomList& list, const Value* bound_values) const {
+        const std::size_t arity = d.arity;
+        const auto matches = [&](const Value* t) {
+            for (std::size_t a = 0, v = 0; a < arity; ++a)
+                if ((d.bound >> a) & 1u) {
+                    if (!(bound_values[v++] == t[a])) return false;
+                }
+            return true;
+        };
+        std::size_t count = 0, size = 0, h = 17;
+        if (arity == 0) {
+            count = list.count();
+        } else {
+            for (std::size_t i = 0; i < list.count(); ++i) {
+                const Value* t = list.tuple(i);
+                if (!matches(t)) continue;
+                ++count;
+                for (std::size_t a = 0; a < arity; ++a)
+                    if (!((d.bound >> a) & 1u)) {
+                        h = internal::combine(h, t[a].hash());
+                        ++size;
+                    }
+            }
+        }
+        const auto hash = static_cast<std::uint32_t>(internal::combine(h, count));
+        for (std::uint32_t c = d.first_child; c != kNone; c = nodes_[c].next_sibling) {
+            const Decision& child = nodes_[c];
+            if (child.answer_hash != hash || child.answer_count != count || child.answer_size != size) continue;
+            // the same hash: compare the arguments themselves
+            const Value* kept = values_.data() + child.answer_at;
+            bool same = true;
+            for (std::size_t i = 0; i < list.count() && same; ++i) {
+                const Value* t = list.tuple(i);
+                if (!matches(t)) continue;
+                for (std::size_t a = 0; a < arity && same; ++a)
+                    if (!((d.bound >> a) & 1u)) same = *kept++ == t[a];
+            }
+            if (same) return c;
+        }
+        return kNone;
+    }
+
+    bool same_question(const Decision& d, const Read& r) const {
+        if (d.fluent != r.fluent || d.arity != r.bound.size()) return false;
+        std::size_t v = 0;
+        for (std::size_t a = 0; a < r.bound.size(); ++a) {
+            if (((d.bound >> a) & 1u) != (r.bound[a] != 0 ? 1u : 0u)) return false;
+            if (r.bound[a] != 0) ++v;
+        }
+        return v == r.values.size() && std::equal(r.values.begin(), r.values.end(), values_.begin() + d.question_at);
+    }
+
+    bool same_answer(const Decision& d, std::uint32_t h, const Read& r) const {
+        return d.answer_hash == h && d.answer_count == r.count && d.answer_size == r.answer.size() &&
+               std::equal(r.answer.begin(), r.answer.end(), values_.begin() + d.answer_at);
+    }
+
+    /// Makes node `at` ask r's question.
+    void ask(std::uint32_t at, const Read& r) {
+        const std::uint32_t question_at = keep(r.values);
+        Decision& d = nodes_[at];
+        d.asks = true;
+        d.fluent = r.fluent;
+        d.arity = static_cast<std::uint8_t>(r.bound.size());
+        for (std::size_t a = 0; a < r.bound.size(); ++a)
+            if (r.bound[a] != 0) d.bound = static_cast<std::uint16_t>(d.bound | (1u << a));
+        d.question_at = question_at;
+        d.ground = d.arity > 0 && r.values.size() == d.arity;
+    }
+
+    /// A new child of node `at`, for r's answer (hash h).
+    std::uint32_t add_child(std::uint32_t at, std::uint32_t h, const Read& r) {
+        Decision child;
+        child.answer_hash = h;
+        child.answer_count = static_cast<std::uint32_t>(r.count);
+        child.answer_at = keep(r.answer);
+        child.answer_size = static_cast<std::uint32_t>(r.answer.size());
+        child.next_sibling = nodes_[at].first_child;
+        const auto index = static_cast<std::uint32_t>(nodes_.size());
+        nodes_.push_back(child);
+        Decision& parent = nodes_[at];
+        parent.first_child = index;
+        if (parent.ground && r.answer.empty() && r.count <= 1) parent.ground_child[r.count] = index;
+        ++kept_;
+        return index;
+    }
+
+    /// Keeps a copy of values, its atoms alive as long as the tree; where
+    /// the copy begins in values_.
+    std::uint32_t keep(const std::vector<Value>& values) {
+        const auto at = static_cast<std::uint32_t>(values_.size());
         for (const Value& v : values) {
             Value k;
             k.kind = v.kind;
@@ -182,16 +277,18 @@ private:
                 PL_register_atom(static_cast<atom_t>(k.word));
                 registered_.push_back(static_cast<atom_t>(k.word));
             }
-            kept.push_back(std::move(k));
+            values_.push_back(std::move(k));
         }
-        kept_ += kept.size() + 1;
-        return kept;
+        kept_ += values.size();
+        return at;
     }
 
-    Decision root_;
+    std::vector<Decision> nodes_;  // [0]: the root
+    std::vector<Value> values_;
     std::vector<atom_t> registered_;
     std::size_t kept_ = 0;
     bool inconsistent_ = false;
+    mutable int walks_ = 0;  // walks under way (a world's answer may run Prolog, which may come back)
 };
 
 /// A ground atom (atoms and numbers) and an action's rank: what a probe
