@@ -70,12 +70,25 @@ TEST_CASE("situations only a search reached are reclaimed", "[native][memory]") 
                 // ... and only the history (and a few the last steps refer to) is alive
                 CHECK(alive <= static_cast<long long>(4 * history));
             }
-            // The Prolog engine may still refer to the last few situations it
-            // handled (until later work replaces them), and so to their
-            // histories: no more.
+            // The Prolog engine may still refer to a few situations it
+            // handled (until a later run of the same kind replaces them),
+            // and so to their histories: no more.  (Which ones stay varies
+            // with the code's layout: 6 beyond the history at 0f95702, 9
+            // with the recovery witness; neither grows from run to run.)
             const auto after = golem::native_store_statistics(true);
             INFO("alive after the monitor is gone: " << after.live_nodes << " (before: " << before.live_nodes << ")");
-            CHECK(after.live_nodes <= before.live_nodes + history + 8);
+            CHECK(after.live_nodes <= before.live_nodes + history + 12);
+            // A second run leaves no more behind than the first: nothing
+            // accumulates.
+            {
+                golem::MonitorOptions options;
+                options.recovery = recovery;
+                golem::Monitor monitor(golem::Program::parse(blocks, "tower : ?(goal)"), options);
+                monitor.set_exogenous_source(golem_test::paper_exogenous(blocks));
+                REQUIRE(monitor.run().status == golem::Status::Completed);
+            }
+            const auto again = golem::native_store_statistics(true);
+            CHECK(again.live_nodes <= after.live_nodes);
         }
     }
 }

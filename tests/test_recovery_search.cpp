@@ -69,6 +69,27 @@ TEST_CASE("fast recovery answers the paper's disturbances with its own search", 
                 {"plan([moveToTable(r2),moveToTable(r1),moveToTable(a1)],true)"});
 }
 
+// After a fast recovery, the cautious interpreter's steps follow the
+// witness the search's check of the plan's world left (lookahead.pl,
+// plan_witness/6) instead of searching again: each of its steps must be
+// the listing's.  The paper's third disturbance: three plan steps, then
+// the four of the rest of the program.
+TEST_CASE("after a fast recovery each step of the witness its search left is the listing's step", "[recovery][lookahead]") {
+    const auto blocks = golem_test::blocks();
+    const std::string before_third =
+        "do(move(m2,e1),do(moveToTable(r2),do(move(r2,o2),do(move(i1,o1),do(move(i2,o3),do(move(f,n),do(move(n,m1),"
+        "s0)))))))";
+    const std::string goal = "(S = " + before_third +
+                             ", S1 = do(move(r2,r1),do(move(r1,a1),do(move(a1,o2),S))), "
+                             "native_context(S, Ctx, NS, NCtx), native_context(S1, Ctx, NS1, _), "
+                             "recover((nil : move(o2,m2) : pi(b3,?(r(b3)) : move(b3,o2))) : ?(goal), NS, NS1, "
+                             "recovered(Plan, _, true), Witness, NCtx), "
+                             "Witness = witness(_, From, _, _), From == NS1, "
+                             "witness_follows_listing(Witness, NCtx, Steps))";
+    CHECK_TERMS(blocks, golem_test::solutions(blocks, "Plan-Steps", goal),
+                {"[moveToTable(r2),moveToTable(r1),moveToTable(a1)]-7"});
+}
+
 TEST_CASE("a node budget stops the recovery search with a message naming it", "[recovery][budget]") {
     const auto blocks = golem_test::blocks();
     golem::MonitorOptions options;

@@ -289,6 +289,7 @@ within_step_budget(Goal, Ctx) :-
 %     - message: how the run ends, when unrecoverable (a string; "")
 %     - witness: what the next step may reuse: Witness0 when nothing
 %       happened, the relevance check's after an irrelevant disturbance,
+%       the fast recovery search's after a recovery it found (recover/6),
 %       otherwise none.
 %!  golem_exogenous_occurrence(+Exo, +S, +Ctx, -Occurrence) is det.
 %

@@ -17,7 +17,9 @@
     so its step is the witness's next one.  The step is then taken
     without searching again.  A disturbance, or a configuration that is
     not the witness's, makes the next step search afresh.  The check of
-    Relevant leaves a witness too (for the configuration it approves).
+    Relevant leaves a witness too (for the configuration it approves),
+    and so does the fast recovery search's check of the world its plan
+    leads to (for the plan followed by the program: plan_witness/6).
 
     Complete.  The listing's Do never returns on some programs that do
     terminate (star(a) : ?(C) where C needs two a's).  With lookahead
@@ -42,6 +44,7 @@
           [ terminates/3,             % +Prog, +S, +Ctx
             terminates/4,             % +Prog, +S, -Witness, +Ctx
             cautious_step/7,          % +Prog, +S, +Witness0, -Prog1, -S1, -Witness, +Ctx
+            plan_witness/6,           % +Prog1, +S1, +Prog, +Witness0, -Witness, +Ctx
             native_available/0,
             bounded_trans/5,          % +Prog, +S, -Prog1, -S1, +Ctx
             bounded_final/3,          % +Prog, +S, +Ctx
@@ -140,6 +143,60 @@ distinct_variables(Vars) :-
     maplist(var, Vars),
     sort(Vars, Distinct),
     same_length(Vars, Distinct).
+
+%!  plan_witness(+Prog1, +S1, +Prog, +Witness0, -Witness, +Ctx) is det.
+%
+%   Witness is a witness for (Prog1, S1), Prog1 a recovery plan followed
+%   by Prog, made from Witness0, the one the recovery search's check of
+%   the plan's world S2 left for (Prog, S2); none when that cannot be
+%   told.  The listing's step from each configuration on the way is the
+%   plan's next action, the first Trans step there (replayed), since the
+%   rest terminates from there (the check); its situation is the one the
+%   search made, S2's ancestor.  Once the plan is spent (Prog1 has become
+%   F : Prog, F made of nil alone), Trans of F : Prog steps exactly as
+%   Trans of Prog, so the check's execution goes on from there.
+plan_witness(Prog1, S1, Prog, Witness0, Witness, Ctx) :-
+    (   Witness0 = witness(P, S2, Vars, Steps2),
+        P == Prog,
+        distinct_variables(Vars),
+        native_path(S1, S2, [], Path),
+        plan_steps(Path, S1, Prog1, Prog, Steps, Steps2, Ctx)
+    ->  term_variables(Prog1, Vars1),
+        Witness = witness(Prog1, S1, Vars1, Steps)
+    ;   Witness = none
+    ).
+
+%   Path: the native situations after S1 up to S2, oldest first, when S1
+%   is one of S2's ancestors (the search's situations descend from its
+%   root, S1 itself).
+native_path('$golem_sit'(N1), '$golem_sit'(N), Path0, Path) :-
+    (   N == N1
+    ->  Path = Path0
+    ;   golem_native:golem_native_parent(N, Parent, _),
+        native_path('$golem_sit'(N1), '$golem_sit'(Parent), ['$golem_sit'(N)|Path0], Path)
+    ).
+
+%   The plan's steps along Path, ending where Prog's execution (Tail)
+%   begins.
+plan_steps([], _, Spent : Rest, Prog, Tail, Tail, _) :-
+    Rest == Prog,
+    spent(Spent).
+plan_steps([S|Path], S0, P, Prog, [step(P1, S, Vars1)|Steps], Tail, Ctx) :-
+    last_action(S, S0, A, Ctx),
+    once(bounded_trans(P, S0, P1, Replayed, Ctx)),
+    last_action(Replayed, S0, A, Ctx),   % the first step is the plan's action
+    term_variables(P1, Vars1),
+    plan_steps(Path, S, P1, Prog, Steps, Tail, Ctx).
+
+%   A program of nil and sequences alone: final once, with no Trans step.
+spent(P) :-
+    (   P == nil
+    ->  true
+    ;   nonvar(P),
+        P = (P1 : P2),
+        spent(P1),
+        spent(P2)
+    ).
 
 % ---------------------------------------------------------------------------
 % The listing's search, recording the execution it finds

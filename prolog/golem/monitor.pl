@@ -150,8 +150,7 @@ guarded_outcome(whole, Prog, S, S1, Outcome, Witness, Ctx) :-
         Irrelevant = irrelevant(Witness0)
     ->  Outcome = irrelevant(S1),
         Witness = Witness0
-    ;   recovery_outcome(Prog, S, S1, Outcome, Ctx),
-        Witness = none
+    ;   recovery_outcome(Prog, S, S1, Outcome, Witness, Ctx)
     ).
 guarded_outcome(blocks(Blocks), Prog, S, S1, Outcome, none, Ctx) :-
     include(block_relevant(S1, Ctx), Blocks, Relevant),
@@ -191,8 +190,8 @@ relevance(Prog, S1, Answer, Ctx) :-
     ;   Answer = relevant
     ).
 
-recovery_outcome(Prog, S, S1, Outcome, Ctx) :-
-    recover(Prog, S, S1, Result, Ctx),
+recovery_outcome(Prog, S, S1, Outcome, Witness, Ctx) :-
+    recover(Prog, S, S1, Result, Witness, Ctx),
     (   Result = recovered(Plan, Prog1, Shortest)
     ->  Outcome = recovered(S1, Plan, Prog1, Shortest)
     ;   Result = none(Why),

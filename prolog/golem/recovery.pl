@@ -13,6 +13,7 @@
 */
 :- module(golem_recovery,
           [ recover/5,                % +Prog, +S, +S1, -Result, +Ctx
+            recover/6,                % +Prog, +S, +S1, -Result, -Witness, +Ctx
             plan_program/2            % +Actions, -Prog
           ]).
 
@@ -21,7 +22,7 @@
 :- use_module(evaluator).
 :- use_module(interpreters).
 :- use_module(lookahead).
-:- use_module(search, [search_plan/5]).
+:- use_module(search, [search_plan/6]).
 
 %!  recover(+Prog, +S, +S1, -Result, +Ctx) is det.
 %
@@ -33,14 +34,27 @@
 %   budget(nodes|seconds, Limit) (the search stopped there).  The search
 %   is the listing's (recovery reference) or golem_search's.
 recover(Prog, S, S1, Result, Ctx) :-
+    recover(Prog, S, S1, Result, _, Ctx).
+
+%!  recover(+Prog, +S, +S1, -Result, -Witness, +Ctx) is det.
+%
+%   As recover/5; Witness is a witness (golem_lookahead) for the cautious
+%   interpreter's next step from (Prog1, S1), made from the one the fast
+%   search's check of the plan's world left, or none.
+recover(Prog, S, S1, Result, Witness, Ctx) :-
     ctx_recovery(Ctx, How),
     (   How \== reference,
-        search_plan(Prog, S1, exo(S, S1), Found, Ctx),
+        search_plan(Prog, S1, exo(S, S1), Found, CheckWitness, Ctx),
         Found \== reference          % the fast search cannot run here
     ->  true
-    ;   reference_plan(Prog, S1, Found, Ctx)
+    ;   reference_plan(Prog, S1, Found, Ctx),
+        CheckWitness = none
     ),
-    recovery_result(Found, Prog, Result, Ctx).
+    recovery_result(Found, Prog, Result, Ctx),
+    (   Result = recovered(_, Prog1, _)
+    ->  plan_witness(Prog1, S1, Prog, CheckWitness, Witness, Ctx)
+    ;   Witness = none
+    ).
 
 recovery_result(plan(Plan, Shortest), Prog, recovered(Plan, PlanProg : Prog, Shortest), _) :-
     plan_program(Plan, PlanProg).

@@ -28,7 +28,8 @@
     The complete lookahead (terminates/3) is in golem_lookahead.
 */
 :- module(golem_search,
-          [ search_plan/5             % +Prog, +S1, +Exo, -Result, +Ctx
+          [ search_plan/5,            % +Prog, +S1, +Exo, -Result, +Ctx
+            search_plan/6             % +Prog, +S1, +Exo, -Result, -Witness, +Ctx
           ]).
 
 :- use_module(context).
@@ -56,6 +57,14 @@
 %   (golem_situation_patterns) gets the listing's search: two histories
 %   to one world may differ to it.
 search_plan(Prog, S1, Exo, Result, Ctx) :-
+    search_plan(Prog, S1, Exo, Result, _, Ctx).
+
+%!  search_plan(+Prog, +S1, +Exo, -Result, -Witness, +Ctx) is det.
+%
+%   As search_plan/5; Witness is the witness (golem_lookahead) that the
+%   check of the plan's world left for Prog from there, when the
+%   breadth-first search found the plan, else none.
+search_plan(Prog, S1, Exo, Result, Witness, Ctx) :-
     ctx_recovery(Ctx, How),
     ctx_domain(Ctx, D),
     (   native_available,
@@ -63,11 +72,19 @@ search_plan(Prog, S1, Exo, Result, Ctx) :-
         native_context(S1, Ctx, NS1, NCtx)
     ->  (   How == undo_first,
             undo_plan(Exo, Prog, S1, Plan, Ctx)
-        ->  Result = plan(Plan, false)
-        ;   breadth_first_plan(Prog, NS1, Result, NCtx)
+        ->  Result = plan(Plan, false),
+            Witness = none
+        ;   breadth_first_plan(Prog, NS1, Found, NCtx),
+            found_result(Found, Result, Witness)
         )
-    ;   Result = reference
+    ;   Result = reference,
+        Witness = none
     ).
+
+%   The search's result and the witness its plan's check left.
+found_result(plan(Plan, Shortest, Witness), plan(Plan, Shortest), Witness).
+found_result(none, none, none).
+found_result(budget(Which, Limit), budget(Which, Limit), none).
 
 breadth_first_plan(Prog, S1, Result, Ctx) :-
     ctx_domain(Ctx, D),
@@ -228,14 +245,14 @@ swept(check(I, A), Expanded, S, Prog, Limits, Search, Ctx, Keep, Found) :-
     ).
 
 %   The world A leads to from S is made and checked: Found is the plan
-%   to it when the program terminates off-line from there, else
-%   continue.
+%   to it, with the witness the check found, when the program terminates
+%   off-line from there, else continue.
 tested(A, Expanded, S, Prog, search(Table, _, Memo), Ctx, Found) :-
     successor(A, S, S2, Ctx),
-    (   remembered_check(Memo, S2, terminates(Prog, S2, Ctx))
+    (   remembered_check(Memo, S2, terminates(Prog, S2, Witness, Ctx))
     ->  expanded_plan(Table, Expanded, Before),
         append(Before, [A], Plan),
-        Found = plan(Plan, true)
+        Found = plan(Plan, true, Witness)
     ;   Found = continue
     ).
 

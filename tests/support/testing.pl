@@ -4,7 +4,8 @@
     final/3, holds/3, offline/4, ...) and may mention the variable Ctx,
     which is bound to a context for the domain under test.
 */
-:- module(golem_testing, [test_solutions/5, test_variant/3, test_differential/7, test_stack_limit/2]).
+:- module(golem_testing, [test_solutions/5, test_variant/3, test_differential/7, test_stack_limit/2,
+                          witness_follows_listing/3]).
 
 :- use_module(differential).
 :- use_module(check_memo_differential).
@@ -32,6 +33,24 @@ test_solutions(Domain, Text, OptionsText, Count, Solutions) :-
     ),
     findall(String, (call(Goal), format(string(String), "~q", [Template])), Solutions),
     length(Solutions, Count).
+
+%!  witness_follows_listing(+Witness, +Ctx, -Count) is semidet.
+%
+%   Each of Witness's Count steps is the step the listing's search takes
+%   (cautious_step/7 given no witness) from the configuration before it:
+%   the same program, up to variable renaming, and the same history.
+witness_follows_listing(witness(P, S, _, Steps), Ctx, Count) :-
+    witness_steps_follow(Steps, P, S, Ctx, 0, Count).
+
+witness_steps_follow([], _, _, _, Count, Count).
+witness_steps_follow([step(P1, S1, _)|Steps], P, S, Ctx, Count0, Count) :-
+    copy_term(P, Searched),                 % the search binds nothing of the witness
+    cautious_step(Searched, S, none, Q1, U1, _, Ctx),
+    Q1 =@= P1,
+    situation_actions(S1, History, Ctx),
+    situation_actions(U1, History, Ctx),
+    Count1 is Count0 + 1,
+    witness_steps_follow(Steps, P1, S1, Ctx, Count1, Count).
 
 %!  test_variant(+Domain, +ActualText, +ExpectedText) is semidet.
 %
