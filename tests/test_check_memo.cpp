@@ -112,6 +112,21 @@ TEST_CASE("a remembered failed check answers as running it does on domains of ot
     // (its checks first ask on(N) with N unbound: the probe trees, which
     // keep ground atoms, have nothing to answer here)
 
+    // Effects the store gives without Prolog (golem_frame_axioms:
+    // effect_rules/3) read the world too: same(X)'s a last_swap(Y, Y),
+    // twin(X)'s two painted/2 atoms through a variable
+    const auto frames = load("tests/domains/frames/frames.pl");
+    const auto same = compare(frames, "touch(a) : ?(same(a))", 1, 200, 5);
+    INFO(same.text);
+    CHECK(same.worlds == 200);
+    CHECK(same.failed > 20);
+    CHECK(same.answered > 20);
+    const auto twin = compare(frames, "swap(a, b) : ?(twin(a))", 1, 200, 5);
+    INFO(twin.text);
+    CHECK(twin.worlds == 200);
+    CHECK(twin.failed > 20);
+    CHECK(twin.answered > 20);
+
     // A domain whose axioms take situations apart reads the history: its
     // checks are never remembered (and recovery takes the listing's search)
     const auto styles = load("tests/domains/book/styles.pl");

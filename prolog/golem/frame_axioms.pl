@@ -24,7 +24,8 @@
     _)) is left out: the store runs the whole axiom for sensed actions.
 */
 :- module(golem_frame_axioms,
-          [ frame_axiom/3             % +Module, +Name/Arity, -Frame
+          [ frame_axiom/3,            % +Module, +Name/Arity, -Frame
+            effect_rules/3            % +Module, +Name/Arity, -Rules
           ]).
 
 :- use_module(library(lists)).
@@ -44,21 +45,144 @@
 %   is the sorted list of the Name/Arity of the actions for which the
 %   effects can have a solution, or any (see effect_actions/2).
 frame_axiom(Module, Name/Arity, Frame) :-
-    Arity1 is Arity + 1,
-    functor(Head, Name, Arity1),
-    findall(Head-Body, clause(Module:Head, Body), Clauses0),
-    include(may_apply_to_successor(Arity1), Clauses0, Clauses),
-    (   append(EffectClauses0, [Last], Clauses),
-        frame_clause(Last, Arity, EffectBody, Guards)
-    ->  (   EffectBody == none
-        ->  EffectClauses = EffectClauses0
-        ;   Last = LastHead-_,
-            append(EffectClauses0, [LastHead-EffectBody], EffectClauses)
-        ),
+    (   frame_parts(Module, Name/Arity, EffectClauses, Guards)
+    ->  Arity1 is Arity + 1,
         effects_predicate(Module, Name, Arity1, EffectClauses, Effects),
         effect_actions(EffectClauses, Actions),
         Frame = frame(Effects, Guards, Actions)
     ;   Frame = none
+    ).
+
+%   The axiom of Name/Arity ends in a frame with these Guards; its
+%   EffectClauses (Head-Body pairs) are the clauses before it and the
+%   frame clause's other disjuncts.
+frame_parts(Module, Name/Arity, EffectClauses, Guards) :-
+    Arity1 is Arity + 1,
+    functor(Head, Name, Arity1),
+    findall(Head-Body, clause(Module:Head, Body), Clauses0),
+    include(may_apply_to_successor(Arity1), Clauses0, Clauses),
+    append(EffectClauses0, [Last], Clauses),
+    frame_clause(Last, Arity, EffectBody, Guards),
+    (   EffectBody == none
+    ->  EffectClauses = EffectClauses0
+    ;   Last = LastHead-_,
+        append(EffectClauses0, [LastHead-EffectBody], EffectClauses)
+    ).
+
+%!  effect_rules(+Module, +Name/Arity, -Rules) is det.
+%
+%   Rules is rules(List) when the effects of the frame of the primitive
+%   fluent Name/Arity (frame_axiom/3) can be given without running them:
+%   each of their paths unifies the action with a pattern and then asks
+%   primitive fluents of the situation before it, so the native store
+%   gives their solutions from that situation's atoms, in the order and
+%   with the repetitions Prolog gives them (cpp/src/native/store.cpp,
+%   native_effects).  Otherwise (and with no frame or no effects) none.
+%
+%   A rule is rule(action(P, PArgs), Literals, Head): the action P with
+%   arguments PArgs, then each fluent(G, GArgs) of Literals in order, and
+%   then the atom with arguments Head is a solution.  Arguments are
+%   var(K) (the rule's K-th variable, bound where it is first met) or
+%   value(C) (an atom or integer).  The paths are the clauses in order,
+%   each clause's disjuncts in order, and within a disjunct the
+%   alternatives of its first goal, a unification of the action (or a
+%   disjunction of them): at most one solution each, so the literals
+%   after it are asked in Prolog's order.
+effect_rules(Module, Name/Arity, Rules) :-
+    (   frame_parts(Module, Name/Arity, EffectClauses, _),
+        EffectClauses \== [],
+        maplist(clause_rules(Module), EffectClauses, RuleLists)
+    ->  append(RuleLists, List),
+        Rules = rules(List)
+    ;   Rules = none
+    ).
+
+clause_rules(Module, Head-Body, Rules) :-
+    Head =.. [_|HeadArgs],
+    append(Xs, [Situation], HeadArgs),
+    nonvar(Situation),
+    Situation = do(A, S),
+    var(S),
+    (   var(A)
+    ->  without_sensing_guard(Body, A, Body1),
+        disjuncts(Body1, Paths),
+        foldl(path_rules(Module, A, S, Xs), Paths, Rules, [])
+    ;   callable(A),
+        conjuncts(Body, Goals0),
+        exclude(==(true), Goals0, Goals),
+        path_rule(Module, A, S, Xs, A, Goals, Rule),
+        Rules = [Rule]
+    ).
+
+%   The disjuncts of a body, in order (an if-then-else is not one).
+disjuncts(Body, Paths) :-
+    (   nonvar(Body),
+        Body = (B1 ; B2),
+        \+ B1 = (_ -> _),
+        \+ B1 = (_ *-> _)
+    ->  disjuncts(B1, Paths1),
+        disjuncts(B2, Paths2),
+        append(Paths1, Paths2, Paths)
+    ;   Paths = [Body]
+    ).
+
+%   A path: a unification of A, or a disjunction of them, then literals.
+path_rules(Module, A, S, Xs, Path, Rules0, Rules) :-
+    conjuncts(Path, [First|Literals]),
+    disjuncts(First, Unifications),
+    foldl(unification_rule(Module, A, S, Xs, Literals), Unifications, Rules0, Rules).
+
+unification_rule(Module, A, S, Xs, Literals, Unification, [Rule|Rules], Rules) :-
+    nonvar(Unification),
+    (   Unification = (A1 = P) ; Unification = (P = A1) ),
+    A1 == A,
+    nonvar(P),
+    callable(P),
+    path_rule(Module, A, S, Xs, P, Literals, Rule).
+
+path_rule(Module, A, S, Xs, P, Goals, rule(action(Name, PSpecs), Literals, HeadSpecs)) :-
+    (   var(A)                                   % A = P in the body; else P is the head's action
+    ->  \+ sub_var(A, P-Goals-Xs)
+    ;   true
+    ),
+    maplist(literal(Module, S), Goals, LiteralTerms),
+    P =.. [Name|PArgs],
+    term_variables(P-LiteralTerms, Vars),
+    term_variables(Xs, HeadVars),
+    forall(member(V, HeadVars), ( member(W, Vars), W == V )),   % the head is bound at the end
+    maplist(argument_spec(Vars), PArgs, PSpecs),
+    maplist(literal_spec(Vars), LiteralTerms, Literals),
+    maplist(argument_spec(Vars), Xs, HeadSpecs).
+
+%   G(T1, ..., Tn, S) for a primitive fluent G that answers at a native
+%   situation by the store's atoms alone (its first clause there, and its
+%   only one): G(T1, ..., Tn) is the literal.
+literal(Module, S, Goal, Literal) :-
+    nonvar(Goal),
+    compound(Goal),
+    Goal =.. [Name|Args],
+    append(Terms, [S1], Args),
+    S1 == S,
+    \+ sub_var(S, Terms),
+    length(Args, Arity1),
+    functor(Native, Name, Arity1),
+    arg(Arity1, Native, '$golem_sit'(_)),
+    findall(Body, clause(Module:Native, Body), [Body]),
+    Body = golem_native:golem_native_holds(_, _),
+    Literal =.. [Name|Terms].
+
+literal_spec(Vars, Literal, fluent(Name, Specs)) :-
+    Literal =.. [Name|Args],
+    maplist(argument_spec(Vars), Args, Specs).
+
+argument_spec(Vars, Arg, Spec) :-
+    (   var(Arg)
+    ->  nth1(K, Vars, V),
+        V == Arg,
+        !,
+        Spec = var(K)
+    ;   ( atom(Arg) ; integer(Arg) )
+    ->  Spec = value(Arg)
     ).
 
 %!  effect_actions(+Clauses, -Actions) is det.

@@ -72,4 +72,41 @@ test(no_frame_when_a_clause_for_do_follows_it_or_a_test_is_not_of_the_action) :-
     frame(last_swap/2, LastSwap),
     LastSwap == none.
 
+% The rules, worked out from the clauses by hand: variables are numbered
+% as first met in the action's pattern, then in the literals.
+test(the_blocks_world_effects_are_rules) :-
+    effect_rules(frame_axioms_blocks, on/2, On),
+    On == rules([rule(action(move, [var(1), var(2)]), [], [var(1), var(2)])]),
+    effect_rules(frame_axioms_blocks, ontable/1, OnTable),
+    OnTable == rules([rule(action(moveToTable, [var(1)]), [], [var(1)])]),
+    effect_rules(frame_axioms_blocks, clear/1, Clear),       % (A = move(Y, _) ; A = moveToTable(Y)), on(Y, X, S)
+    Clear == rules([ rule(action(move, [var(1), var(2)]), [fluent(on, [var(1), var(3)])], [var(3)]),
+                     rule(action(moveToTable, [var(1)]), [fluent(on, [var(1), var(2)])], [var(2)]) ]).
+test(rules_in_clause_then_disjunct_then_alternative_order) :-
+    effect_rules(frame_axioms_test, lifted/1, Lifted),     % the action in the head
+    Lifted == rules([rule(action(lift, [var(1)]), [], [var(1)])]),
+    effect_rules(frame_axioms_test, seen/1, Seen),         % A = P, then P = A
+    Seen == rules([ rule(action(touch, [var(1)]), [fluent(painted, [var(1), var(2)])], [var(2)]),
+                    rule(action(swap, [var(1), var(2)]), [fluent(painted, [var(1), var(3)])], [var(3)]) ]).
+test(rules_with_no_arguments_joins_and_a_variable_twice) :-
+    effect_rules(frame_axioms_test, lit/1, Lit),
+    Lit == rules([rule(action(touch, [var(1)]), [fluent(light, [])], [var(1)])]),
+    effect_rules(frame_axioms_test, twin/1, Twin),
+    Twin == rules([rule(action(swap, [var(1), var(2)]),
+                        [fluent(painted, [var(2), var(3)]), fluent(painted, [var(1), var(3)])],
+                        [var(1)])]),
+    effect_rules(frame_axioms_test, same/1, Same),
+    Same == rules([rule(action(touch, [var(1)]), [fluent(last_swap, [var(2), var(2)])], [var(1)])]).
+test(effects_that_ask_anything_else_are_left_to_prolog) :-
+    effect_rules(frame_axioms_test, light/0, Light),       % \+ light(S)
+    Light == none,
+    effect_rules(frame_axioms_test, counted/1, Counted),   % thing(X) before the action
+    Counted == none,
+    effect_rules(frame_axioms_test, marked/1, Marked),     % a defined fluent
+    Marked == none,
+    effect_rules(frame_axioms_test, paired/1, Paired),     % no frame
+    Paired == none,
+    effect_rules(frame_axioms_test, tagged/2, Tagged),     % rules; compound actions go to Prolog (store.cpp)
+    Tagged == rules([rule(action(tag, [var(1), var(2)]), [], [var(1), var(2)])]).
+
 :- end_tests(frame_axioms).

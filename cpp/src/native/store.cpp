@@ -529,18 +529,118 @@ bool guard_matches(const FrameGuard& g, atom_t name, std::size_t arity, const Va
     return true;
 }
 
+/// The solutions of a frame's effects at do(A, parent), A = name(args),
+/// by its rules: as Prolog runs the effects, appended to *out (atoms
+/// registered) in the same order, with the same repetitions; *count
+/// counts them.  A literal asks the parent as pl_holds answers the
+/// effects' call of it (a ground one once, by ground_holds; otherwise the
+/// matching atoms in order; a fluent without arguments as often as it
+/// holds), and a check being recorded is told each question as pl_holds
+/// tells it.  False with an exception pending.
+class NativeEffects {
+public:
+    NativeEffects(Node* parent, std::vector<Value>* out, std::size_t* count)
+        : parent_(parent), out_(out), count_(count), recording_(check_recording()) {}
+
+    bool run(const std::vector<EffectRule>& rules, atom_t name, std::size_t arity, const Value* args) {
+        for (const EffectRule& rule : rules) {
+            if (rule.action != name || rule.action_arguments.size() != arity) continue;
+            std::fill(std::begin(bound_), std::end(bound_), false);
+            bool matched = true;
+            for (std::size_t i = 0; i < arity && matched; ++i) matched = unify(rule.action_arguments[i], args[i]);
+            if (matched && !solve(rule, 0)) return false;
+        }
+        return true;
+    }
+
+private:
+    /// Binds or compares, as unifying the argument with an atom or integer.
+    bool unify(const EffectRule::Argument& a, const Value& v) {
+        if (!a.variable) return a.constant == v;
+        if (bound_[a.index]) return bindings_[a.index] == v;
+        bindings_[a.index] = v;
+        bound_[a.index] = true;
+        return true;
+    }
+
+    bool solve(const EffectRule& rule, std::size_t at) {
+        if (at == rule.literals.size()) {
+            for (const EffectRule::Argument& a : rule.head) {
+                const Value& v = a.variable ? bindings_[a.index] : a.constant;
+                if (v.kind == Value::Kind::Atom) PL_register_atom(static_cast<atom_t>(v.word));
+                out_->push_back(v);
+            }
+            ++*count_;
+            return true;
+        }
+        const EffectRule::Literal& literal = rule.literals[at];
+        const std::size_t arity = literal.arguments.size();
+        Value query[kMaxFluentArity];
+        bool given[kMaxFluentArity] = {};
+        bool ground = true;
+        for (std::size_t a = 0; a < arity; ++a) {
+            const EffectRule::Argument& arg = literal.arguments[a];
+            given[a] = !arg.variable || bound_[arg.index];
+            if (given[a]) query[a] = arg.variable ? bindings_[arg.index] : arg.constant;
+            ground = ground && given[a];
+        }
+        if (arity > 0 && ground) {
+            const std::optional<bool> holds = ground_holds(parent_, literal.fluent, query);
+            if (!holds) return PL_exception(0) == 0;  // the axioms failed: no solution
+            if (recording_ != nullptr)
+                note_read(recording_, parent_, [&] { return ground_read(literal.fluent, arity, query, *holds); });
+            return !*holds || solve(rule, at + 1);
+        }
+        const AtomList* list = list_at(parent_, literal.fluent);
+        if (list == nullptr) return PL_exception(0) == 0;
+        if (recording_ != nullptr)
+            note_read(recording_, parent_, [&] { return read_of(*list, literal.fluent, arity, query, given); });
+        if (arity == 0) {
+            for (std::size_t i = 0; i < list->count(); ++i)
+                if (!solve(rule, at + 1)) return false;
+            return true;
+        }
+        for (std::size_t i = 0; i < list->count(); ++i) {
+            const Value* t = list->tuple(i);
+            bool match = true;
+            for (std::size_t a = 0; a < arity && match; ++a) match = !given[a] || query[a] == t[a];
+            if (!match) continue;
+            std::uint32_t bound_here[kMaxFluentArity];
+            std::size_t binds = 0;
+            for (std::size_t a = 0; a < arity && match; ++a) {
+                const EffectRule::Argument& arg = literal.arguments[a];
+                if (given[a]) continue;
+                if (!bound_[arg.index]) bound_here[binds++] = arg.index;
+                match = unify(arg, t[a]);  // a variable met twice must match twice
+            }
+            if (match && !solve(rule, at + 1)) return false;
+            for (std::size_t b = 0; b < binds; ++b) bound_[bound_here[b]] = false;
+        }
+        return true;
+    }
+
+    Node* parent_;
+    std::vector<Value>* out_;
+    std::size_t* count_;
+    CheckRecording* recording_;
+    Value bindings_[EffectRule::kMostVariables];
+    bool bound_[EffectRule::kMostVariables] = {};
+};
+
 /// Fluent f's atoms at the situation term do(A, '$golem_sit'(parent)) by
 /// its axiom's frame (prolog/golem/frame_axioms.pl): the solutions of the
 /// axiom's effects, run in Prolog, then the parent's atoms, in order,
-/// that no guard rules out, as the frame's clause would give them.
-/// Empty when the frame does not apply and the caller runs the whole
-/// axiom: no frame; a check being recorded (it notes what the axiom reads
-/// as the axiom reads it); a sensed action (golem_observation's clauses
-/// apply to it); an action with an argument other than an atom or an
-/// integer.  A null list: failure, or a pending exception.
+/// that no guard rules out, as the frame's clause would give them.  A
+/// check being recorded is told what the axiom would ask of the parent,
+/// in its order: the effects' questions, then the frame's call of the
+/// fluent with no argument bound.  Empty when the frame does not apply
+/// and the caller runs the whole axiom: no frame; a sensed action
+/// (golem_observation's clauses apply to it); an action with an argument
+/// other than an atom or an integer.  A null list: failure, or a pending
+/// exception.
 std::optional<ListPtr> frame_list(DomainStore* d, std::size_t f, Node* parent, term_t situation) {
     const std::optional<FrameAxiom>& frame = d->frames[f];
-    if (!frame || check_recording() != nullptr) return std::nullopt;
+    if (!frame) return std::nullopt;
     static const atom_t sensed = PL_new_atom("sensed");
     term_t action = PL_new_term_ref();
     _PL_get_arg(1, situation, action);
@@ -558,13 +658,26 @@ std::optional<ListPtr> frame_list(DomainStore* d, std::size_t f, Node* parent, t
     const std::size_t arity = PL_functor_arity(d->fluents[f]);
     std::vector<Value> values;
     std::size_t count = 0;
-    if (frame->may_have_effects(name, action_arity) &&
-        !collect_solutions(d, f, frame->effects, situation, &values, &count))
-        return ListPtr{};
+    if (frame->may_have_effects(name, action_arity)) {
+        // (an integer too big for a word is a compound here, held by a record the rules do not make)
+        const bool atomic = std::none_of(args, args + action_arity,
+                                         [](const Value& v) { return v.kind == Value::Kind::Compound; });
+        const bool given = frame->rules && atomic
+                               ? NativeEffects(parent, &values, &count).run(*frame->rules, name, action_arity, args)
+                               : collect_solutions(d, f, frame->effects, situation, &values, &count);
+        if (!given) {
+            AtomList discard(arity, std::move(values));  // releases the atoms given so far
+            return ListPtr{};
+        }
+    }
     const AtomList* before = list_at(parent, f);
     if (before == nullptr && PL_exception(0) != 0) {
         AtomList discard(arity, std::move(values));
         return ListPtr{};
+    }
+    if (CheckRecording* recording = check_recording(); recording != nullptr && before != nullptr) {
+        const bool none[kMaxFluentArity] = {};
+        note_read(recording, parent, [&] { return read_of(*before, static_cast<std::uint32_t>(f), arity, nullptr, none); });
     }
     // (a parent whose axioms failed: the frame's call of the fluent fails too)
     const std::size_t parents = before == nullptr ? 0 : before->count();
@@ -785,6 +898,13 @@ ListPtr list_after(Node* parent, term_t action, std::size_t f) {
 // ---------------------------------------------------------------------------
 // Foreign predicates
 
+/// An atom or an integer, kept as long as the store (an atom registered).
+bool stored_constant(term_t arg, Value* out) {
+    if (!to_value(arg, out) || out->kind == Value::Kind::Compound) return false;
+    if (out->kind == Value::Kind::Atom) PL_register_atom(static_cast<atom_t>(out->word));  // the store lives on
+    return true;
+}
+
 /// One argument of a guard, from head(I), fresh(K) or value(C).
 bool guard_argument(term_t spec, FrameGuard::Argument* out) {
     atom_t name = 0;
@@ -799,10 +919,93 @@ bool guard_argument(term_t spec, FrameGuard::Argument* out) {
         out->index = static_cast<std::uint32_t>(index - 1);
         return true;
     }
-    if (kind != "value" || !to_value(arg, &out->constant) || out->constant.kind == Value::Kind::Compound) return false;
-    if (out->constant.kind == Value::Kind::Atom) PL_register_atom(static_cast<atom_t>(out->constant.word));  // the store lives on
+    if (kind != "value" || !stored_constant(arg, &out->constant)) return false;
     out->kind = FrameGuard::Argument::Kind::Constant;
     return true;
+}
+
+/// One argument of an effect rule, from var(K) or value(C), with at most
+/// EffectRule::kMostVariables variables.
+bool rule_argument(term_t spec, EffectRule::Argument* out) {
+    atom_t name = 0;
+    size_t arity = 0;
+    term_t arg = PL_new_term_ref();
+    if (!PL_get_name_arity(spec, &name, &arity) || arity != 1 || !PL_get_arg(1, spec, arg)) return false;
+    const std::string kind = PL_atom_chars(name);
+    int index = 0;
+    if (kind == "var") {
+        if (!PL_get_integer(arg, &index) || index < 1 || static_cast<std::size_t>(index) > EffectRule::kMostVariables)
+            return false;
+        out->variable = true;
+        out->index = static_cast<std::uint32_t>(index - 1);
+        return true;
+    }
+    return kind == "value" && stored_constant(arg, &out->constant);
+}
+
+bool rule_arguments(term_t specs, std::vector<EffectRule::Argument>* out) {
+    term_t tail = PL_copy_term_ref(specs);
+    term_t spec = PL_new_term_ref();
+    while (PL_get_list(tail, spec, tail)) {
+        EffectRule::Argument a;
+        if (!rule_argument(spec, &a)) return false;
+        out->push_back(std::move(a));
+    }
+    return PL_get_nil(tail);
+}
+
+/// One rule(action(P, PArgs), Literals, Head) of effect_rules/3, its
+/// literals' fluents those of d (false when one is not).
+bool effect_rule(const DomainStore& d, term_t term, EffectRule* rule) {
+    term_t action = PL_new_term_ref(), literals = PL_new_term_ref(), head = PL_new_term_ref();
+    term_t part = PL_new_term_ref(), specs = PL_new_term_ref();
+    if (!PL_get_arg(1, term, action) || !PL_get_arg(2, term, literals) || !PL_get_arg(3, term, head) ||
+        !PL_get_arg(1, action, part) || !PL_get_atom(part, &rule->action) || !PL_get_arg(2, action, specs) ||
+        !rule_arguments(specs, &rule->action_arguments) || !rule_arguments(head, &rule->head))
+        return false;
+    PL_register_atom(rule->action);  // the store lives on
+    term_t literal = PL_new_term_ref();
+    while (PL_get_list(literals, literal, literals)) {
+        EffectRule::Literal l;
+        atom_t fluent = 0;
+        if (!PL_get_arg(1, literal, part) || !PL_get_atom(part, &fluent) || !PL_get_arg(2, literal, specs) ||
+            !rule_arguments(specs, &l.arguments))
+            return false;
+        const auto found = d.index.find(PL_new_functor(fluent, l.arguments.size()));
+        if (found == d.index.end()) return false;
+        l.fluent = static_cast<std::uint32_t>(found->second);
+        rule->literals.push_back(std::move(l));
+    }
+    return true;
+}
+
+/// What golem_frame_axioms:effect_rules/3 says of fluent `fluent` of d:
+/// *rules is left unset when the effects are to be run in Prolog.  False
+/// when the question raised (the exception is pending).
+bool effect_rules_of(const DomainStore& d, functor_t fluent, std::optional<std::vector<EffectRule>>* rules) {
+    static predicate_t effect_rules = PL_predicate("effect_rules", 3, "golem_frame_axioms");
+    fid_t fid = PL_open_foreign_frame();
+    term_t args = PL_new_term_refs(3);
+    bool ok = PL_put_atom(args, d.module) &&
+              PL_unify_term(args + 1, PL_FUNCTOR_CHARS, "/", 2, PL_ATOM, PL_functor_name(fluent), PL_INT,
+                            static_cast<int>(PL_functor_arity(fluent)));
+    qid_t q = ok ? PL_open_query(nullptr, PL_Q_PASS_EXCEPTION, effect_rules, args) : 0;
+    ok = q != 0 && PL_next_solution(q);
+    if (q != 0) PL_cut_query(q);
+    term_t list = PL_new_term_ref();
+    if (ok && PL_is_functor(args + 2, PL_new_functor(PL_new_atom("rules"), 1)) && PL_get_arg(1, args + 2, list)) {
+        std::vector<EffectRule> found;
+        term_t rule = PL_new_term_ref();
+        bool understood = true;
+        while (understood && PL_get_list(list, rule, list)) {
+            EffectRule r;
+            understood = effect_rule(d, rule, &r);
+            found.push_back(std::move(r));
+        }
+        if (understood) *rules = std::move(found);  // else: Prolog runs them
+    }
+    PL_close_foreign_frame(fid);  // keep a pending exception
+    return ok || PL_exception(0) == 0;
 }
 
 /// What golem_frame_axioms:frame_axiom/3 says of fluent `fluent` of
@@ -906,6 +1109,8 @@ foreign_t pl_root(term_t module, term_t root) {
             for (std::size_t f = 0; ok && f < fresh->fluents.size(); ++f) {
                 std::optional<FrameAxiom> frame;
                 ok = frame_axiom_of(m, fresh->fluents[f], &frame);
+                if (ok && frame && frame->effects != nullptr)
+                    ok = effect_rules_of(*fresh, fresh->fluents[f], &frame->rules);
                 fresh->frames.push_back(std::move(frame));
             }
         }

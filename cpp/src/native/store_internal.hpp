@@ -157,11 +157,36 @@ struct FrameGuard {
     std::vector<Argument> arguments;
 };
 
+/// One path of a frame's effects, given without Prolog
+/// (golem_frame_axioms:effect_rules/3): the action unifies with a
+/// pattern, then each literal is a primitive fluent asked of the
+/// situation before it, and then the head is a solution.
+struct EffectRule {
+    struct Argument {
+        bool variable = false;
+        std::uint32_t index = 0;  // a variable's number, from 0
+        Value constant;           // an atom (registered) or an integer
+    };
+    struct Literal {
+        std::uint32_t fluent = 0;
+        std::vector<Argument> arguments;
+    };
+    atom_t action = 0;
+    std::vector<Argument> action_arguments;
+    std::vector<Literal> literals;
+    std::vector<Argument> head;
+    /// The most variables a rule may have.
+    static constexpr std::size_t kMostVariables = 32;
+};
+
 /// The frame of a fluent's successor-state axiom: at do(A, S), the atoms
 /// of S that no guard rules out, after the solutions of `effects` (the
 /// axiom's other clauses and disjuncts; null when there are none).
 struct FrameAxiom {
     predicate_t effects = nullptr;
+    /// When set, the effects' paths, which the store follows in C++
+    /// instead of running `effects` (native_effects in store.cpp).
+    std::optional<std::vector<EffectRule>> rules;
     std::vector<FrameGuard> guards;
     /// The names and arities of the actions for which the effects can have
     /// a solution (golem_frame_axioms:effect_actions/2); unset: any action.

@@ -35,6 +35,11 @@ fluent(paired(_)).
 fluent(last_swap(_, _)).
 fluent(seen(_)).
 fluent(counted(_)).
+fluent(lit(_)).
+fluent(twin(_)).
+fluent(same(_)).
+fluent(marked(_)).
+defined_fluent(busy).
 
 % a constant in a guard (touching c takes every paint off), and a guard's
 % variable used twice: a swap of a
@@ -75,5 +80,16 @@ seen(C, do(A, S)) :- ( A = touch(X) ; swap(X, _) = A ), painted(X, C, S) ; seen(
 % effects that read something else before the action: they may have
 % solutions for any action
 counted(X, do(A, S)) :- thing(X), A = touch(X) ; counted(X, S), A \= drop.
+
+% effects the store gives without Prolog (golem_frame_axioms:effect_rules/3):
+% a fluent without arguments, as often as it holds; a join of two atoms
+% through a variable, the second one ground; a variable twice in one atom
+lit(X, do(A, S)) :- A = touch(X), light(S) ; lit(X, S), A \= drop.
+twin(X, do(A, S)) :- A = swap(X, Y), painted(Y, C, S), painted(X, C, S) ; twin(X, S), A \= drop.
+same(X, do(A, S)) :- A = touch(X), last_swap(Y, Y, S) ; same(X, S), A \= drop.
+
+% effects that read a defined fluent: Prolog runs them
+busy(S) :- lifted(_, S).
+marked(X, do(A, S)) :- A = touch(X), busy(S) ; marked(X, S), A \= drop.
 
 default_program(paint(b, blue) : swap(b, b) : touch(a) : lift(2) : toggle : tag(c, f(1)) : swap(a, c)).
