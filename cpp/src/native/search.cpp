@@ -52,31 +52,50 @@ struct Code {
 /// facts per world it identifies, and a vector each allocated.
 class Codes {
 public:
+    Codes() = default;
+    Codes(const Codes& o) : size_(o.size_), in_place_(o.in_place_) {
+        if (o.heap_) heap_ = std::make_unique<std::vector<Code>>(*o.heap_);
+    }
+    Codes& operator=(const Codes& o) {
+        if (this != &o) {
+            size_ = o.size_;
+            in_place_ = o.in_place_;
+            heap_ = o.heap_ ? std::make_unique<std::vector<Code>>(*o.heap_) : nullptr;
+        }
+        return *this;
+    }
+    Codes(Codes&&) noexcept = default;
+    Codes& operator=(Codes&&) noexcept = default;
+
     void reserve(std::size_t n) {
-        if (n > kInline) heap_.reserve(n);
+        if (n > kInline) spilled().reserve(n);
     }
     void push_back(const Code& c) {
         if (size_ < kInline) {
             in_place_[size_] = c;
         } else {
-            if (size_ == kInline) heap_.assign(in_place_.begin(), in_place_.end());
-            heap_.push_back(c);
+            if (size_ == kInline) spilled().assign(in_place_.begin(), in_place_.end());
+            heap_->push_back(c);
         }
         ++size_;
     }
     std::size_t size() const { return size_; }
-    Code* begin() { return size_ <= kInline ? in_place_.data() : heap_.data(); }
+    Code* begin() { return size_ <= kInline ? in_place_.data() : heap_->data(); }
     Code* end() { return begin() + size_; }
-    const Code* begin() const { return size_ <= kInline ? in_place_.data() : heap_.data(); }
+    const Code* begin() const { return size_ <= kInline ? in_place_.data() : heap_->data(); }
     const Code* end() const { return begin() + size_; }
     bool operator==(const Codes& o) const { return size_ == o.size_ && std::equal(begin(), end(), o.begin()); }
     bool operator<(const Codes& o) const { return std::lexicographical_compare(begin(), end(), o.begin(), o.end()); }
 
 private:
+    std::vector<Code>& spilled() {
+        if (!heap_) heap_ = std::make_unique<std::vector<Code>>();
+        return *heap_;
+    }
     static constexpr std::size_t kInline = 3;
-    std::size_t size_ = 0;
+    std::uint32_t size_ = 0;
     std::array<Code, kInline> in_place_{};
-    std::vector<Code> heap_;
+    std::unique_ptr<std::vector<Code>> heap_;  // past kInline codes (a pointer: most facts never need it)
 };
 
 /// An atom of the world: its fluent and arguments.

@@ -905,13 +905,21 @@ bool stored_constant(term_t arg, Value* out) {
     return true;
 }
 
-/// One argument of a guard, from head(I), fresh(K) or value(C).
-bool guard_argument(term_t spec, FrameGuard::Argument* out) {
+/// Kind(Arg), how frame_axioms.pl writes one argument: false when spec
+/// is not of that form.
+bool argument_spec(term_t spec, std::string* kind, term_t arg) {
     atom_t name = 0;
     size_t arity = 0;
-    term_t arg = PL_new_term_ref();
     if (!PL_get_name_arity(spec, &name, &arity) || arity != 1 || !PL_get_arg(1, spec, arg)) return false;
-    const std::string kind = PL_atom_chars(name);
+    *kind = PL_atom_chars(name);
+    return true;
+}
+
+/// One argument of a guard, from head(I), fresh(K) or value(C).
+bool guard_argument(term_t spec, FrameGuard::Argument* out) {
+    term_t arg = PL_new_term_ref();
+    std::string kind;
+    if (!argument_spec(spec, &kind, arg)) return false;
     int index = 0;
     if (kind == "head" || kind == "fresh") {
         if (!PL_get_integer(arg, &index) || index < 1) return false;
@@ -927,11 +935,9 @@ bool guard_argument(term_t spec, FrameGuard::Argument* out) {
 /// One argument of an effect rule, from var(K) or value(C), with at most
 /// EffectRule::kMostVariables variables.
 bool rule_argument(term_t spec, EffectRule::Argument* out) {
-    atom_t name = 0;
-    size_t arity = 0;
     term_t arg = PL_new_term_ref();
-    if (!PL_get_name_arity(spec, &name, &arity) || arity != 1 || !PL_get_arg(1, spec, arg)) return false;
-    const std::string kind = PL_atom_chars(name);
+    std::string kind;
+    if (!argument_spec(spec, &kind, arg)) return false;
     int index = 0;
     if (kind == "var") {
         if (!PL_get_integer(arg, &index) || index < 1 || static_cast<std::size_t>(index) > EffectRule::kMostVariables)
