@@ -138,6 +138,7 @@ final(P1 | P2, S, Ctx) :-
     ;   final(P2, S, Ctx)
     ).
 final(pi(V, P), S, Ctx) :-
+    \+ opens_with_test(P),              % no instance is final: none is made to find that out
     program_instance(V, _, P, P1),
     final(P1, S, Ctx).
 final(star(_), _, _).
@@ -171,6 +172,19 @@ final(prioritized_interrupts(Is), S, Ctx) :-
 final(Call, S, Ctx) :-
     procedure_body(Call, Body, Ctx),
     final(Body, S, Ctx).
+
+%   P is a test, or a sequence whose first part is one.  Whatever a pi's
+%   variable stands for, no instance of such a P is final: a test has no
+%   Final clause, and a sequence is final only when its first part is.
+%   (The searches ask Final of every configuration they meet, and the
+%   instance of a pi is a walk of its whole body.)
+opens_with_test(P) :-
+    nonvar(P),
+    (   P = ?(_)
+    ->  true
+    ;   P = (P1 : _),
+        opens_with_test(P1)
+    ).
 
 %!  interrupts_definition(+Prog, -Definition, +Ctx) is semidet.
 %

@@ -35,6 +35,13 @@ test(an_action_steps_when_possible) :-
 test(sequence_steps_its_second_part_when_the_first_is_final) :-
     ctx(toy, C),
     findall(S, trans(nil : a, s0, _, S, C), [do(a, s0)]).
+test(a_pi_is_final_when_an_instance_of_its_body_is) :-
+    ctx(toy, C),
+    final(pi(x, nil), s0, C),
+    \+ final(pi(x, ?(true) : nil), s0, C),              % opens with a test: never final
+    \+ final(pi(x, (?(true) : nil) : nil), s0, C),
+    final(pi(x, (?(true) : nil) | nil), s0, C),          % a choice: its second branch is
+    final(pi(x, star(?(true))), s0, C).
 test(choice_in_order) :-
     ctx(toy, C),
     findall(S, trans((a | put(x1)), s0, _, S, C), [do(a, s0), do(put(x1), s0)]).
