@@ -60,8 +60,12 @@ TEST_CASE("the heap golem asks to keep in huge pages is advised so, and allocati
     // 4 MiB: above glibc's default mmap threshold, below the one set
     void* block = std::malloc(4u << 20);
     REQUIRE(block != nullptr);
-    const auto middle = reinterpret_cast<std::uintptr_t>(block) + (2u << 20);
-    const std::string flags = flags_of_mapping_holding(middle);
+    // Its last byte: the block may begin in a free chunk below where the
+    // heap stood, and the advice starts at the first 2 MiB boundary past
+    // that (a block's middle fell short of it when the heap began just
+    // past a boundary, about one start in 40).
+    const auto last = reinterpret_cast<std::uintptr_t>(block) + (4u << 20) - 1;
+    const std::string flags = flags_of_mapping_holding(last);
     std::free(block);
     INFO(flags);
     // "hg": the mapping is advised for huge pages (madvise(MADV_HUGEPAGE))
