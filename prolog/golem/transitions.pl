@@ -169,8 +169,9 @@ final(interrupt(V, C, P), S, Ctx) :-
 final(prioritized_interrupts(Is), S, Ctx) :-
     interrupts_definition(prioritized_interrupts(Is), Definition, Ctx),
     final(Definition, S, Ctx).
-final(Call, S, Ctx) :-
-    procedure_body(Call, Body, Ctx),
+final(Call, S, Ctx) :-                 % tried for every construct too, as trans/5's last clause
+    \+ program_construct(Call),
+    declared_procedure_body(Call, Body, Ctx),
     final(Body, S, Ctx).
 
 %   P is a test, or a sequence whose first part is one.  Whatever a pi's
@@ -241,17 +242,11 @@ variable_action(Name, Value, Ctx) :-
         throw(error(golem_error(program, Message), _))
     ).
 
-%!  procedure_body(+Call, -Body, +Ctx) is semidet.
-%
-%   Call is a call of a procedure of the domain, with body Body (the
-%   actual parameters unified with the formal ones).
-procedure_body(Call, Body, Ctx) :-
-    \+ program_construct(Call),
-    declared_procedure_body(Call, Body, Ctx).
-
 %!  declared_procedure_body(+Call, -Body, +Ctx) is semidet.
 %
-%   As procedure_body/3, for a Call known to be no construct.
+%   Call, known to be no construct, is a call of a procedure of the
+%   domain, with body Body (the actual parameters unified with the formal
+%   ones).
 declared_procedure_body(Call, Body, Ctx) :-
     ctx_domain(Ctx, D),
     D:proc(Call, Body).
