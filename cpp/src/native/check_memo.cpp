@@ -205,10 +205,11 @@ private:
         for (std::uint32_t c = d.first_child; c != kNone; c = nodes_[c].next_sibling) {
             const Decision& child = nodes_[c];
             if (child.answer_hash != hash || child.answer_count != count || child.answer_size != size) continue;
-            // the same hash: compare the arguments themselves
+            // the same hash: compare the arguments themselves (a fluent
+            // without arguments has none: its count is its answer)
             const Value* kept = values_.data() + child.answer_at;
             bool same = true;
-            for (std::size_t i = 0; i < list.count() && same; ++i) {
+            for (std::size_t i = 0; arity > 0 && i < list.count() && same; ++i) {
                 const Value* t = list.tuple(i);
                 if (!matches(t)) continue;
                 for (std::size_t a = 0; a < arity && same; ++a)
