@@ -177,9 +177,7 @@ literal_spec(Vars, Literal, fluent(Name, Specs)) :-
 
 argument_spec(Vars, Arg, Spec) :-
     (   var(Arg)
-    ->  nth1(K, Vars, V),
-        V == Arg,
-        !,
+    ->  once(( nth1(K, Vars, V), V == Arg )),
         Spec = var(K)
     ;   ( atom(Arg) ; integer(Arg) )
     ->  Spec = value(Arg)
