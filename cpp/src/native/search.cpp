@@ -148,15 +148,46 @@ public:
         }
     };
 
+    /// The entries of one fact: per member it names, the fact with
+    /// itself and the other members blanked.
+    static void entries_of(const Fact& f, std::vector<Entry>* out) {
+        for (const Code& c : f.args) {
+            if (c.kind != Code::Member) continue;
+            Fact blanked = f;
+            for (Code& b : blanked.args) {
+                if (b.kind != Code::Member) continue;
+                b = b.payload == c.payload ? Code{Code::Self, 0} : Code{Code::Class, b.payload >> 32};
+            }
+            out->push_back({c.payload, std::move(blanked)});
+        }
+    }
+
     void clear() { entries_.clear(); }
-    void add(std::uint64_t member, Fact fact) { entries_.push_back({member, std::move(fact)}); }
+    void add_entries_of(const Fact& f) { entries_of(f, &entries_); }
+    /// Adds entries sorted by member, then fact, whose facts all follow
+    /// (as facts) those of the entries added before: then sort() places
+    /// them by member alone (sorted_by_member).
+    void add_sorted(const std::vector<Entry>& entries) { entries_.insert(entries_.end(), entries.begin(), entries.end()); }
     /// Sorts the entries by member, then fact.  Members are numbered
     /// (class, rank), first[c] being class c's first place in that order
     /// and first.back() the number of members: a count per member places
     /// the entries, and each member's few facts are sorted alone.  (A sort
     /// of the whole array compared hundred-byte entries n log n times, and
     /// the entries grow with the objects.)
-    void sort(const std::vector<std::size_t>& first) {
+    void sort(const std::vector<std::size_t>& first) { place(first, false); }
+    /// sort(), for entries given by add_sorted(): placing them by member,
+    /// in order, sorts them, each member's facts in its parts' order.
+    void sorted_by_member(const std::vector<std::size_t>& first) { place(first, true); }
+    /// The signatures of class c's members, in order, after sort(first):
+    /// read off where each member's entries end.
+    void of_class(const std::vector<std::size_t>& first, std::uint32_t c, std::vector<Span>* out) const {
+        out->clear();
+        for (std::size_t p = first[c]; p < first[c + 1]; ++p)
+            out->push_back({entries_.data() + (p == 0 ? 0 : ends_[p - 1]), entries_.data() + ends_[p]});
+    }
+
+private:
+    void place(const std::vector<std::size_t>& first, bool members_sorted) {
         const auto place = [&first](const Entry& e) {
             return first[e.member >> 32] + static_cast<std::size_t>(e.member & 0xffffffffULL);
         };
@@ -167,7 +198,7 @@ public:
         for (Entry& e : entries_) sorted_[ends_[place(e)]++] = std::move(e);  // ... and now end
         std::size_t begin = 0;
         for (std::size_t end : ends_) {
-            if (end - begin > 1)
+            if (end - begin > 1 && !members_sorted)
                 std::sort(sorted_.begin() + static_cast<std::ptrdiff_t>(begin),
                           sorted_.begin() + static_cast<std::ptrdiff_t>(end),
                           [](const Entry& a, const Entry& b) { return a.fact < b.fact; });
@@ -175,15 +206,7 @@ public:
         }
         entries_.swap(sorted_);
     }
-    /// The signatures of class c's members, in order, after sort(first):
-    /// read off where each member's entries end.
-    void of_class(const std::vector<std::size_t>& first, std::uint32_t c, std::vector<Span>* out) const {
-        out->clear();
-        for (std::size_t p = first[c]; p < first[c + 1]; ++p)
-            out->push_back({entries_.data() + (p == 0 ? 0 : ends_[p - 1]), entries_.data() + ends_[p]});
-    }
 
-private:
     std::vector<Entry> entries_;
     std::vector<Entry> sorted_;     // sort()'s buffer, kept from world to world
     std::vector<std::size_t> ends_;  // by member's place: where its entries end (sort())
@@ -749,23 +772,6 @@ private:
         return naming.all_of(x, maps_to_a_fact) && naming.all_of(y, maps_to_a_fact);
     }
 
-    /// Each member's signature: the facts it is in, itself and other
-    /// members blanked (sorted).
-    void member_signatures(const std::vector<Fact>& facts, Signatures* signatures) const {
-        signatures->clear();
-        for (const Fact& f : facts)
-            for (const Code& c : f.args) {
-                if (c.kind != Code::Member) continue;
-                Fact blanked = f;
-                for (Code& b : blanked.args) {
-                    if (b.kind != Code::Member) continue;
-                    b = b.payload == c.payload ? Code{Code::Self, 0} : Code{Code::Class, b.payload >> 32};
-                }
-                signatures->add(c.payload, std::move(blanked));
-            }
-        signatures->sort(class_first_);
-    }
-
     Code encode(const Value& v) {
         switch (v.kind) {
             case Value::Kind::Atom: {
@@ -808,37 +814,55 @@ private:
         }
     }
 
-    /// Every true atom of every primitive fluent at n, each once, sorted.
-    bool world(Node* n, std::vector<Fact>* facts) {
-        const std::size_t fluents = n->domain->fluents.size();
-        lists_.clear();
-        std::size_t count = 0;
-        for (std::size_t f = 0; f < fluents; ++f) {
-            const AtomList* list = internal::list_at(n, f);
-            if (!list) return false;
-            lists_.push_back(list);
-            count += list->count();
-        }
-        facts->reserve(count);
-        for (std::size_t f = 0; f < fluents; ++f) {
-            const AtomList* list = lists_[f];
-            const std::size_t arity = list->arity();
-            for (std::size_t i = 0; i < list->count(); ++i) {
-                Fact fact{static_cast<std::uint32_t>(f), {}};
-                fact.args.reserve(arity);
-                if (arity > 0) {
-                    const Value* t = list->tuple(i);
-                    for (std::size_t a = 0; a < arity; ++a) fact.args.push_back(encode(t[a]));
-                }
-                facts->push_back(std::move(fact));
+    /// A fluent's atoms as this search encodes them: its facts, sorted,
+    /// each once, and the signature entries they give (add_entries),
+    /// sorted by member, then fact.  Most lists are met in world after
+    /// world (a list is shared by every node with the same atoms, and an
+    /// action changes one or two fluents), so each is encoded once.
+    struct EncodedList {
+        std::vector<Fact> facts;
+        std::vector<Signatures::Entry> entries;
+    };
+    /// The lists kept encoded, at most (then all are forgotten).
+    static constexpr std::size_t kMaxEncodedLists = 4096;
+    /// Lists are kept encoded once the search has met this many worlds:
+    /// a small search meets too few lists twice to gain by keeping them.
+    static constexpr std::size_t kKeepEncodedAfter = 256;
+
+    /// Appends fluent f's atoms in `list`, encoded, in the list's order.
+    void encode_facts(const AtomList& list, std::uint32_t f, std::vector<Fact>* facts) {
+        const std::size_t arity = list.arity();
+        facts->reserve(facts->size() + list.count());
+        for (std::size_t i = 0; i < list.count(); ++i) {
+            Fact fact{f, {}};
+            fact.args.reserve(arity);
+            if (arity > 0) {
+                const Value* t = list.tuple(i);
+                for (std::size_t a = 0; a < arity; ++a) fact.args.push_back(encode(t[a]));
             }
+            facts->push_back(std::move(fact));
         }
-        sort_by_fluent(facts);
-        facts->erase(std::unique(facts->begin(), facts->end()), facts->end());
-        return true;
     }
 
-    /// A world's facts and its members' signatures (member_signatures).
+    /// The list of fluent f, encoded and kept.  The reference lasts until
+    /// the next call.
+    const EncodedList& encoded(const AtomList& list, std::uint32_t f) {
+        const auto found = encoded_.find(list.serial());
+        if (found != encoded_.end()) return found->second;
+        if (encoded_.size() >= kMaxEncodedLists) encoded_.clear();
+        EncodedList e;
+        encode_facts(list, f, &e.facts);
+        sort_by_fluent(&e.facts);
+        e.facts.erase(std::unique(e.facts.begin(), e.facts.end()), e.facts.end());
+        for (const Fact& fact : e.facts) Signatures::entries_of(fact, &e.entries);
+        if (!std::is_sorted(e.entries.begin(), e.entries.end()))  // (a fluent of one argument: they are)
+            std::sort(e.entries.begin(), e.entries.end());
+        return encoded_.emplace(list.serial(), std::move(e)).first->second;
+    }
+
+    /// A world's facts (every true atom of every primitive fluent, each
+    /// once, sorted) and its members' signatures (the facts each is in,
+    /// itself and other members blanked, sorted).
     struct Seen {
         std::uint64_t node = 0;  // the node's id
         std::vector<Fact> facts;
@@ -851,10 +875,32 @@ private:
     /// exception pending when the world cannot be computed.
     const Seen* seen_world(Node* n) {
         if (seen_.node == n->id && n->id != 0) return &seen_;
+        ++worlds_seen_;
         seen_.node = 0;
         seen_.facts.clear();
-        if (!world(n, &seen_.facts)) return nullptr;
-        member_signatures(seen_.facts, &seen_.signatures);
+        seen_.signatures.clear();
+        const std::size_t fluents = n->domain->fluents.size();
+        lists_.clear();
+        for (std::size_t f = 0; f < fluents; ++f) {
+            const AtomList* list = internal::list_at(n, f);
+            if (!list) return nullptr;
+            lists_.push_back(list);
+        }
+        if (worlds_seen_ > kKeepEncodedAfter) {
+            // fluent by fluent, each list's facts sorted: the world's are
+            for (std::size_t f = 0; f < fluents; ++f) {
+                const EncodedList& e = encoded(*lists_[f], static_cast<std::uint32_t>(f));
+                seen_.facts.insert(seen_.facts.end(), e.facts.begin(), e.facts.end());
+                seen_.signatures.add_sorted(e.entries);
+            }
+            seen_.signatures.sorted_by_member(class_first_);
+        } else {
+            for (std::size_t f = 0; f < fluents; ++f) encode_facts(*lists_[f], static_cast<std::uint32_t>(f), &seen_.facts);
+            sort_by_fluent(&seen_.facts);
+            seen_.facts.erase(std::unique(seen_.facts.begin(), seen_.facts.end()), seen_.facts.end());
+            for (const Fact& fact : seen_.facts) seen_.signatures.add_entries_of(fact);
+            seen_.signatures.sort(class_first_);
+        }
         seen_.node = n->id;
         return &seen_;
     }
@@ -968,6 +1014,8 @@ private:
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::vector<std::size_t> class_first_;  // by class: its first member's place among all members; then their number
     std::unordered_map<std::string, std::uint64_t> compounds_;
+    std::unordered_map<std::uint64_t, EncodedList> encoded_;  // by list serial (AtomList::serial)
+    std::size_t worlds_seen_ = 0;
     /// The number of a world (its facts, canonical, and canonicalize's
     /// summary of the rest), new or met before.
     std::uint32_t world_number(const std::vector<Fact>& facts) {
