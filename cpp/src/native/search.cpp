@@ -823,8 +823,15 @@ private:
         std::vector<Fact> facts;
         std::vector<Signatures::Entry> entries;
     };
-    /// The lists kept encoded, at most (then all are forgotten).
-    static constexpr std::size_t kMaxEncodedLists = 4096;
+    /// Lists kept encoded, in slots by serial number: a list takes the
+    /// slot of its serial modulo their number from whichever list had it
+    /// (a few recent lists recur; more slots only spread the work over
+    /// more memory).
+    static constexpr std::size_t kEncodedSlots = 1024;
+    struct EncodedSlot {
+        std::uint64_t serial = 0;  // 0: none (serials start at 1)
+        EncodedList list;
+    };
     /// Lists are kept encoded once the search has met this many worlds:
     /// a small search meets too few lists twice to gain by keeping them.
     static constexpr std::size_t kKeepEncodedAfter = 256;
@@ -845,19 +852,23 @@ private:
     }
 
     /// The list of fluent f, encoded and kept.  The reference lasts until
-    /// the next call.
+    /// the next call.  (If the list's encoding was lost to another list's,
+    /// it is encoded again: a cache.)
     const EncodedList& encoded(const AtomList& list, std::uint32_t f) {
-        const auto found = encoded_.find(list.serial());
-        if (found != encoded_.end()) return found->second;
-        if (encoded_.size() >= kMaxEncodedLists) encoded_.clear();
-        EncodedList e;
+        if (encoded_.empty()) encoded_.resize(kEncodedSlots);
+        EncodedSlot& slot = encoded_[list.serial() % kEncodedSlots];
+        EncodedList& e = slot.list;
+        if (slot.serial == list.serial()) return e;
+        slot.serial = list.serial();
+        e.facts.clear();  // (the vectors keep their room for the next list)
+        e.entries.clear();
         encode_facts(list, f, &e.facts);
         sort_by_fluent(&e.facts);
         e.facts.erase(std::unique(e.facts.begin(), e.facts.end()), e.facts.end());
         for (const Fact& fact : e.facts) Signatures::entries_of(fact, &e.entries);
         if (!std::is_sorted(e.entries.begin(), e.entries.end()))  // (a fluent of one argument: they are)
             std::sort(e.entries.begin(), e.entries.end());
-        return encoded_.emplace(list.serial(), std::move(e)).first->second;
+        return e;
     }
 
     /// A world's facts (every true atom of every primitive fluent, each
@@ -1014,7 +1025,7 @@ private:
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::vector<std::size_t> class_first_;  // by class: its first member's place among all members; then their number
     std::unordered_map<std::string, std::uint64_t> compounds_;
-    std::unordered_map<std::uint64_t, EncodedList> encoded_;  // by list serial (AtomList::serial)
+    std::vector<EncodedSlot> encoded_;  // kEncodedSlots of them, once lists are kept encoded
     std::size_t worlds_seen_ = 0;
     /// The number of a world (its facts, canonical, and canonicalize's
     /// summary of the rest), new or met before.
