@@ -326,12 +326,18 @@ thread_local const std::function<void(const SearchProgress&)>* progress_sink = n
 /// Whether the searches begun on this thread take all signature hashes to
 /// be equal (SignatureHashesCollide).
 thread_local bool signature_hashes_collide = false;
+/// Lists are kept encoded once a search has met this many worlds (a small
+/// search meets too few lists twice to gain by keeping them), unless
+/// KeepEncodedListsFrom says otherwise on the search's thread.
+constexpr std::size_t kKeepEncodedAfter = 256;
+thread_local std::size_t keep_encoded_after = kKeepEncodedAfter;
 
 class SearchTable {
 public:
     SearchTable(SearchProgress::Search kind, std::vector<std::vector<atom_t>> classes)
         : classes_(std::move(classes)),
           hashes_collide_(signature_hashes_collide),
+          keep_encoded_after_(keep_encoded_after),
           kind_(kind),
           began_(std::chrono::steady_clock::now()),
           reported_(began_) {
@@ -830,11 +836,9 @@ private:
     static constexpr std::size_t kEncodedSlots = 1024;
     struct EncodedSlot {
         std::uint64_t serial = 0;  // 0: none (serials start at 1)
+        std::uint32_t fluent = 0;  // (fluents with the same atoms share a list: clear and ontable in s0)
         EncodedList list;
     };
-    /// Lists are kept encoded once the search has met this many worlds:
-    /// a small search meets too few lists twice to gain by keeping them.
-    static constexpr std::size_t kKeepEncodedAfter = 256;
 
     /// Appends fluent f's atoms in `list`, encoded, in the list's order.
     void encode_facts(const AtomList& list, std::uint32_t f, std::vector<Fact>* facts) {
@@ -858,8 +862,9 @@ private:
         if (encoded_.empty()) encoded_.resize(kEncodedSlots);
         EncodedSlot& slot = encoded_[list.serial() % kEncodedSlots];
         EncodedList& e = slot.list;
-        if (slot.serial == list.serial()) return e;
+        if (slot.serial == list.serial() && slot.fluent == f) return e;
         slot.serial = list.serial();
+        slot.fluent = f;
         e.facts.clear();  // (the vectors keep their room for the next list)
         e.entries.clear();
         encode_facts(list, f, &e.facts);
@@ -897,7 +902,7 @@ private:
             if (!list) return nullptr;
             lists_.push_back(list);
         }
-        if (worlds_seen_ > kKeepEncodedAfter) {
+        if (worlds_seen_ > keep_encoded_after_) {
             // fluent by fluent, each list's facts sorted: the world's are
             for (std::size_t f = 0; f < fluents; ++f) {
                 const EncodedList& e = encoded(*lists_[f], static_cast<std::uint32_t>(f));
@@ -1022,6 +1027,7 @@ private:
     ActionTable::Ranks sweep_ranks_;
     std::vector<std::vector<atom_t>> classes_;
     bool hashes_collide_;  // SignatureHashesCollide, when the search began
+    std::size_t keep_encoded_after_;  // KeepEncodedListsFrom, when the search began
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::vector<std::size_t> class_first_;  // by class: its first member's place among all members; then their number
     std::unordered_map<std::string, std::uint64_t> compounds_;
@@ -1099,6 +1105,12 @@ SignatureHashesCollide::SignatureHashesCollide() : previous_(signature_hashes_co
 }
 
 SignatureHashesCollide::~SignatureHashesCollide() { signature_hashes_collide = previous_; }
+
+KeepEncodedListsFrom::KeepEncodedListsFrom(std::size_t worlds) : previous_(keep_encoded_after) {
+    keep_encoded_after = worlds;
+}
+
+KeepEncodedListsFrom::~KeepEncodedListsFrom() { keep_encoded_after = previous_; }
 
 namespace {
 
