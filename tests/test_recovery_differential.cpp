@@ -7,7 +7,6 @@
 
 #include <fstream>
 #include <algorithm>
-#include <cstdint>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -293,26 +292,22 @@ TEST_CASE("fast recovery equals the listing when every two signatures share a ha
     CHECK(golem::native_store_statistics().signature_collisions > before);
 }
 
-// The situations made and the worlds failed unmade by a recovery of
-// depth 4 in the blocks world (a tower of four put on o2).
-std::pair<std::size_t, std::size_t> depth_four_worlds_met() {
-    const golem::Domain& blocks = golem_test::blocks();
-    const auto program = golem::Program::parse(blocks, "?(true) : move(o2,m2) : pi(b3, ?(r(b3)) : move(b3, o2))");
-    const auto tower = golem::Program::parse(blocks, "move(a1,o2) : move(r1,a1) : move(r2,r1) : move(i1,r2)");
-    const auto before = golem::native_store_statistics(true);
-    golem::MonitorOptions options;
-    options.max_recovery = 4;
-    golem::Monitor monitor(program, options);
-    monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(std::vector<golem::Program>{tower}));
-    CHECK(monitor.run().status == golem::Status::Completed);
-    const auto after = golem::native_store_statistics(true);
-    return std::make_pair(after.created_nodes - before.created_nodes, after.unmade_failures - before.unmade_failures);
-}
-
 // Ordered either way, a world's members are named alike in worlds that
 // differ by a swap, so a search meets as many worlds.
 TEST_CASE("a recovery meets as many worlds when every two signatures share a hash", "[recovery][symmetry]") {
-    const auto worlds_met = depth_four_worlds_met;
+    const golem::Domain& blocks = golem_test::blocks();
+    const auto program = golem::Program::parse(blocks, "?(true) : move(o2,m2) : pi(b3, ?(r(b3)) : move(b3, o2))");
+    const auto tower = golem::Program::parse(blocks, "move(a1,o2) : move(r1,a1) : move(r2,r1) : move(i1,r2)");
+    const auto worlds_met = [&] {
+        const auto before = golem::native_store_statistics(true);
+        golem::MonitorOptions options;
+        options.max_recovery = 4;
+        golem::Monitor monitor(program, options);
+        monitor.set_exogenous_source(std::make_shared<golem::ScriptedExogenous>(std::vector<golem::Program>{tower}));
+        CHECK(monitor.run().status == golem::Status::Completed);
+        const auto after = golem::native_store_statistics(true);
+        return std::make_pair(after.created_nodes - before.created_nodes, after.unmade_failures - before.unmade_failures);
+    };
     worlds_met();  // the first search of the domain leaves what its actions' preconditions answered for later ones
     const auto by_hashes = worlds_met();
     INFO("situations made and worlds failed unmade: " << by_hashes.first << ", " << by_hashes.second);
@@ -326,39 +321,4 @@ TEST_CASE("a recovery meets as many worlds when every two signatures share a has
     CHECK(by_hashes.second > 1000);  // the depth-4 search tested many worlds
     INFO("with every hash the same: " << by_signatures.first << ", " << by_signatures.second);
     CHECK(by_signatures == by_hashes);
-}
-
-// A search that has met enough worlds keeps each fluent's atom list
-// encoded, found again by the list; one list may be two fluents' (in the
-// blocks world's s0, clear and ontable hold of every block).  Encoded
-// anew each world or kept, a world must be named alike, so a recovery
-// and a verification meet as many worlds either way.
-TEST_CASE("a search meets as many worlds whether it encodes each world's lists anew or keeps them encoded",
-          "[recovery][verify][symmetry]") {
-    const golem::Domain& blocks = golem_test::blocks();
-    const auto verified = [&] {
-        golem::VerifyOptions options;
-        options.pre = "neg(goal)";
-        const golem::Verification found = golem::verify(*blocks.default_program(), options);
-        CHECK(found.verdict == golem::Verdict::Holds);
-        return std::make_pair(found.counts.configurations, found.counts.worlds);
-    };
-    depth_four_worlds_met();  // (what the first search of the domain leaves, as above)
-    std::pair<std::size_t, std::size_t> recovered_anew, verified_anew, recovered_kept, verified_kept;
-    {
-        const golem::native::KeepEncodedListsFrom never(SIZE_MAX);
-        recovered_anew = depth_four_worlds_met();
-        verified_anew = verified();
-    }
-    {
-        const golem::native::KeepEncodedListsFrom always(0);
-        recovered_kept = depth_four_worlds_met();
-        verified_kept = verified();
-    }
-    INFO("recovery, encoded anew: " << recovered_anew.first << " situations, " << recovered_anew.second << " unmade");
-    INFO("verification, encoded anew: " << verified_anew.first << " configurations, " << verified_anew.second << " worlds");
-    CHECK(recovered_anew.second > 1000);
-    CHECK(verified_anew.second > 100);
-    CHECK(recovered_kept == recovered_anew);
-    CHECK(verified_kept == verified_anew);
 }

@@ -148,46 +148,15 @@ public:
         }
     };
 
-    /// The entries of one fact: per member it names, the fact with
-    /// itself and the other members blanked.
-    static void entries_of(const Fact& f, std::vector<Entry>* out) {
-        for (const Code& c : f.args) {
-            if (c.kind != Code::Member) continue;
-            Fact blanked = f;
-            for (Code& b : blanked.args) {
-                if (b.kind != Code::Member) continue;
-                b = b.payload == c.payload ? Code{Code::Self, 0} : Code{Code::Class, b.payload >> 32};
-            }
-            out->push_back({c.payload, std::move(blanked)});
-        }
-    }
-
     void clear() { entries_.clear(); }
-    void add_entries_of(const Fact& f) { entries_of(f, &entries_); }
-    /// Adds entries sorted by member, then fact, whose facts all follow
-    /// (as facts) those of the entries added before: then sort() places
-    /// them by member alone (sorted_by_member).
-    void add_sorted(const std::vector<Entry>& entries) { entries_.insert(entries_.end(), entries.begin(), entries.end()); }
+    void add(std::uint64_t member, Fact fact) { entries_.push_back({member, std::move(fact)}); }
     /// Sorts the entries by member, then fact.  Members are numbered
     /// (class, rank), first[c] being class c's first place in that order
     /// and first.back() the number of members: a count per member places
     /// the entries, and each member's few facts are sorted alone.  (A sort
     /// of the whole array compared hundred-byte entries n log n times, and
     /// the entries grow with the objects.)
-    void sort(const std::vector<std::size_t>& first) { place(first, false); }
-    /// sort(), for entries given by add_sorted(): placing them by member,
-    /// in order, sorts them, each member's facts in its parts' order.
-    void sorted_by_member(const std::vector<std::size_t>& first) { place(first, true); }
-    /// The signatures of class c's members, in order, after sort(first):
-    /// read off where each member's entries end.
-    void of_class(const std::vector<std::size_t>& first, std::uint32_t c, std::vector<Span>* out) const {
-        out->clear();
-        for (std::size_t p = first[c]; p < first[c + 1]; ++p)
-            out->push_back({entries_.data() + (p == 0 ? 0 : ends_[p - 1]), entries_.data() + ends_[p]});
-    }
-
-private:
-    void place(const std::vector<std::size_t>& first, bool members_sorted) {
+    void sort(const std::vector<std::size_t>& first) {
         const auto place = [&first](const Entry& e) {
             return first[e.member >> 32] + static_cast<std::size_t>(e.member & 0xffffffffULL);
         };
@@ -198,7 +167,7 @@ private:
         for (Entry& e : entries_) sorted_[ends_[place(e)]++] = std::move(e);  // ... and now end
         std::size_t begin = 0;
         for (std::size_t end : ends_) {
-            if (end - begin > 1 && !members_sorted)
+            if (end - begin > 1)
                 std::sort(sorted_.begin() + static_cast<std::ptrdiff_t>(begin),
                           sorted_.begin() + static_cast<std::ptrdiff_t>(end),
                           [](const Entry& a, const Entry& b) { return a.fact < b.fact; });
@@ -206,7 +175,15 @@ private:
         }
         entries_.swap(sorted_);
     }
+    /// The signatures of class c's members, in order, after sort(first):
+    /// read off where each member's entries end.
+    void of_class(const std::vector<std::size_t>& first, std::uint32_t c, std::vector<Span>* out) const {
+        out->clear();
+        for (std::size_t p = first[c]; p < first[c + 1]; ++p)
+            out->push_back({entries_.data() + (p == 0 ? 0 : ends_[p - 1]), entries_.data() + ends_[p]});
+    }
 
+private:
     std::vector<Entry> entries_;
     std::vector<Entry> sorted_;     // sort()'s buffer, kept from world to world
     std::vector<std::size_t> ends_;  // by member's place: where its entries end (sort())
@@ -326,18 +303,12 @@ thread_local const std::function<void(const SearchProgress&)>* progress_sink = n
 /// Whether the searches begun on this thread take all signature hashes to
 /// be equal (SignatureHashesCollide).
 thread_local bool signature_hashes_collide = false;
-/// Lists are kept encoded once a search has met this many worlds (a small
-/// search meets too few lists twice to gain by keeping them), unless
-/// KeepEncodedListsFrom says otherwise on the search's thread.
-constexpr std::size_t kKeepEncodedAfter = 256;
-thread_local std::size_t keep_encoded_after = kKeepEncodedAfter;
 
 class SearchTable {
 public:
     SearchTable(SearchProgress::Search kind, std::vector<std::vector<atom_t>> classes)
         : classes_(std::move(classes)),
           hashes_collide_(signature_hashes_collide),
-          keep_encoded_after_(keep_encoded_after),
           kind_(kind),
           began_(std::chrono::steady_clock::now()),
           reported_(began_) {
@@ -778,6 +749,23 @@ private:
         return naming.all_of(x, maps_to_a_fact) && naming.all_of(y, maps_to_a_fact);
     }
 
+    /// Each member's signature: the facts it is in, itself and other
+    /// members blanked (sorted).
+    void member_signatures(const std::vector<Fact>& facts, Signatures* signatures) const {
+        signatures->clear();
+        for (const Fact& f : facts)
+            for (const Code& c : f.args) {
+                if (c.kind != Code::Member) continue;
+                Fact blanked = f;
+                for (Code& b : blanked.args) {
+                    if (b.kind != Code::Member) continue;
+                    b = b.payload == c.payload ? Code{Code::Self, 0} : Code{Code::Class, b.payload >> 32};
+                }
+                signatures->add(c.payload, std::move(blanked));
+            }
+        signatures->sort(class_first_);
+    }
+
     Code encode(const Value& v) {
         switch (v.kind) {
             case Value::Kind::Atom: {
@@ -820,65 +808,37 @@ private:
         }
     }
 
-    /// A fluent's atoms as this search encodes them: its facts, sorted,
-    /// each once, and the signature entries they give (add_entries),
-    /// sorted by member, then fact.  Most lists are met in world after
-    /// world (a list is shared by every node with the same atoms, and an
-    /// action changes one or two fluents), so each is encoded once.
-    struct EncodedList {
-        std::vector<Fact> facts;
-        std::vector<Signatures::Entry> entries;
-    };
-    /// Lists kept encoded, in slots by serial number: a list takes the
-    /// slot of its serial modulo their number from whichever list had it
-    /// (a few recent lists recur; more slots only spread the work over
-    /// more memory).
-    static constexpr std::size_t kEncodedSlots = 1024;
-    struct EncodedSlot {
-        std::uint64_t serial = 0;  // 0: none (serials start at 1)
-        std::uint32_t fluent = 0;  // (fluents with the same atoms share a list: clear and ontable in s0)
-        EncodedList list;
-    };
-
-    /// Appends fluent f's atoms in `list`, encoded, in the list's order.
-    void encode_facts(const AtomList& list, std::uint32_t f, std::vector<Fact>* facts) {
-        const std::size_t arity = list.arity();
-        facts->reserve(facts->size() + list.count());
-        for (std::size_t i = 0; i < list.count(); ++i) {
-            Fact fact{f, {}};
-            fact.args.reserve(arity);
-            if (arity > 0) {
-                const Value* t = list.tuple(i);
-                for (std::size_t a = 0; a < arity; ++a) fact.args.push_back(encode(t[a]));
-            }
-            facts->push_back(std::move(fact));
+    /// Every true atom of every primitive fluent at n, each once, sorted.
+    bool world(Node* n, std::vector<Fact>* facts) {
+        const std::size_t fluents = n->domain->fluents.size();
+        lists_.clear();
+        std::size_t count = 0;
+        for (std::size_t f = 0; f < fluents; ++f) {
+            const AtomList* list = internal::list_at(n, f);
+            if (!list) return false;
+            lists_.push_back(list);
+            count += list->count();
         }
+        facts->reserve(count);
+        for (std::size_t f = 0; f < fluents; ++f) {
+            const AtomList* list = lists_[f];
+            const std::size_t arity = list->arity();
+            for (std::size_t i = 0; i < list->count(); ++i) {
+                Fact fact{static_cast<std::uint32_t>(f), {}};
+                fact.args.reserve(arity);
+                if (arity > 0) {
+                    const Value* t = list->tuple(i);
+                    for (std::size_t a = 0; a < arity; ++a) fact.args.push_back(encode(t[a]));
+                }
+                facts->push_back(std::move(fact));
+            }
+        }
+        sort_by_fluent(facts);
+        facts->erase(std::unique(facts->begin(), facts->end()), facts->end());
+        return true;
     }
 
-    /// The list of fluent f, encoded and kept.  The reference lasts until
-    /// the next call.  (If the list's encoding was lost to another list's,
-    /// it is encoded again: a cache.)
-    const EncodedList& encoded(const AtomList& list, std::uint32_t f) {
-        if (encoded_.empty()) encoded_.resize(kEncodedSlots);
-        EncodedSlot& slot = encoded_[list.serial() % kEncodedSlots];
-        EncodedList& e = slot.list;
-        if (slot.serial == list.serial() && slot.fluent == f) return e;
-        slot.serial = list.serial();
-        slot.fluent = f;
-        e.facts.clear();  // (the vectors keep their room for the next list)
-        e.entries.clear();
-        encode_facts(list, f, &e.facts);
-        sort_by_fluent(&e.facts);
-        e.facts.erase(std::unique(e.facts.begin(), e.facts.end()), e.facts.end());
-        for (const Fact& fact : e.facts) Signatures::entries_of(fact, &e.entries);
-        if (!std::is_sorted(e.entries.begin(), e.entries.end()))  // (a fluent of one argument: they are)
-            std::sort(e.entries.begin(), e.entries.end());
-        return e;
-    }
-
-    /// A world's facts (every true atom of every primitive fluent, each
-    /// once, sorted) and its members' signatures (the facts each is in,
-    /// itself and other members blanked, sorted).
+    /// A world's facts and its members' signatures (member_signatures).
     struct Seen {
         std::uint64_t node = 0;  // the node's id
         std::vector<Fact> facts;
@@ -891,32 +851,10 @@ private:
     /// exception pending when the world cannot be computed.
     const Seen* seen_world(Node* n) {
         if (seen_.node == n->id && n->id != 0) return &seen_;
-        ++worlds_seen_;
         seen_.node = 0;
         seen_.facts.clear();
-        seen_.signatures.clear();
-        const std::size_t fluents = n->domain->fluents.size();
-        lists_.clear();
-        for (std::size_t f = 0; f < fluents; ++f) {
-            const AtomList* list = internal::list_at(n, f);
-            if (!list) return nullptr;
-            lists_.push_back(list);
-        }
-        if (worlds_seen_ > keep_encoded_after_) {
-            // fluent by fluent, each list's facts sorted: the world's are
-            for (std::size_t f = 0; f < fluents; ++f) {
-                const EncodedList& e = encoded(*lists_[f], static_cast<std::uint32_t>(f));
-                seen_.facts.insert(seen_.facts.end(), e.facts.begin(), e.facts.end());
-                seen_.signatures.add_sorted(e.entries);
-            }
-            seen_.signatures.sorted_by_member(class_first_);
-        } else {
-            for (std::size_t f = 0; f < fluents; ++f) encode_facts(*lists_[f], static_cast<std::uint32_t>(f), &seen_.facts);
-            sort_by_fluent(&seen_.facts);
-            seen_.facts.erase(std::unique(seen_.facts.begin(), seen_.facts.end()), seen_.facts.end());
-            for (const Fact& fact : seen_.facts) seen_.signatures.add_entries_of(fact);
-            seen_.signatures.sort(class_first_);
-        }
+        if (!world(n, &seen_.facts)) return nullptr;
+        member_signatures(seen_.facts, &seen_.signatures);
         seen_.node = n->id;
         return &seen_;
     }
@@ -1027,12 +965,9 @@ private:
     ActionTable::Ranks sweep_ranks_;
     std::vector<std::vector<atom_t>> classes_;
     bool hashes_collide_;  // SignatureHashesCollide, when the search began
-    std::size_t keep_encoded_after_;  // KeepEncodedListsFrom, when the search began
     std::unordered_map<atom_t, std::pair<std::uint32_t, std::uint32_t>> member_of_;
     std::vector<std::size_t> class_first_;  // by class: its first member's place among all members; then their number
     std::unordered_map<std::string, std::uint64_t> compounds_;
-    std::vector<EncodedSlot> encoded_;  // kEncodedSlots of them, once lists are kept encoded
-    std::size_t worlds_seen_ = 0;
     /// The number of a world (its facts, canonical, and canonicalize's
     /// summary of the rest), new or met before.
     std::uint32_t world_number(const std::vector<Fact>& facts) {
@@ -1105,12 +1040,6 @@ SignatureHashesCollide::SignatureHashesCollide() : previous_(signature_hashes_co
 }
 
 SignatureHashesCollide::~SignatureHashesCollide() { signature_hashes_collide = previous_; }
-
-KeepEncodedListsFrom::KeepEncodedListsFrom(std::size_t worlds) : previous_(keep_encoded_after) {
-    keep_encoded_after = worlds;
-}
-
-KeepEncodedListsFrom::~KeepEncodedListsFrom() { keep_encoded_after = previous_; }
 
 namespace {
 

@@ -47,22 +47,6 @@ private:
     bool previous_;
 };
 
-/// While one is alive on a thread, the searches begun on that thread keep
-/// each fluent's atom list encoded once they have met `worlds` worlds
-/// (normally 256: a small search meets too few lists twice), instead of
-/// encoding every world's lists anew: for the test that either way
-/// identifies worlds alike.
-class KeepEncodedListsFrom {
-public:
-    explicit KeepEncodedListsFrom(std::size_t worlds);
-    ~KeepEncodedListsFrom();
-    KeepEncodedListsFrom(const KeepEncodedListsFrom&) = delete;
-    KeepEncodedListsFrom& operator=(const KeepEncodedListsFrom&) = delete;
-
-private:
-    std::size_t previous_;
-};
-
 /// Registers the foreign predicates; called once, before golem's Prolog
 /// sources are loaded.
 void register_predicates();

@@ -48,8 +48,7 @@ inline std::size_t combine(std::size_t h, std::size_t v) { return h ^ (v + 0x9e3
 /// unchanged shares its parent's: shared_from_this).
 class AtomList : public std::enable_shared_from_this<AtomList> {
 public:
-    AtomList(std::size_t arity, std::vector<Value> values)
-        : arity_(arity), values_(std::move(values)), serial_(next_serial()) {
+    AtomList(std::size_t arity, std::vector<Value> values) : arity_(arity), values_(std::move(values)) {
         hash_ = hash_of(arity_, values_, 0);
         const std::size_t n = count();
         if (n == 0) return;
@@ -78,9 +77,6 @@ public:
     std::size_t hash() const { return hash_; }
     const std::vector<Value>& values() const { return values_; }
     std::size_t zero_arity_count() const { return zero_arity_count_; }
-    /// A number no other list of the process has (a search keeps what it
-    /// worked out of a list by it: an address may be reused).
-    std::uint64_t serial() const { return serial_; }
 
     /// Whether the ground tuple is in the list.
     bool contains(const Value* tuple) const {
@@ -115,13 +111,8 @@ private:
         h ^= h >> 33;
         return static_cast<std::size_t>(h) & mask_;
     }
-    static std::uint64_t next_serial() {
-        static std::atomic<std::uint64_t> next{1};
-        return next.fetch_add(1, std::memory_order_relaxed);
-    }
     std::size_t arity_;
     std::vector<Value> values_;
-    std::uint64_t serial_;
     std::size_t zero_arity_count_ = 0;  // for fluents without arguments: how often they hold
     std::size_t hash_ = 0;
     // An open-addressing set of the tuples: 1 + the tuple's number, or 0
