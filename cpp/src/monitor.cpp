@@ -373,15 +373,17 @@ StepResult Monitor::Impl::take_step() {
     if (occurrence.name() == "occurred")  // the disturbance is done too: the world is where it led
         situation = detail::Access::situation(occurrence.arguments().at(0), context);
     throw_if_stopped();
-    const detail::Call monitored("golem_monitor", {exogenous.term(), detail::In(occurrence), step.program.term(),
-                                                   detail::Access::term(at), context});
+    const detail::Call monitored("golem_monitor",
+                                 {exogenous.term(), detail::In(occurrence), step.program.term(),
+                                  detail::Access::term(at),
+                                  out.failure ? detail::In::atom("none") : detail::In(step_witness), context});
     const term_t report_dict = monitored.out();
     const std::string outcome_name = detail::atom_of(field(report_dict, "outcome"));
     const auto parsed_outcome = from_string<ExogenousOutcome>(outcome_name);
     if (!parsed_outcome) throw PrologError("internal error: unknown monitor outcome " + outcome_name);
     const ExogenousOutcome outcome = *parsed_outcome;
-    // When nothing happened the configuration is the step's, and so is
-    // the witness (golem_monitor/6): they are not copied again.
+    // When nothing happened the report gives back the configuration and
+    // witness it was given (golem_monitor/7): they are not copied again.
     const bool nothing_happened = outcome == ExogenousOutcome::None && !out.failure;
     ExogenousReport report{
         exogenous,

@@ -5,7 +5,7 @@
     time, because between the Trans step and the monitor it performs the
     action in the world and asks its exogenous source what happened.
     golem_step/5 is the committed Trans step of the on-line interpreter
-    (brave or cautious), golem_exogenous_occurrence/4 and golem_monitor/6 the monitor for a given
+    (brave or cautious), golem_exogenous_occurrence/4 and golem_monitor/7 the monitor for a given
     exogenous program; together they are transEM/5 of golem_monitor.
 
     Every predicate here takes its inputs first and its outputs last (the
@@ -28,7 +28,7 @@
             golem_exogenous_occurrence/4,% +Exo, +S, +Ctx, -Occurrence
             golem_failure_occurrence/4,  % +Exo, +S, +Ctx, -Occurrence
             golem_action_names/2,     % +Module, -NameArities
-            golem_monitor/6,          % +Exo, +Occurrence, +Prog, +S, +Ctx, -Report
+            golem_monitor/7,          % +Exo, +Occurrence, +Prog, +S, +Witness0, +Ctx, -Report
             golem_situation_actions/3,% +S, +Ctx, -Actions
             golem_situation_term/3,   % +S, +Ctx, -Term
             golem_program_text/2,     % +Prog, -String
@@ -272,7 +272,7 @@ within_step_budget(Goal, Ctx) :-
     catch(call_with_inference_limit(Goal, Inferences, Result), _, fail),
     Result \== inference_limit_exceeded.
 
-%!  golem_monitor(+Exo, +Occurrence, +Prog, +S, +Ctx, -Report) is det.
+%!  golem_monitor(+Exo, +Occurrence, +Prog, +S, +Witness0, +Ctx, -Report) is det.
 %
 %   The monitor for exogenous program Exo, which did Occurrence
 %   (golem_exogenous_occurrence/4), after a step that left (Prog, S).
@@ -287,11 +287,10 @@ within_step_budget(Goal, Ctx) :-
 %       undo plan): the recovery, when recovered
 %     - reason: why Exo is impossible or unrecoverable (a string; "")
 %     - message: how the run ends, when unrecoverable (a string; "")
-%     - witness: what the next step may reuse: the relevance check's
-%       after an irrelevant disturbance, the fast recovery search's after
-%       a recovery it found (recover/6), otherwise none.  When nothing
-%       happened, the step's own witness (golem_step/5's) still holds;
-%       the caller keeps it, and it does not cross here.
+%     - witness: what the next step may reuse: Witness0 when nothing
+%       happened, the relevance check's after an irrelevant disturbance,
+%       the fast recovery search's after a recovery it found (recover/6),
+%       otherwise none.
 %!  golem_exogenous_occurrence(+Exo, +S, +Ctx, -Occurrence) is det.
 %
 %   What exogenous program Exo did in S (exogenous_occurrence/4): none,
@@ -337,8 +336,12 @@ golem_action_names(Module, NameArities) :-
     ;   sort(Pairs, NameArities)
     ).
 
-golem_monitor(Exo, Occurrence, Prog, S, Ctx, Report) :-
-    occurrence_outcome(Occurrence, Prog, S, Outcome, Witness, Ctx),
+golem_monitor(Exo, Occurrence, Prog, S, Witness0, Ctx, Report) :-
+    occurrence_outcome(Occurrence, Prog, S, Outcome, Witness1, Ctx),
+    (   Outcome == no_exogenous
+    ->  Witness = Witness0
+    ;   Witness = Witness1
+    ),
     exogenous_actions(Outcome, S, Actions, Ctx),
     outcome_report(Outcome, Exo, Prog, S, Ctx, Report0),
     outcome_budget(Outcome, Budget),

@@ -51,64 +51,6 @@ using internal::Value;
 /// The answers the tree keeps, at most (beyond, it stops growing).
 constexpr std::size_t kMaxKeptValues = 4'000'000;
 
-/// Ground questions (a fluent, its arguments atoms and numbers) by
-/// number, shared by the trees of one ActionAnswers: a sweep asks one
-/// world the same atom for many actions (whether block b is clear, for
-/// every move of b and onto b), and a question's number is where its
-/// answer is kept for that world (SweptWorld).
-class GroundQuestions {
-public:
-    GroundQuestions() = default;
-    GroundQuestions(const GroundQuestions&) = delete;
-    GroundQuestions& operator=(const GroundQuestions&) = delete;
-    ~GroundQuestions() {
-        for (atom_t a : registered_) PL_unregister_atom(a);
-    }
-
-    static constexpr std::uint32_t kNone = UINT32_MAX;
-    /// The questions numbered, at most (beyond, they get none).
-    static constexpr std::size_t kMost = std::size_t{1} << 20;
-
-    /// The number of the question whether `fluent`(values) holds; kNone
-    /// for a compound argument, or past kMost.
-    std::uint32_t number(std::uint32_t fluent, std::size_t arity, const Value* values) {
-        std::vector<std::uint64_t> key;
-        key.reserve(2 + 2 * arity);
-        key.push_back(fluent);
-        key.push_back(arity);
-        for (std::size_t a = 0; a < arity; ++a) {
-            if (values[a].kind == Value::Kind::Compound) return kNone;
-            key.push_back(static_cast<std::uint64_t>(values[a].kind));
-            key.push_back(values[a].word);
-        }
-        const auto found = numbers_.find(key);
-        if (found != numbers_.end()) return found->second;
-        if (numbers_.size() >= kMost) return kNone;
-        // A number must name one question for as long as it is kept (a
-        // probe tree is found by it): its atoms stay, so that no handle is
-        // reused for another atom meanwhile.
-        for (std::size_t a = 0; a < arity; ++a)
-            if (values[a].kind == Value::Kind::Atom) {
-                PL_register_atom(static_cast<atom_t>(values[a].word));
-                registered_.push_back(static_cast<atom_t>(values[a].word));
-            }
-        const auto next = static_cast<std::uint32_t>(numbers_.size());
-        numbers_.emplace(std::move(key), next);
-        return next;
-    }
-
-private:
-    struct KeyHash {
-        std::size_t operator()(const std::vector<std::uint64_t>& key) const {
-            std::size_t h = 17;
-            for (std::uint64_t k : key) h = internal::combine(h, k);
-            return h;
-        }
-    };
-    std::unordered_map<std::vector<std::uint64_t>, std::uint32_t, KeyHash> numbers_;
-    std::vector<atom_t> registered_;
-};
-
 /// The outcomes of one deterministic Prolog run (a check, a
 /// precondition) from many worlds, by the questions it asked of each and
 /// their answers: each inner node a question, each edge an answer, each
@@ -118,8 +60,7 @@ private:
 /// one add(), one node after the other.
 class DecisionTree {
 public:
-    /// With `questions`, the tree's ground questions are numbered there.
-    explicit DecisionTree(GroundQuestions* questions = nullptr) : nodes_(1), questions_(questions) {}
+    DecisionTree() : nodes_(1) {}
     DecisionTree(const DecisionTree&) = delete;
     DecisionTree& operator=(const DecisionTree&) = delete;
     DecisionTree(DecisionTree&&) = default;
@@ -128,9 +69,8 @@ public:
     }
 
     /// The outcome of a run from the world, when it answers as the world
-    /// of a remembered run did; World answers ground questions (ground,
-    /// told the question's number too, or GroundQuestions::kNone) and
-    /// gives a fluent's atoms (list).  Empty when it does not, or with
+    /// of a remembered run did; World answers ground questions (ground)
+    /// and gives a fluent's atoms (list).  Empty when it does not, or with
     /// an exception pending when answering raised one.
     template <typename World>
     std::optional<bool> outcome(World& world) const {
@@ -143,7 +83,7 @@ public:
             if (!d.asks) return std::nullopt;
             const Value* bound_values = values_.data() + d.question_at;
             if (d.ground) {  // a ground atom: no need for all of its fluent's
-                const std::optional<bool> holds = world.ground(d.question, d.fluent, bound_values);
+                const std::optional<bool> holds = world.ground(d.fluent, bound_values);
                 if (!holds) return std::nullopt;
                 at = d.ground_child[*holds ? 1 : 0];
             } else {
@@ -201,7 +141,7 @@ private:
         int* walks_;
     };
 
-    /// One node, with the answer on the edge from its parent (52 bytes).
+    /// One node, with the answer on the edge from its parent (48 bytes).
     struct Decision {
         static constexpr std::int8_t kNoOutcome = -1;
         // The answer that leads here: its hash (the low 32 bits), how
@@ -217,17 +157,15 @@ private:
         // (bit a for argument a), and to what (values_[question_at...]).
         std::uint32_t fluent = 0;
         std::uint32_t question_at = 0;
-        // A ground question's children, for "does not hold" and "holds",
-        // and its number (questions_), if it has one.
+        // A ground question's children, for "does not hold" and "holds".
         std::array<std::uint32_t, 2> ground_child{kNone, kNone};
-        std::uint32_t question = GroundQuestions::kNone;
         std::uint16_t bound = 0;
         std::uint8_t arity = 0;
         bool ground = false;  // arity > 0 and every argument bound
         bool asks = false;    // an inner node
         std::int8_t outcome = kNoOutcome;  // a leaf: how the runs that got here ended (0, 1)
     };
-    static_assert(sizeof(Decision) == 52, "a decision in less than a cache line");
+    static_assert(sizeof(Decision) == 48, "a decision in less than a cache line");
 
     /// The hash of an answer: `count` atoms matched, with these unbound
     /// arguments (computed as they are met, in outcome()).
@@ -308,7 +246,6 @@ private:
             if (r.bound[a] != 0) d.bound = static_cast<std::uint16_t>(d.bound | (1u << a));
         d.question_at = question_at;
         d.ground = d.arity > 0 && r.values.size() == d.arity;
-        if (d.ground && questions_ != nullptr) d.question = questions_->number(d.fluent, d.arity, &values_[question_at]);
     }
 
     /// A new child of node `at`, for r's answer (hash h).
@@ -348,12 +285,31 @@ private:
     }
 
     std::vector<Decision> nodes_;  // [0]: the root
-    GroundQuestions* questions_;   // null: ground questions have no numbers
     std::vector<Value> values_;
     std::vector<atom_t> registered_;
     std::size_t kept_ = 0;
     bool inconsistent_ = false;
     mutable int walks_ = 0;  // walks under way (a world's answer may run Prolog, which may come back)
+};
+
+/// A ground atom (atoms and numbers) and an action's rank: what a probe
+/// tree is for.
+struct ProbeKey {
+    std::uint32_t rank = 0;
+    std::uint32_t fluent = 0;
+    std::uint8_t arity = 0;
+    std::array<std::uint8_t, internal::kMaxFluentArity> kinds{};
+    std::array<std::uintptr_t, internal::kMaxFluentArity> words{};
+    bool operator==(const ProbeKey& o) const {
+        return rank == o.rank && fluent == o.fluent && arity == o.arity && kinds == o.kinds && words == o.words;
+    }
+};
+struct ProbeKeyHash {
+    std::size_t operator()(const ProbeKey& k) const {
+        std::size_t h = internal::combine(k.rank, k.fluent);
+        for (std::size_t a = 0; a < k.arity; ++a) h = internal::combine(internal::combine(h, k.kinds[a]), k.words[a]);
+        return h;
+    }
 };
 
 }  // namespace
@@ -368,24 +324,33 @@ struct ActionAnswers {
     ActionAnswers() = default;
     ActionAnswers(const ActionAnswers&) = delete;
     ActionAnswers& operator=(const ActionAnswers&) = delete;
+    ~ActionAnswers() {
+        for (const auto& entry : probes) release_key(entry.first);
+    }
 
-    /// The probe tree for the ground question numbered `question` after
-    /// the action of rank `rank`, made if need be (null: no more are kept).
-    DecisionTree* probe_tree(std::uint32_t rank, std::uint32_t question) {
-        const std::uint64_t key = (std::uint64_t{rank} << 32) | question;
+    /// The probe tree for key, made if need be (null: no more are kept).
+    DecisionTree* probe_tree(const ProbeKey& key) {
         const auto found = probes.find(key);
         if (found != probes.end()) return &found->second;
         if (probes.size() >= kMaxProbeTrees) return nullptr;
-        return &probes.emplace(key, DecisionTree{&questions}).first->second;
+        // The key's atoms must outlive the searches it serves: an atom
+        // collected after one search and its handle reused would find
+        // another atom's tree in a later one.
+        for (std::size_t a = 0; a < key.arity; ++a)
+            if (key.kinds[a] == static_cast<std::uint8_t>(Value::Kind::Atom)) PL_register_atom(static_cast<atom_t>(key.words[a]));
+        return &probes.emplace(key, DecisionTree{}).first->second;
     }
 
     /// The probe trees kept, at most.
     static constexpr std::size_t kMaxProbeTrees = 100'000;
-    /// The trees' ground questions (their numbers name the probe trees,
-    /// and the answers a SweptWorld keeps).
-    GroundQuestions questions;
     std::vector<std::unique_ptr<DecisionTree>> possible;  // by rank: asked for every candidate action
-    std::unordered_map<std::uint64_t, DecisionTree> probes;  // by rank and question
+    std::unordered_map<ProbeKey, DecisionTree, ProbeKeyHash> probes;
+
+private:
+    static void release_key(const ProbeKey& key) {
+        for (std::size_t a = 0; a < key.arity; ++a)
+            if (key.kinds[a] == static_cast<std::uint8_t>(Value::Kind::Atom)) PL_unregister_atom(static_cast<atom_t>(key.words[a]));
+    }
 };
 
 /// Where an action table keeps its ActionAnswers between searches.  A
@@ -417,54 +382,6 @@ private:
 };
 
 std::shared_ptr<ActionAnswersShelf> new_action_answers_shelf() { return std::make_shared<ActionAnswersShelf>(); }
-
-/// The ground answers of one made situation, by question number
-/// (GroundQuestions), kept while a sweep goes through its actions: their
-/// preconditions and their axioms' probe trees ask it the same atoms
-/// again and again.  A situation's atoms never change, so an answer kept
-/// is the store's answer.
-class GroundAnswers {
-public:
-    /// Keeps answers for n from now on (those of another situation are
-    /// forgotten).
-    void start(const Node* n) {
-        if (n->id == node_) return;
-        node_ = n->id;
-        if (++generation_ > kLastGeneration) {  // (after two billion situations)
-            std::fill(marks_.begin(), marks_.end(), 0);
-            generation_ = 1;
-        }
-    }
-    std::optional<bool> known(std::uint32_t question) const {
-        if (question >= marks_.size() || (marks_[question] >> 1) != generation_) return std::nullopt;
-        return (marks_[question] & 1u) != 0;
-    }
-    void note(std::uint32_t question, bool holds) {
-        if (question >= marks_.size()) marks_.resize(std::size_t{question} + 1, 0);
-        marks_[question] = (generation_ << 1) | (holds ? 1u : 0u);
-    }
-
-private:
-    static constexpr std::uint32_t kLastGeneration = UINT32_MAX >> 1;
-    std::vector<std::uint32_t> marks_;  // per question: generation << 1 | holds; 0: never
-    std::uint32_t generation_ = 0;
-    std::uint64_t node_ = UINT64_MAX;
-};
-
-/// A made situation, asked as the store answers, its ground answers kept
-/// by question number in `answers` (started for it).
-struct SweptWorld {
-    Node* node;
-    GroundAnswers* answers;
-    std::optional<bool> ground(std::uint32_t question, std::uint32_t f, const Value* query) const {
-        if (question == GroundQuestions::kNone) return internal::ground_holds(node, f, query);
-        if (const std::optional<bool> known = answers->known(question)) return known;
-        const std::optional<bool> holds = internal::ground_holds(node, f, query);
-        if (holds) answers->note(question, *holds);
-        return holds;
-    }
-    const AtomList* list(std::uint32_t f) const { return internal::list_at(node, f); }
-};
 
 /// The failed checks of one search (one remaining program, one context),
 /// and what its candidate actions' preconditions and axioms answer, by
@@ -499,27 +416,28 @@ public:
         auto& trees = answers_->possible;
         if (rank >= kMostRanks) return;
         if (rank >= trees.size()) trees.resize(rank + 1);
-        if (!trees[rank]) trees[rank] = std::make_unique<DecisionTree>(&answers_->questions);
+        if (!trees[rank]) trees[rank] = std::make_unique<DecisionTree>();
         trees[rank]->add(reads, possible);
     }
 
     /// What a ground atom's axioms answer at do(A, W) for the action A of
-    /// rank `rank`, the atom's question numbered `question`, by what they
-    /// read of W (null: no more are kept).
-    DecisionTree* probe_tree(std::uint32_t rank, std::uint32_t question) { return answers_->probe_tree(rank, question); }
-
-    /// n, its ground answers kept while the search asks it: a sweep asks
-    /// the world it expands the same atoms again and again.
-    SweptWorld swept_world(Node* n) const {
-        ground_answers_.start(n);
-        return SweptWorld{n, &ground_answers_};
+    /// rank `rank`, by what they read of W (null: no more are kept).
+    DecisionTree* probe_tree(std::uint32_t rank, std::uint32_t fluent, std::size_t arity, const Value* query) {
+        ProbeKey key;
+        key.rank = rank;
+        key.fluent = fluent;
+        key.arity = static_cast<std::uint8_t>(arity);
+        for (std::size_t a = 0; a < arity; ++a) {
+            key.kinds[a] = static_cast<std::uint8_t>(query[a].kind);
+            key.words[a] = query[a].word;
+        }
+        return answers_->probe_tree(key);
     }
 
 private:
+    DecisionTree checks_;
     std::shared_ptr<ActionAnswersShelf> shelf_;  // null: the answers are this search's own
     std::unique_ptr<ActionAnswers> answers_;
-    DecisionTree checks_{&answers_->questions};  // (after answers_: it numbers its questions there)
-    mutable GroundAnswers ground_answers_;  // of the world swept last
 };
 
 namespace {
@@ -527,7 +445,7 @@ namespace {
 /// A made situation, asked as the store answers.
 struct MadeWorld {
     Node* node;
-    std::optional<bool> ground(std::uint32_t /*question*/, std::uint32_t f, const Value* query) const {
+    std::optional<bool> ground(std::uint32_t f, const Value* query) const {
         return internal::ground_holds(node, f, query);
     }
     const AtomList* list(std::uint32_t f) const { return internal::list_at(node, f); }
@@ -554,13 +472,13 @@ struct UnmadeWorld {
             if (fluent == f) return atoms.get();
         return nullptr;
     }
-    std::optional<bool> ground(std::uint32_t question, std::uint32_t f, const Value* query) {
+    std::optional<bool> ground(std::uint32_t f, const Value* query) {
         if (const AtomList* known = computed(f)) return known->contains(query);
-        DecisionTree* tree = rank && question != GroundQuestions::kNone && internal::may_probe_after(parent, f, query)
-                                 ? memo->probe_tree(*rank, question)
+        DecisionTree* tree = rank && internal::may_probe_after(parent, f, query)
+                                 ? memo->probe_tree(*rank, f, PL_functor_arity(parent->domain->fluents[f]), query)
                                  : nullptr;
         if (tree != nullptr) {
-            SweptWorld before = memo->swept_world(parent);
+            MadeWorld before{parent};
             if (const std::optional<bool> known = tree->outcome(before)) {
                 internal::note_remembered_atom();
                 return known;
@@ -784,7 +702,7 @@ bool fails_after(CheckMemo& m, Node* parent, ActionTerm& action, std::optional<s
 }
 
 std::optional<bool> known_possible(const CheckMemo& m, std::uint32_t rank, Node* n) {
-    SweptWorld world = m.swept_world(n);
+    MadeWorld world{n};
     return m.possible(rank, world);
 }
 

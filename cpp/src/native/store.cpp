@@ -98,25 +98,6 @@ Node* make_node(DomainStore* domain, Node* parent, record_t action) {
     return n;
 }
 
-/// Keeps the name and arguments of n's action in n, when they are atoms
-/// and integers that fit a word, at most Node::kActionArguments of them
-/// (the record holds its atoms): a frame then needs no situation term.
-void note_action(Node* n, term_t action) {
-    atom_t name = 0;
-    size_t arity = 0;
-    if (!PL_get_name_arity(action, &name, &arity) || arity > Node::kActionArguments) return;
-    term_t arg = PL_new_term_ref();
-    for (std::size_t i = 0; i < arity; ++i) {
-        _PL_get_arg(i + 1, action, arg);
-        Value v;  // as frame_list reads the term
-        if ((!PL_is_atom(arg) && !PL_is_integer(arg)) || !to_value(arg, &v) || v.kind == Value::Kind::Compound) return;
-        n->action_kinds[i] = v.kind;
-        n->action_words[i] = v.word;
-    }
-    n->action_arity = static_cast<std::uint8_t>(arity);
-    n->action_name = name;
-}
-
 // ---------------------------------------------------------------------------
 // The blob: how Prolog holds a node
 
@@ -523,17 +504,16 @@ ListPtr compute_list_for(DomainStore* d, std::size_t f, term_t situation) {
     return finish_list(PL_functor_arity(d->fluents[f]), std::move(values), count);
 }
 
-/// Whether the action `name`(args) unifies with guard g's pattern for
-/// some fluent atom: its name and arity, its constants and its own
-/// variables agree with the action's (what is left depends on the atom:
-/// ApplyingGuards).
-bool guard_applies(const FrameGuard& g, atom_t name, std::size_t arity, const Value* args) {
+/// Whether the action `name`(args) unifies with guard g's pattern, for
+/// the fluent atom `tuple`: then the test A \= P rules the atom out.
+bool guard_matches(const FrameGuard& g, atom_t name, std::size_t arity, const Value* args, const Value* tuple) {
     if (g.name != name || g.arguments.size() != arity) return false;
     const Value* fresh[kMaxFluentArity] = {};  // P's own variables, bound as they are met
     for (std::size_t i = 0; i < arity; ++i) {
         const FrameGuard::Argument& a = g.arguments[i];
         switch (a.kind) {
             case FrameGuard::Argument::Kind::Head:
+                if (!(args[i] == tuple[a.index])) return false;
                 break;
             case FrameGuard::Argument::Kind::Constant:
                 if (!(args[i] == a.constant)) return false;
@@ -548,45 +528,6 @@ bool guard_applies(const FrameGuard& g, atom_t name, std::size_t arity, const Va
     }
     return true;
 }
-
-/// The guards of a frame that apply to one action (guard_applies), as
-/// what is left to compare per fluent atom: the pattern's arguments that
-/// are the atom's.  An atom is ruled out when, for some guard, each of
-/// them equals the action's argument in its place.
-class ApplyingGuards {
-public:
-    ApplyingGuards(const std::vector<FrameGuard>& guards, atom_t name, std::size_t arity, const Value* args) {
-        for (const FrameGuard& g : guards) {
-            if (!guard_applies(g, name, arity, args)) continue;
-            std::size_t end = count_ == 0 ? 0 : ends_[count_ - 1];
-            for (std::size_t i = 0; i < arity; ++i)
-                if (g.arguments[i].kind == FrameGuard::Argument::Kind::Head)
-                    pairs_[end++] = Pair{&args[i], g.arguments[i].index};
-            ends_[count_++] = end;
-        }
-    }
-    bool any() const { return count_ > 0; }
-    /// Whether some guard rules the atom out (tuple: its arguments).
-    bool rule_out(const Value* tuple) const {
-        std::size_t begin = 0;
-        for (std::size_t g = 0; g < count_; ++g) {
-            bool all = true;
-            for (std::size_t p = begin; p < ends_[g] && all; ++p) all = *pairs_[p].action == tuple[pairs_[p].atom];
-            if (all) return true;
-            begin = ends_[g];
-        }
-        return false;
-    }
-
-private:
-    struct Pair {
-        const Value* action;  // the action's argument
-        std::uint32_t atom;   // the atom's argument it must equal
-    };
-    Pair pairs_[kMaxFrameGuards * kMaxFluentArity];  // (left uninitialized: most are never used)
-    std::size_t ends_[kMaxFrameGuards];               // guard g's pairs end at ends_[g], g < count_
-    std::size_t count_ = 0;
-};
 
 /// The solutions of a frame's effects at do(A, parent), A = name(args),
 /// by its rules: as Prolog runs the effects, appended to *out (atoms
@@ -697,16 +638,16 @@ private:
 /// (golem_observation's clauses apply to it); an action with an argument
 /// other than an atom or an integer.  A null list: failure, or a pending
 /// exception.
-std::optional<ListPtr> framed_list(DomainStore* d, std::size_t f, Node* parent, atom_t name, std::size_t action_arity,
-                                   const Value* args, term_t situation);
-
 std::optional<ListPtr> frame_list(DomainStore* d, std::size_t f, Node* parent, term_t situation) {
-    if (!d->frames[f]) return std::nullopt;
+    const std::optional<FrameAxiom>& frame = d->frames[f];
+    if (!frame) return std::nullopt;
+    static const atom_t sensed = PL_new_atom("sensed");
     term_t action = PL_new_term_ref();
     _PL_get_arg(1, situation, action);
     atom_t name = 0;
     size_t action_arity = 0;
     if (!PL_get_name_arity(action, &name, &action_arity) || action_arity > kMaxFluentArity) return std::nullopt;
+    if (name == sensed && action_arity == 2) return std::nullopt;
     Value args[kMaxFluentArity];
     term_t arg = PL_new_term_ref();
     for (std::size_t i = 0; i < action_arity; ++i) {
@@ -714,28 +655,14 @@ std::optional<ListPtr> frame_list(DomainStore* d, std::size_t f, Node* parent, t
         if (!PL_is_atom(arg) && !PL_is_integer(arg)) return std::nullopt;
         if (!to_value(arg, &args[i])) return std::nullopt;
     }
-    return framed_list(d, f, parent, name, action_arity, args, situation);
-}
-
-/// frame_list for the action name(args), its arguments atoms and
-/// integers; with no situation term (0), also empty when the effects
-/// would have to run in Prolog (the caller then makes the term).
-std::optional<ListPtr> framed_list(DomainStore* d, std::size_t f, Node* parent, atom_t name, std::size_t action_arity,
-                                   const Value* args, term_t situation) {
-    const std::optional<FrameAxiom>& frame = d->frames[f];
-    if (!frame) return std::nullopt;
-    static const atom_t sensed = PL_new_atom("sensed");
-    if (name == sensed && action_arity == 2) return std::nullopt;
-    // (an integer too big for a word is a compound here, held by a record the rules do not make)
-    const bool atomic =
-        std::none_of(args, args + action_arity, [](const Value& v) { return v.kind == Value::Kind::Compound; });
-    const bool native_effects = frame->rules && atomic;
-    if (situation == 0 && frame->may_have_effects(name, action_arity) && !native_effects) return std::nullopt;
     const std::size_t arity = PL_functor_arity(d->fluents[f]);
     std::vector<Value> values;
     std::size_t count = 0;
     if (frame->may_have_effects(name, action_arity)) {
-        const bool given = native_effects
+        // (an integer too big for a word is a compound here, held by a record the rules do not make)
+        const bool atomic = std::none_of(args, args + action_arity,
+                                         [](const Value& v) { return v.kind == Value::Kind::Compound; });
+        const bool given = frame->rules && atomic
                                ? NativeEffects(parent, &values, &count).run(*frame->rules, name, action_arity, args)
                                : collect_solutions(d, f, frame->effects, situation, &values, &count);
         if (!given) {
@@ -754,39 +681,23 @@ std::optional<ListPtr> framed_list(DomainStore* d, std::size_t f, Node* parent, 
     }
     // (a parent whose axioms failed: the frame's call of the fluent fails too)
     const std::size_t parents = before == nullptr ? 0 : before->count();
-    const ApplyingGuards guards(frame->guards, name, action_arity, args);
-    const auto ruled_out = [&](const Value* tuple) { return guards.any() && guards.rule_out(tuple); };
-    store().framed_lists.fetch_add(1, std::memory_order_relaxed);
-    // With no effects and no atom ruled out, the list is the parent's
-    // itself: it is shared, not copied (a fluent most actions leave alone).
-    const auto parents_list = [&] {
-        store().computed_lists.fetch_add(1, std::memory_order_relaxed);
-        return before->shared_from_this();
+    const auto ruled_out = [&](const Value* tuple) {
+        return std::any_of(frame->guards.begin(), frame->guards.end(),
+                           [&](const FrameGuard& g) { return guard_matches(g, name, action_arity, args, tuple); });
     };
     const std::size_t borrowed_from = values.size();  // the parent's atoms, held by it (retained) until finish_list
     if (arity == 0) {
-        if (!ruled_out(nullptr)) {
-            if (count == 0 && before != nullptr) return parents_list();
-            count += parents;
-        }
+        if (!ruled_out(nullptr)) count += parents;
     } else {
-        bool copying = count > 0 || before == nullptr;  // else: the tuples so far are all kept, not copied yet
-        if (copying) values.reserve(values.size() + parents * arity);
+        values.reserve(values.size() + parents * arity);
         for (std::size_t i = 0; i < parents; ++i) {
             const Value* tuple = before->tuple(i);
-            if (ruled_out(tuple)) {
-                if (!copying) {
-                    values.reserve(parents * arity);
-                    values.insert(values.end(), before->tuple(0), tuple);
-                    copying = true;
-                }
-                continue;
-            }
+            if (ruled_out(tuple)) continue;
             ++count;
-            if (copying) values.insert(values.end(), tuple, tuple + arity);
+            values.insert(values.end(), tuple, tuple + arity);
         }
-        if (!copying) return parents_list();
     }
+    store().framed_lists.fetch_add(1, std::memory_order_relaxed);
     return finish_list(arity, std::move(values), count, borrowed_from);
 }
 
@@ -810,19 +721,9 @@ ListPtr successor_list(DomainStore* d, std::size_t f, Node* parent, term_t situa
     return compute_list_for(d, f, situation);
 }
 
-/// Runs the axioms of fluent f at n: by the frame without a situation
-/// term when it needs no Prolog (note_action kept n's action).
+/// Runs the axioms of fluent f at n.
 ListPtr compute_list(Node* n, std::size_t f) {
     const Filling filling(n);
-    if (n->parent != nullptr && n->action_name != 0) {
-        Value args[Node::kActionArguments];
-        for (std::size_t i = 0; i < n->action_arity; ++i) {
-            args[i].kind = n->action_kinds[i];
-            args[i].word = n->action_words[i];
-        }
-        if (std::optional<ListPtr> framed = framed_list(n->domain, f, n->parent, n->action_name, n->action_arity, args, 0))
-            return *framed;
-    }
     return at_situation([n](term_t t) { return put_axiom_situation(t, n); },
                         [n, f](term_t situation) {
                             return n->parent == nullptr ? compute_list_for(n->domain, f, situation)
@@ -1167,7 +1068,6 @@ bool frame_axiom_of(atom_t module, functor_t fluent, std::optional<FrameAxiom>* 
             }
             found.guards.push_back(std::move(g));
         }
-        ok = ok && found.guards.size() <= kMaxFrameGuards;  // (more: the whole axiom runs in Prolog)
         if (ok) *frame = std::move(found);
     }
     PL_close_foreign_frame(fid);  // keep a pending exception
@@ -1243,7 +1143,6 @@ foreign_t pl_child(term_t node, term_t action, term_t child) {
     record_t r = PL_record(action);
     if (r == nullptr) return FALSE;
     Node* c = make_node(n->domain, n, r);
-    note_action(c, action);
     if (CheckRecording* recording = check_recording()) {
         if (n == recording->root || recording->reached.count(n) != 0)
             recording->reached.insert(c);

@@ -6,7 +6,6 @@
 #include <SWI-Prolog.h>
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -44,9 +43,7 @@ inline std::size_t combine(std::size_t h, std::size_t v) { return h ^ (v + 0x9e3
 
 /// The true atoms of one fluent at a node, in the axioms' order (with
 /// repetitions, as the axioms give them), and a set for ground lookups.
-/// Shared by every node with the same atoms (a successor a frame leaves
-/// unchanged shares its parent's: shared_from_this).
-class AtomList : public std::enable_shared_from_this<AtomList> {
+class AtomList {
 public:
     AtomList(std::size_t arity, std::vector<Value> values) : arity_(arity), values_(std::move(values)) {
         hash_ = hash_of(arity_, values_, 0);
@@ -144,14 +141,6 @@ struct Node {
     std::unique_ptr<std::atomic<const AtomList*>[]> lists;
     std::unique_ptr<ListPtr[]> owners;  // keep lists alive; written once, by the thread that set lists[f]
     std::atomic<std::uint32_t> probes{0};  // ground atoms answered by their axioms alone (ground_holds)
-    /// The action's name and arguments when they are atoms and integers
-    /// in a word, at most kActionArguments of them (note_action in
-    /// store.cpp); otherwise action_name is 0.
-    static constexpr std::size_t kActionArguments = 4;
-    atom_t action_name = 0;
-    std::uint8_t action_arity = 0;
-    std::array<Value::Kind, kActionArguments> action_kinds{};
-    std::array<std::uintptr_t, kActionArguments> action_words{};
 };
 
 /// A test A \= P of an axiom's frame (prolog/golem/frame_axioms.pl): P's
@@ -189,9 +178,6 @@ struct EffectRule {
     /// The most variables a rule may have.
     static constexpr std::size_t kMostVariables = 32;
 };
-
-/// The most guards a frame carried over in C++ may have.
-constexpr std::size_t kMaxFrameGuards = 32;
 
 /// The frame of a fluent's successor-state axiom: at do(A, S), the atoms
 /// of S that no guard rules out, after the solutions of `effects` (the
